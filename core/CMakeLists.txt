@@ -1,0 +1,47 @@
+# libgraspkit: config, plugin loader, pipeline, reports, and the mechanics of the paper.
+configure_file(include/graspkit/core/version.hpp.in
+               "${CMAKE_CURRENT_BINARY_DIR}/include/graspkit/core/version.hpp" @ONLY)
+
+if(NOT GRASPKIT_TMP_NO_MECHANICS)
+  add_subdirectory(mechanics)
+endif()
+
+add_library(graspkit_core SHARED
+  src/atomic_file.cpp
+  src/config.cpp
+  src/did_you_mean.cpp
+  src/library_registry.cpp
+  src/manifest.cpp
+  src/param_binding.cpp
+  src/pipeline.cpp
+  src/plan_report.cpp
+  src/plugin_error.cpp
+  src/plugin_loader.cpp
+  src/problem_config.cpp
+  $<$<NOT:$<BOOL:${GRASPKIT_TMP_NO_MECHANICS}>>:$<TARGET_OBJECTS:graspkit_mechanics>>)
+add_library(graspkit::core ALIAS graspkit_core)
+set_target_properties(graspkit_core PROPERTIES
+  OUTPUT_NAME graspkit
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  EXPORT_NAME core
+  # Core's API is C++ classes used by the app, plugins and tests: export it whole.
+  CXX_VISIBILITY_PRESET default
+  VISIBILITY_INLINES_HIDDEN OFF)
+target_include_directories(graspkit_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/mechanics/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(graspkit_core
+  PUBLIC graspkit::interfaces yaml-cpp
+  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt ${CDD_LIBRARY} ${CMAKE_DL_LIBS}
+          graspkit_warnings)
+target_compile_definitions(graspkit_core PRIVATE
+  GRASPKIT_BUILD_PLUGIN_DIR="${GRASPKIT_BUILD_PLUGIN_DIR}"
+  GRASPKIT_INSTALL_PLUGIN_DIR="${GRASPKIT_INSTALL_PLUGIN_DIR}")
+if(NOT GRASPKIT_TMP_NO_MECHANICS)
+# The mechanics are called by plugins through libgraspkit: their symbols must be visible.
+set_target_properties(graspkit_mechanics PROPERTIES
+  CXX_VISIBILITY_PRESET default VISIBILITY_INLINES_HIDDEN OFF)
+endif()

@@ -1,0 +1,65 @@
+#pragma once
+// Plugin manifests: a YAML file beside each plugin library (`<stem>.plugin.yaml`) that describes
+// its classes and parameters, so plugins can be listed and documented without loading code.
+// Manifests are written by `graspkit plugins manifest LIB` from the library's own table.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "graspkit/params.hpp"
+#include "graspkit/plugin.hpp"
+
+namespace graspkit {
+
+struct ParamInfo {
+  std::string name;
+  ParamType type = ParamType::kDouble;
+  std::optional<std::string> default_yaml;  // empty optional: required
+  std::string unit;
+  double min = -kNoLimit;
+  double max = kNoLimit;
+  std::string choices;
+  std::string doc;
+
+  static ParamInfo from_decl(const ParamDecl& decl);
+  bool operator==(const ParamInfo&) const = default;
+};
+
+struct ClassInfo {
+  std::string name;
+  std::string interface_name;
+  unsigned version_major = 0;
+  unsigned version_minor = 0;
+  std::string description;
+  std::vector<ParamInfo> params;
+
+  static ClassInfo from_row(const ClassRow& row);
+  bool operator==(const ClassInfo&) const = default;
+};
+
+struct Manifest {
+  std::filesystem::path path;          // the manifest file
+  std::filesystem::path library_path;  // absolute, resolved against the manifest's folder
+  std::uint32_t abi = 0;
+  std::string build_tag;
+  std::vector<ClassInfo> classes;
+};
+
+inline constexpr const char* kManifestSuffix = ".plugin.yaml";
+inline constexpr int kManifestFormat = 1;
+
+// Throws PluginError(kBadManifest) naming the file, line and key.
+Manifest read_manifest(const std::filesystem::path& path);
+
+// The manifest text for a loaded table; `library_file` is stored relative (file name only).
+std::string manifest_text(const PluginTable& table, const std::string& library_file);
+
+// An empty string if they agree, else a description of the first differences.
+std::string manifest_disagreement(const Manifest& manifest, const PluginTable& table);
+
+// Parses a ParamType name ("bool", "double", ...); nullopt if unknown.
+std::optional<ParamType> param_type_from_string(const std::string& text);
+
+}  // namespace graspkit

@@ -1,0 +1,67 @@
+#pragma once
+// The planning pipeline: contacts -> forces -> fingertip targets (Eq. 9) -> index.
+// Built from a config: each stage's plugin is found, its `with:` block bound to the declared
+// parameters, and an instance created. Running it is a pure function of the config.
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "graspkit/core/config.hpp"
+#include "graspkit/core/plugin_loader.hpp"
+#include "graspkit/interfaces.hpp"
+
+namespace graspkit {
+
+struct StageInfo {
+  std::string stage;   // "contacts", "forces", "index"
+  std::string plugin;  // class name
+  std::filesystem::path library;
+  Params params;       // bound, defaults included
+};
+
+struct StageTiming {
+  std::string stage;
+  double seconds = 0.0;
+};
+
+struct PlanResult {
+  GraspProblem problem;
+  std::vector<StageInfo> stages;
+  bool feasible = false;
+  std::string reason;  // why infeasible; empty when feasible
+  ContactSelection selection;
+  ContactSet contacts;  // the candidate the plan used
+  ForcePlan forces;
+  std::vector<double> deformation_m;                 // dr_i = sqrt(n_i / k_e)
+  std::vector<Eigen::Vector3d> fingertip_targets_O;  // Eq. 9, fingertip centres in O
+  std::optional<IndexReport> index;
+  std::vector<StageTiming> timing;
+};
+
+// Fingertip centre targets from forces (Eq. 9): p_OF = p_OC - (r - dr) n_hat, dr = sqrt(n/k_e).
+std::vector<Eigen::Vector3d> fingertip_targets(const FingertipModel& tip, const ContactSet& contacts,
+                                               const std::vector<double>& normal_n,
+                                               std::vector<double>* deformation_m = nullptr);
+
+class Pipeline {
+ public:
+  static const std::vector<std::string>& stage_names();
+
+  Pipeline(const Config& config, const PluginLoader& loader);
+  PlanResult plan() const;
+  const GraspProblem& problem() const { return problem_; }
+
+ private:
+  GraspProblem problem_;
+  std::vector<StageInfo> stages_;
+  std::shared_ptr<ContactSelector> contacts_;
+  std::shared_ptr<ForceDistributor> forces_;
+  std::shared_ptr<IndexEvaluator> index_;
+};
+
+// Loader options for a config: its plugin_paths plus the environment and default folders.
+LoaderOptions loader_options(const Config& config);
+
+}  // namespace graspkit

@@ -1,0 +1,115 @@
+#include "library_registry.hpp"
+
+#include <cxxabi.h>
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <regex>
+
+#include "graspkit/core/plugin_error.hpp"
+
+namespace graspkit::detail {
+namespace fs = std::filesystem;
+using Kind = PluginError::Kind;
+
+namespace {
+
+std::mutex& registry_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+// Intentionally leaked: libraries are never closed, and their records must outlive any static
+// destructor that might still release a plugin instance at exit.
+std::map<fs::path, std::shared_ptr<const LoadedLibrary>>& registry() {
+  static auto* libraries = new std::map<fs::path, std::shared_ptr<const LoadedLibrary>>();
+  return *libraries;
+}
+
+}  // namespace
+
+std::string demangle_all(const std::string& text) {
+  static const std::regex mangled(R"(_Z[A-Za-z0-9_.$]+)");
+  std::string result;
+  auto begin = std::sregex_iterator(text.begin(), text.end(), mangled);
+  std::size_t last = 0;
+  for (auto it = begin; it != std::sregex_iterator(); ++it) {
+    const auto& match = *it;
+    result.append(text, last, static_cast<std::size_t>(match.position()) - last);
+    int status = 0;
+    char* plain = abi::__cxa_demangle(match.str().c_str(), nullptr, nullptr, &status);
+    if (status == 0 && plain) {
+      result += plain;
+      result += " [" + match.str() + "]";
+    } else {
+      result += match.str();
+    }
+    std::free(plain);
+    last = static_cast<std::size_t>(match.position() + match.length());
+  }
+  result.append(text, last, std::string::npos);
+  return result;
+}
+
+std::shared_ptr<const LoadedLibrary> open_library(const fs::path& library,
+                                                  const std::string& what) {
+  std::error_code ec;
+  if (!fs::is_regular_file(library, ec)) {
+    throw PluginError(Kind::kLoadFailed, what + ": library " + library.string() +
+                                             " does not exist (named by its manifest)");
+  }
+  const fs::path key = fs::canonical(library, ec);
+  std::lock_guard lock(registry_mutex());
+  auto& libraries = registry();
+  if (auto it = libraries.find(key); it != libraries.end()) return it->second;
+
+  dlerror();
+  void* handle = dlopen(key.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* error = dlerror();
+    throw PluginError(Kind::kLoadFailed, what + ": cannot load " + key.string() + ": " +
+                                             demangle_all(error ? error : "unknown error"));
+  }
+  dlerror();
+  void* symbol = dlsym(handle, kEntryPointSymbol);
+  if (!symbol) {
+    throw PluginError(Kind::kNoEntryPoint, what + ": " + key.string() + " does not export '" +
+                                               kEntryPointSymbol +
+                                               "' (declare it with GRASPKIT_PLUGIN_LIBRARY)");
+  }
+  using Entry = const PluginTable* (*)();
+  const PluginTable* table = reinterpret_cast<Entry>(symbol)();
+  // The abi field is first in every version of the table, so it is safe to read before the
+  // rest of the layout is known to match.
+  if (!table || table->abi != kPluginAbi) {
+    throw PluginError(Kind::kAbiMismatch,
+                      what + ": " + key.string() + " has plugin ABI " +
+                          (table ? std::to_string(table->abi) : std::string("(null table)")) +
+                          ", this graspkit has ABI " + std::to_string(kPluginAbi) +
+                          "; rebuild the plugin against this graspkit");
+  }
+  const std::string host_tag = GRASPKIT_BUILD_TAG_COMPUTED;
+  if (!table->build_tag || host_tag != table->build_tag) {
+    throw PluginError(Kind::kBuildTagMismatch,
+                      what + ": " + key.string() + " was built as '" +
+                          (table->build_tag ? table->build_tag : "(none)") +
+                          "' but this graspkit is '" + host_tag +
+                          "'; rebuild the plugin with the same compiler, standard library and "
+                          "build type");
+  }
+  auto record = std::make_shared<LoadedLibrary>();
+  record->path = key;
+  record->handle = handle;
+  record->table = table;
+  libraries.emplace(key, record);
+  return record;
+}
+
+std::size_t loaded_library_count() {
+  std::lock_guard lock(registry_mutex());
+  return registry().size();
+}
+
+}  // namespace graspkit::detail

@@ -1,0 +1,115 @@
+#include "graspkit/core/plan_report.hpp"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "graspkit/core/version.hpp"
+
+namespace graspkit {
+namespace {
+
+using nlohmann::json;
+
+json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+json param_json(const ParamValue& value) {
+  return std::visit([](const auto& v) { return json(v); }, value);
+}
+
+}  // namespace
+
+std::string plan_json(const PlanResult& r, const std::string& config_name) {
+  json doc;
+  doc["graspkit_version"] = kVersion;
+  doc["config"] = config_name;
+  doc["feasible"] = r.feasible;
+  doc["reason"] = r.reason;
+  doc["method_used"] = r.forces.method_used;
+  json points = json::array(), normals = json::array();
+  for (const Contact& c : r.contacts.contacts) {
+    points.push_back(vec3(c.p_OC));
+    normals.push_back(vec3(c.n_hat_O));
+  }
+  doc["contacts"] = {{"points", points}, {"normals", normals}};
+  json vectors = json::array();
+  for (const auto& f : r.forces.force_O_n) vectors.push_back(vec3(f));
+  doc["forces"] = {{"status", to_string(r.forces.status)},
+                   {"normal", r.forces.normal_n},
+                   {"tangential", r.forces.tangential_n},
+                   {"vectors", vectors},
+                   {"solver_status", r.forces.solver_status},
+                   {"iterations", r.forces.iterations},
+                   {"diagnostics", r.forces.diagnostics}};
+  doc["deformation"] = r.deformation_m;
+  json targets = json::array();
+  for (const auto& t : r.fingertip_targets_O) targets.push_back(vec3(t));
+  doc["fingertip_targets"] = targets;
+  if (r.index) {
+    json index = {{"status", to_string(r.index->status)},
+                  {"reason", r.index->reason},
+                  {"primary", r.index->primary}};
+    for (const auto& [name, value] : r.index->scalars) index[name] = value;
+    for (const auto& [name, values] : r.index->per_contact) index[name] = values;
+    json curves = json::object();
+    for (const Curve& c : r.index->curves) {
+      curves[c.name] = {{"x_name", c.x_name}, {"x", c.x}, {"y", c.y}};
+    }
+    index["curves"] = curves;
+    doc["index"] = index;
+  } else {
+    doc["index"] = nullptr;
+  }
+  json timing = json::object();
+  for (const StageTiming& t : r.timing) timing[t.stage] = t.seconds;
+  doc["timing_s"] = timing;
+  json stages = json::object();
+  for (const StageInfo& s : r.stages) {
+    json params = json::object();
+    for (const auto& [name, value] : s.params.values()) params[name] = param_json(value);
+    stages[s.stage] = {{"plugin", s.plugin}, {"library", s.library.string()}, {"with", params}};
+  }
+  doc["stages"] = stages;
+  const GraspProblem& p = r.problem;
+  doc["problem"] = {{"fingertip", {{"radius", p.fingertip.radius_m},
+                                   {"stiffness", p.fingertip.stiffness_n_per_m2}}},
+                    {"grasp", {{"friction", p.friction}, {"f_max", p.f_max_n}, {"phi", p.phi_rad},
+                               {"contact_height", p.contact_height_m}}},
+                    {"object", {{"mass", p.object_mass_kg}}}};
+  return doc.dump(2) + "\n";
+}
+
+std::string plan_table(const PlanResult& r) {
+  std::string out;
+  out += fmt::format("feasible     {}\n", r.feasible ? "yes" : "no");
+  if (!r.reason.empty()) out += fmt::format("reason       {}\n", r.reason);
+  if (!r.forces.method_used.empty()) out += fmt::format("method       {}\n", r.forces.method_used);
+  if (r.feasible) {
+    out += fmt::format("\n{:>6} {:>22} {:>10} {:>10} {:>9} {:>30}\n", "finger", "contact p [mm]",
+                       "n [N]", "t [N]", "dr [mm]", "fingertip target [mm]");
+    for (std::size_t i = 0; i < r.contacts.contacts.size(); ++i) {
+      const auto& p = r.contacts.contacts[i].p_OC;
+      const auto& t = r.fingertip_targets_O[i];
+      out += fmt::format("{:>6} {:>22} {:>10.4f} {:>10.4f} {:>9.4f} {:>30}\n", i + 1,
+                         fmt::format("({:.3f}, {:.3f}, {:.3f})", p.x() * 1e3, p.y() * 1e3, p.z() * 1e3),
+                         r.forces.normal_n[i], r.forces.tangential_n[i], r.deformation_m[i] * 1e3,
+                         fmt::format("({:.3f}, {:.3f}, {:.3f})", t.x() * 1e3, t.y() * 1e3, t.z() * 1e3));
+    }
+    if (r.index) {
+      out += "\nindex";
+      for (const auto& [name, value] : r.index->scalars) out += fmt::format("  {} = {:.6g}", name, value);
+      out += "\n";
+      for (const auto& [name, values] : r.index->per_contact) {
+        out += fmt::format("  {:<10}", name);
+        for (double v : values) out += fmt::format(" {:.6g}", v);
+        out += "\n";
+      }
+    }
+  }
+  out += "\ntiming      ";
+  for (const StageTiming& t : r.timing) out += fmt::format(" {} {:.1f} us", t.stage, t.seconds * 1e6);
+  out += "\n";
+  return out;
+}
+
+}  // namespace graspkit

@@ -1,0 +1,114 @@
+#pragma once
+// Value types that cross the plugin boundary. Plain structs of Eigen fixed-size types and std
+// containers. Frames follow docs/notation.md: O is the object frame (origin O_obj), so p_OC is
+// a contact point C measured in O. Units are SI: m, N, rad, s.
+#include <Eigen/Core>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "graspkit/export.hpp"
+
+namespace graspkit {
+
+// Why a stage produced what it did. `kInfeasible` is a result (no grasp exists under the
+// constraints, with a reason), `kFailed` means the stage could not decide (solver gave up).
+enum class StageStatus { kOk, kInfeasible, kFailed };
+GRASPKIT_EXPORT const char* to_string(StageStatus status);
+
+struct FingertipModel {
+  double radius_m = 0.012;
+  double stiffness_n_per_m2 = 4.2e5;  // k_e of f_n = k_e dr^2 (paper Eq. 1)
+};
+
+// A right prism: a convex polygon (counter-clockwise, object frame) extruded along +z from z = 0.
+struct PrismShape {
+  std::vector<Eigen::Vector2d> polygon_O_m;
+  double height_m = 0.0;
+};
+
+// Everything a planner needs to know about one grasping problem.
+struct GraspProblem {
+  FingertipModel fingertip;
+  double friction = 0.5;          // mu_0, Coulomb coefficient at the fingertips
+  double f_max_n = 5.0;           // largest normal force one fingertip may apply
+  double phi_rad = 0.25;          // half-range of object rotation error the index integrates over
+  double contact_height_m = 0.0;  // z of the contacts in O for planar methods
+  double object_mass_kg = 0.0;
+  PrismShape prism;
+  std::size_t finger_count = 3;
+};
+
+struct Contact {
+  Eigen::Vector3d p_OC = Eigen::Vector3d::Zero();      // contact point in O, m
+  Eigen::Vector3d n_hat_O = Eigen::Vector3d::UnitX();  // unit normal, fingertip -> into object
+};
+
+struct ContactSet {
+  std::vector<Contact> contacts;
+  double score = 0.0;  // selector-specific quality, larger is better
+};
+
+struct ContactSelection {
+  StageStatus status = StageStatus::kOk;
+  std::string reason;
+  std::vector<ContactSet> candidates;  // best first
+};
+
+// Forces the fingertips apply to the object. For planar methods the tangential component is
+// along t_hat = z x n_hat (n_hat rotated +pi/2 in the contact plane).
+struct ForcePlan {
+  StageStatus status = StageStatus::kOk;
+  std::string reason;
+  std::string method_used;
+  std::vector<double> normal_n;
+  std::vector<double> tangential_n;
+  std::vector<Eigen::Vector3d> force_O_n;  // full force vector per contact, in O
+  std::string solver_status;
+  int iterations = 0;
+  std::map<std::string, double> diagnostics;  // e.g. "equilibrium_residual_rel"
+};
+
+// A sampled curve family, e.g. dr_i(theta) for each finger.
+struct Curve {
+  std::string name;
+  std::string x_name;
+  std::vector<double> x;
+  std::vector<std::vector<double>> y;  // one row per series (per contact)
+};
+
+struct IndexReport {
+  StageStatus status = StageStatus::kOk;
+  std::string reason;
+  std::string primary;  // name of the scalar that ranks grasps, e.g. "psi"
+  std::map<std::string, double> scalars;
+  std::map<std::string, std::vector<double>> per_contact;
+  std::vector<Curve> curves;
+};
+
+// Inverse kinematics: fingertip centre targets -> joint angles.
+struct IkRequest {
+  std::vector<Eigen::Vector3d> p_HF_targets;  // fingertip centres in the hand frame H, m
+  std::vector<double> q_seed_rad;
+};
+
+struct IkResult {
+  StageStatus status = StageStatus::kOk;
+  std::string reason;
+  std::vector<double> q_rad;
+  std::vector<double> residual_m;  // per finger, |FK(q) - target|
+};
+
+struct JointCommand {
+  std::vector<double> q_rad;
+  double duration_s = 0.0;  // time to reach q; 0 = as fast as allowed
+};
+
+struct JointState {
+  std::vector<double> q_rad;
+  std::vector<double> qdot_rad_s;
+  double stamp_s = 0.0;
+  std::vector<std::string> faults;  // empty when healthy
+};
+
+}  // namespace graspkit

@@ -1,0 +1,2 @@
+# One folder per plugin: plugins/<stage>/<name>/. Each depends on interfaces/ and core/ only.
+add_subdirectory(contacts/fixed)
