@@ -1,1 +1,3 @@
-# filled in below
+add_subdirectory(fixtures/plugins)
+add_subdirectory(unit/loader)
+add_subdirectory(unit/config)

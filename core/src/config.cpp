@@ -46,7 +46,63 @@ void reject_duplicates(const YAML::Node& node, const std::string& name, const st
   }
 }
 
+// yaml-cpp lets a quoted scalar run to the end of the file ("abc with no closing quote swallows
+// every following line into one string) without an error. A quote that opens a scalar and is
+// never closed is always a mistake in a config, so look for one before parsing.
+void reject_unterminated_quote(const std::string& text, const std::string& name) {
+  enum class In { kPlain, kDouble, kSingle } state = In::kPlain;
+  int line = 1, column = 0, open_line = 0, open_column = 0;
+  char previous = '\n';  // last non-blank character on the current line, '\n' at its start
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    ++column;
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      if (state == In::kPlain) previous = '\n';
+      continue;
+    }
+    switch (state) {
+      case In::kPlain:
+        if (c == '#' && (previous == '\n' || i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t')) {
+          while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+          continue;
+        }
+        if ((c == '"' || c == '\'') && std::string_view("\n:-[{,?").find(previous) != std::string_view::npos) {
+          state = c == '"' ? In::kDouble : In::kSingle;
+          open_line = line;
+          open_column = column;
+        }
+        if (c != ' ' && c != '\t') previous = c;
+        break;
+      case In::kDouble:
+        if (c == '\\') {
+          ++i;
+          ++column;
+        } else if (c == '"') {
+          state = In::kPlain;
+          previous = c;
+        }
+        break;
+      case In::kSingle:
+        if (c == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+          ++i;
+          ++column;
+        } else if (c == '\'') {
+          state = In::kPlain;
+          previous = c;
+        }
+        break;
+    }
+  }
+  if (state != In::kPlain) {
+    throw ConfigError(name + ":" + std::to_string(open_line) + ":" + std::to_string(open_column) +
+                      ": invalid YAML: this quoted string is never closed");
+  }
+}
+
 YAML::Node parse(const std::string& text, const std::string& name) {
+  reject_unterminated_quote(text, name);
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
