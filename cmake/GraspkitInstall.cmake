@@ -8,8 +8,6 @@ install(TARGETS graspkit_interfaces graspkit_core graspkit_app
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY interfaces/graspkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.hpp")
-install(DIRECTORY "${GRASPKIT_BUILD_PLUGIN_DIR}/" DESTINATION ${GRASPKIT_PLUGIN_SUBDIR}
-        FILES_MATCHING PATTERN "*.so" PATTERN "*.plugin.yaml")
 install(EXPORT graspkitTargets NAMESPACE graspkit::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspkit)
 configure_package_config_file(cmake/graspkitConfig.cmake.in

@@ -11,9 +11,13 @@ function(graspkit_add_plugin target)
   if(NOT arg_SOURCES)
     message(FATAL_ERROR "graspkit_add_plugin(${target}): SOURCES is required")
   endif()
+  # graspkit's own plugins (no OUTPUT_DIRECTORY, inside the graspkit build) go to the shared
+  # plugin folder and are installed; anything else stays where it is told.
+  set(install_it OFF)
   if(NOT arg_OUTPUT_DIRECTORY)
-    if(DEFINED GRASPKIT_BUILD_PLUGIN_DIR)
+    if(DEFINED GRASPKIT_BUILD_PLUGIN_DIR AND TARGET graspkit_app)
       set(arg_OUTPUT_DIRECTORY "${GRASPKIT_BUILD_PLUGIN_DIR}")
+      set(install_it ON)
     else()
       set(arg_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
     endif()
@@ -23,6 +27,8 @@ function(graspkit_add_plugin target)
     PREFIX ""
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON
+    # Installed in <prefix>/lib/graspkit/plugins, beside <prefix>/lib/libgraspkit*.so
+    INSTALL_RPATH "$ORIGIN/../.."
     LIBRARY_OUTPUT_DIRECTORY "${arg_OUTPUT_DIRECTORY}")
   if(TARGET graspkit::interfaces)
     target_link_libraries(${target} PRIVATE graspkit::interfaces)
@@ -46,6 +52,13 @@ function(graspkit_add_plugin target)
       VERBATIM)
     if(TARGET graspkit_app)
       add_dependencies(${target} graspkit_app)
+    endif()
+  endif()
+  if(install_it)
+    install(TARGETS ${target} LIBRARY DESTINATION "${GRASPKIT_PLUGIN_SUBDIR}")
+    if(NOT arg_NO_MANIFEST)
+      install(FILES "${arg_OUTPUT_DIRECTORY}/${target}.plugin.yaml"
+              DESTINATION "${GRASPKIT_PLUGIN_SUBDIR}")
     endif()
   endif()
 endfunction()

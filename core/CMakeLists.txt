@@ -2,9 +2,7 @@
 configure_file(include/graspkit/core/version.hpp.in
                "${CMAKE_CURRENT_BINARY_DIR}/include/graspkit/core/version.hpp" @ONLY)
 
-if(NOT GRASPKIT_TMP_NO_MECHANICS)
-  add_subdirectory(mechanics)
-endif()
+add_subdirectory(mechanics)
 
 add_library(graspkit_core SHARED
   src/atomic_file.cpp
@@ -14,11 +12,12 @@ add_library(graspkit_core SHARED
   src/manifest.cpp
   src/param_binding.cpp
   src/pipeline.cpp
+  src/planar.cpp
   src/plan_report.cpp
   src/plugin_error.cpp
   src/plugin_loader.cpp
   src/problem_config.cpp
-  $<$<NOT:$<BOOL:${GRASPKIT_TMP_NO_MECHANICS}>>:$<TARGET_OBJECTS:graspkit_mechanics>>)
+  $<TARGET_OBJECTS:graspkit_mechanics>)
 add_library(graspkit::core ALIAS graspkit_core)
 set_target_properties(graspkit_core PROPERTIES
   OUTPUT_NAME graspkit
@@ -27,7 +26,8 @@ set_target_properties(graspkit_core PROPERTIES
   EXPORT_NAME core
   # Core's API is C++ classes used by the app, plugins and tests: export it whole.
   CXX_VISIBILITY_PRESET default
-  VISIBILITY_INLINES_HIDDEN OFF)
+  VISIBILITY_INLINES_HIDDEN OFF
+  INSTALL_RPATH "$ORIGIN")
 target_include_directories(graspkit_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
@@ -38,10 +38,7 @@ target_link_libraries(graspkit_core
   PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt ${CDD_LIBRARY} ${CMAKE_DL_LIBS}
           graspkit_warnings)
 target_compile_definitions(graspkit_core PRIVATE
-  GRASPKIT_BUILD_PLUGIN_DIR="${GRASPKIT_BUILD_PLUGIN_DIR}"
   GRASPKIT_INSTALL_PLUGIN_DIR="${GRASPKIT_INSTALL_PLUGIN_DIR}")
-if(NOT GRASPKIT_TMP_NO_MECHANICS)
 # The mechanics are called by plugins through libgraspkit: their symbols must be visible.
 set_target_properties(graspkit_mechanics PROPERTIES
   CXX_VISIBILITY_PRESET default VISIBILITY_INLINES_HIDDEN OFF)
-endif()

@@ -11,7 +11,8 @@ set_target_properties(graspkit_interfaces PROPERTIES
   OUTPUT_NAME graspkit_interfaces
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
-  EXPORT_NAME interfaces)
+  EXPORT_NAME interfaces
+  INSTALL_RPATH "$ORIGIN")
 target_include_directories(graspkit_interfaces PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

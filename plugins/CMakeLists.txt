@@ -1,2 +1,4 @@
 # One folder per plugin: plugins/<stage>/<name>/. Each depends on interfaces/ and core/ only.
 add_subdirectory(contacts/fixed)
+add_subdirectory(forces/pinv_polygon)
+add_subdirectory(index/contact_margin)

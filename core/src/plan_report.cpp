@@ -52,8 +52,10 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
     for (const auto& [name, value] : r.index->scalars) index[name] = value;
     for (const auto& [name, values] : r.index->per_contact) index[name] = values;
     json curves = json::object();
+    // Flat, as plotting scripts want it: {theta_rad: [...], dr_m: [[finger 1], ...]}.
     for (const Curve& c : r.index->curves) {
-      curves[c.name] = {{"x_name", c.x_name}, {"x", c.x}, {"y", c.y}};
+      curves[c.x_name] = c.x;
+      curves[c.name] = c.y;
     }
     index["curves"] = curves;
     doc["index"] = index;

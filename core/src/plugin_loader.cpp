@@ -61,8 +61,9 @@ PluginLoader::PluginLoader(LoaderOptions options) {
   }
   for (const fs::path& dir : options.config_paths) add_unique(search_dirs_, dir);
   if (options.use_default_paths) {
+    // The build tree or the install prefix, whichever libgraspkit was loaded from; then the
+    // configured install prefix, for a library that was copied elsewhere.
     add_unique(search_dirs_, plugins_beside_core_library());
-    add_unique(search_dirs_, GRASPKIT_BUILD_PLUGIN_DIR);
     add_unique(search_dirs_, GRASPKIT_INSTALL_PLUGIN_DIR);
   }
 

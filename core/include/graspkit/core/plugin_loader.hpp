@@ -5,7 +5,9 @@
 // Search order (first match wins; a later class of the same name is reported as shadowed):
 //   1. GRASPKIT_PLUGIN_PATH (colon-separated), unless disabled in LoaderOptions
 //   2. the config's `plugin_paths`
-//   3. the build tree's plugin folder, then the install prefix's
+//   3. <folder of libgraspkit>/graspkit/plugins: the build tree's plugin folder when run from
+//      the build tree, the install prefix's when installed (the two trees have the same shape)
+//   4. the configured install prefix's plugin folder
 //
 // Libraries are opened with RTLD_NOW | RTLD_LOCAL and never closed: code of a plugin may still
 // be referenced by an instance, a vtable or an exception object, and dlclose has no way to know.

@@ -1,0 +1,24 @@
+# Contact mechanics and the paper's force planner (Baba et al., Sec. 4-5): pure computation on
+# fixed-size Eigen types, no I/O. An OBJECT library so that the top level can fold it into
+# libgraspkit while the unit tests link the same objects directly.
+add_library(graspkit_mechanics OBJECT
+  src/soft_fingertip.cpp
+  src/planar_contacts.cpp
+  src/equilibrium.cpp
+  src/cone_exact.cpp
+  src/cone_cdd.cpp
+  src/cone_diagnosis.cpp
+  src/pinv_polygon.cpp
+  src/fingertip_targets.cpp
+  src/contact_margin.cpp)
+set_target_properties(graspkit_mechanics PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_features(graspkit_mechanics PUBLIC cxx_std_20)
+target_include_directories(graspkit_mechanics PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# cddlib is an implementation detail (only cone_cdd.cpp sees its headers), but an OBJECT library
+# hands its link dependencies to whoever consumes the objects, so it is linked PUBLIC-ly below.
+target_include_directories(graspkit_mechanics PRIVATE ${CDD_INCLUDE_DIR})
+target_link_libraries(graspkit_mechanics PUBLIC Eigen3::Eigen ${CDD_LIBRARY})
+if(TARGET graspkit_warnings)
+  target_link_libraries(graspkit_mechanics PRIVATE graspkit_warnings)
+endif()

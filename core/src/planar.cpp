@@ -1,0 +1,21 @@
+#include "graspkit/core/planar.hpp"
+
+#include <vector>
+
+namespace graspkit {
+
+mechanics::PlanarizeResult planar_contacts(const ContactSet& contacts) {
+  std::vector<Eigen::Vector3d> points, normals;
+  for (const Contact& c : contacts.contacts) {
+    points.push_back(c.p_OC);
+    normals.push_back(c.n_hat_O);
+  }
+  return mechanics::planarize_contacts(points, normals);
+}
+
+Eigen::Vector3d planar_force(const Eigen::Vector2d& n_hat, double normal_n, double tangential_n) {
+  const Eigen::Vector2d f = normal_n * n_hat + tangential_n * mechanics::tangent_of(n_hat);
+  return {f.x(), f.y(), 0.0};
+}
+
+}  // namespace graspkit

@@ -1,0 +1,11 @@
+# Two opposed fingertips on a 40 mm wide object, pressed with the example plugin's forces.
+grasp: {f_max: 5.0, contact_height: 0.02}
+stages:
+  contacts:
+    plugin: fixed
+    with:
+      points: [[0.02, 0.0], [-0.02, 0.0]]
+      normals: [[-1, 0], [1, 0]]
+  forces:
+    plugin: uniform_forces
+    with: {force: 3.0}

@@ -1,0 +1,38 @@
+# The graspkit command as a user runs it: exit codes and messages (tests/support/expect.sh checks
+# both), and the out-of-tree plugin built against the installed package.
+set(expect "${PROJECT_SOURCE_DIR}/tests/support/expect.sh")
+set(cfg "${PROJECT_SOURCE_DIR}/tests/fixtures/configs")
+function(graspkit_cli_test name code regex)
+  add_test(NAME cli.${name} COMMAND "${expect}" ${code} "${regex}" -- $<TARGET_FILE:graspkit_app> ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH=")
+endfunction()
+
+graspkit_cli_test(version 0 "^graspkit ${PROJECT_VERSION}$" --version)
+graspkit_cli_test(help 0 "plan +Plan one grasp" --help)
+graspkit_cli_test(plan_help 0 "--set K=V" plan --help)
+graspkit_cli_test(no_subcommand 1 "A subcommand is required")
+graspkit_cli_test(plan_without_config 1 "CONFIG is required" plan)
+graspkit_cli_test(plugins_list 0 "fixed +graspkit.ContactSelector +1.0 +Contacts given in the config" plugins list)
+graspkit_cli_test(plugins_list_json 0 "\"interface\": \"graspkit.ContactSelector\"" plugins list --json)
+graspkit_cli_test(plugins_show 0 "points +matrix +\\(required\\) +m" plugins show fixed)
+graspkit_cli_test(plugins_show_unknown 2 "no plugin named 'fixd' \\(did you mean 'fixed'\\?\\)" plugins show fixd)
+graspkit_cli_test(plan_missing_file 1 "config error: /nonexistent.yaml: cannot open config file" plan /nonexistent.yaml)
+graspkit_cli_test(plan_unknown_plugin 2 "unknown_key.yaml:7:13: stages.forces.plugin: no plugin named 'uniform_forces_missing'" plan ${cfg}/unknown_key.yaml)
+graspkit_cli_test(plan_duplicate_key 1 "duplicate_key.yaml:3:3: grasp.friction: duplicate key" plan ${cfg}/duplicate_key.yaml)
+graspkit_cli_test(plan_bad_value 1 "bad_value.yaml:2:11: fingertip.radius: expected a number, got 'twelve'" plan ${cfg}/bad_value.yaml)
+graspkit_cli_test(plan_bad_set 1 "--set grasp: expected KEY=VALUE" plan ${cfg}/bad_value.yaml --set grasp)
+
+add_test(NAME install.out_of_tree_plugin
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh" "${PROJECT_BINARY_DIR}"
+                 "${PROJECT_SOURCE_DIR}" "${CMAKE_BUILD_TYPE}" "${CMAKE_CXX_FLAGS}")
+set_tests_properties(install.out_of_tree_plugin PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH="
+                     TIMEOUT 600 RUN_SERIAL ON)
+
+foreach(mode eq15 eq16)
+  add_test(NAME reference.paper_${mode}
+           COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/paper_reference.sh" $<TARGET_FILE:graspkit_app>
+                   "${PROJECT_SOURCE_DIR}" ${mode})
+  set_tests_properties(reference.paper_${mode} PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH="
+                       PASS_REGULAR_EXPRESSION "all 10 keys match the reference")
+endforeach()
+graspkit_cli_test(plan_default 0 "method +max_psi" plan ${PROJECT_SOURCE_DIR}/configs/default.yaml)
