@@ -11,7 +11,12 @@ add_library(graspkit_mechanics OBJECT
   src/pinv_polygon.cpp
   src/fingertip_targets.cpp
   src/contact_margin.cpp)
-set_target_properties(graspkit_mechanics PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The objects land in libgraspkit, whose API is exported whole; visibility is decided when the
+# objects are compiled, so a hidden preset at the top level must not apply here.
+set_target_properties(graspkit_mechanics PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET default
+  VISIBILITY_INLINES_HIDDEN OFF)
 target_compile_features(graspkit_mechanics PUBLIC cxx_std_20)
 target_include_directories(graspkit_mechanics PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <map>
 #include <mutex>
-#include <regex>
+#include <cctype>
 
 #include "graspkit/core/plugin_error.hpp"
 
@@ -31,25 +31,27 @@ std::map<fs::path, std::shared_ptr<const LoadedLibrary>>& registry() {
 }  // namespace
 
 std::string demangle_all(const std::string& text) {
-  static const std::regex mangled(R"(_Z[A-Za-z0-9_.$]+)");
+  // Itanium-mangled names start with "_Z" at a word boundary and run over identifier characters.
+  auto is_name_char = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '$';
+  };
   std::string result;
-  auto begin = std::sregex_iterator(text.begin(), text.end(), mangled);
-  std::size_t last = 0;
-  for (auto it = begin; it != std::sregex_iterator(); ++it) {
-    const auto& match = *it;
-    result.append(text, last, static_cast<std::size_t>(match.position()) - last);
-    int status = 0;
-    char* plain = abi::__cxa_demangle(match.str().c_str(), nullptr, nullptr, &status);
-    if (status == 0 && plain) {
-      result += plain;
-      result += " [" + match.str() + "]";
-    } else {
-      result += match.str();
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const bool starts = text.compare(i, 2, "_Z") == 0 && (i == 0 || !is_name_char(text[i - 1]));
+    if (!starts) {
+      result += text[i++];
+      continue;
     }
+    std::size_t end = i;
+    while (end < text.size() && is_name_char(text[end])) ++end;
+    const std::string mangled = text.substr(i, end - i);
+    int status = 0;
+    char* plain = abi::__cxa_demangle(mangled.c_str(), nullptr, nullptr, &status);
+    result += (status == 0 && plain) ? std::string(plain) + " [" + mangled + "]" : mangled;
     std::free(plain);
-    last = static_cast<std::size_t>(match.position() + match.length());
+    i = end;
   }
-  result.append(text, last, std::string::npos);
   return result;
 }
 

@@ -1,10 +1,15 @@
 // cddlib cross-check of extreme_rays_exact. cddlib's double build keeps global constants that
 // must be set once before any call; it is not otherwise thread-safe, so calls are serialised.
-#include <cmath>
-#include <mutex>
-
+// cddlib's headers are not self-contained: <cstdio> (FILE) and setoper.h must come first, in this
+// order, so they are kept apart from the sorted include blocks.
+// clang-format off
+#include <cstdio>
 #include <cdd/setoper.h>
 #include <cdd/cdd.h>
+// clang-format on
+
+#include <cmath>
+#include <mutex>
 
 #include "graspkit/mechanics/cone.hpp"
 

@@ -52,8 +52,8 @@ bool strictly_feasible(std::span<const Eigen::Vector3d> rows, std::uint32_t mask
 
 std::uint32_t smallest_infeasible_subset(std::span<const Eigen::Vector3d> rows, std::uint32_t mask,
                                          std::uint32_t strict_mask) noexcept {
-  const int n = static_cast<int>(rows.size()) < kMaxConeRows ? static_cast<int>(rows.size())
-                                                              : kMaxConeRows;
+  const int n =
+      static_cast<int>(rows.size()) < kMaxConeRows ? static_cast<int>(rows.size()) : kMaxConeRows;
   const std::uint32_t universe = (n == 32 ? ~0u : ((1u << n) - 1u)) & mask;
   const int m = std::popcount(universe);
   // Subsets of the selected rows are enumerated as subsets of 0..m-1 (Gosper's hack, increasing

@@ -1,11 +1,10 @@
 // Extreme rays of {x in R^3 : H x >= 0} by pairs of planes: in 3-D every extreme ray of a pointed
 // cone lies on two independent facet planes, so it is +-(h_i x h_j) for some pair, and a feasible
 // candidate on two independent planes is always extreme. Cost: m(m-1)/2 candidates times m checks.
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Geometry>
 
 #include "graspkit/mechanics/cone.hpp"
 
@@ -68,8 +67,8 @@ bool enumerate_pointed(const UnitRows& rows, ConeGenerators& g) noexcept {
 
 // Any unit vector orthogonal to unit a.
 Eigen::Vector3d orthogonal_to(const Eigen::Vector3d& a) noexcept {
-  const Eigen::Vector3d e = std::abs(a.x()) < 0.6 ? Eigen::Vector3d::UnitX()
-                                                   : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d e =
+      std::abs(a.x()) < 0.6 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   return a.cross(e).normalized();
 }
 

@@ -33,14 +33,15 @@ ContactMargins contact_margins(const PlanarContacts& contacts,
   return out;
 }
 
-bool sample_depth_margin(const Eigen::Vector2d& p_OC, const Eigen::Vector2d& n_hat,
-                         double radius_m, double depth_m, double phi_rad,
-                         std::span<double> dr_out, std::span<double> theta_out) noexcept {
+bool sample_depth_margin(const Eigen::Vector2d& p_OC, const Eigen::Vector2d& n_hat, double radius_m,
+                         double depth_m, double phi_rad, std::span<double> dr_out,
+                         std::span<double> theta_out) noexcept {
   if (!theta_out.empty() && theta_out.size() != dr_out.size()) return false;
   const std::size_t n = dr_out.size();
   for (std::size_t k = 0; k < n; ++k) {
     const double theta =
-        n == 1 ? 0.0 : -phi_rad + 2.0 * phi_rad * static_cast<double>(k) / static_cast<double>(n - 1);
+        n == 1 ? 0.0
+               : -phi_rad + 2.0 * phi_rad * static_cast<double>(k) / static_cast<double>(n - 1);
     dr_out[k] = depth_margin_at(p_OC, n_hat, radius_m, depth_m, theta);
     if (!theta_out.empty()) theta_out[k] = theta;
   }

@@ -1,9 +1,8 @@
 #include "graspkit/mechanics/equilibrium.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cstdio>
-
-#include <Eigen/Cholesky>
 
 namespace graspkit::mechanics {
 

@@ -45,9 +45,9 @@ std::array<double, kContactCount> forces_from_targets(
     double radius_m, double stiffness_N_per_m2) noexcept {
   std::array<double, kContactCount> n{};
   for (int i = 0; i < kContactCount; ++i) {
-    n[i] = force_from_depth(stiffness_N_per_m2,
-                            depth_from_target(contacts.p_OC[i], contacts.n_hat[i], radius_m,
-                                              p_OR[i]));
+    n[i] =
+        force_from_depth(stiffness_N_per_m2,
+                         depth_from_target(contacts.p_OC[i], contacts.n_hat[i], radius_m, p_OR[i]));
   }
   return n;
 }

@@ -113,8 +113,8 @@ void finish(const Attempt& a, const EquilibriumMatrix& A, const PaperBasis& E, d
 
 bool check_params(const PinvPolygonParams& p, std::string& reason) {
   if (!std::isfinite(p.friction_coefficient) || p.friction_coefficient < 0.0) {
-    reason = format("friction coefficient mu must be finite and >= 0, got %g",
-                    p.friction_coefficient);
+    reason =
+        format("friction coefficient mu must be finite and >= 0, got %g", p.friction_coefficient);
     return false;
   }
   if (!std::isfinite(p.max_normal_force_N) || p.max_normal_force_N <= 0.0) {

@@ -23,9 +23,9 @@ PlanarizeResult planarize_contacts(std::span<const Eigen::Vector3d> points_m,
                                    const PlanarizeTolerances& tol) {
   PlanarizeResult out;
   if (points_m.size() != kContactCount || normals.size() != kContactCount) {
-    out.reason = format_reason(
-        "the planar method takes exactly 3 contacts; got %zu points and %zu normals",
-        points_m.size(), normals.size());
+    out.reason =
+        format_reason("the planar method takes exactly 3 contacts; got %zu points and %zu normals",
+                      points_m.size(), normals.size());
     return out;
   }
   for (int i = 0; i < kContactCount; ++i) {
@@ -76,8 +76,8 @@ bool check_planar_contacts(const PlanarContacts& contacts, std::string* reason) 
     const double len = contacts.n_hat[i].norm();
     if (std::abs(len - 1.0) > kUnitTol) {
       if (reason) {
-        *reason = format_reason("contact %d: n_hat has length %.12g, not 1 (tolerance %.0e)",
-                                i + 1, len, kUnitTol);
+        *reason = format_reason("contact %d: n_hat has length %.12g, not 1 (tolerance %.0e)", i + 1,
+                                len, kUnitTol);
       }
       return false;
     }

@@ -7,8 +7,8 @@
 // extreme_rays_exact (pairs of planes, allocation-free, used by the planner) and extreme_rays_cdd
 // (cddlib's double-description method, allocating, for tests and cross-checks).
 //
-// Output convention, shared by both: the lineality space L = { x : H x = 0 } as an orthonormal basis
-// (lines), and the extreme rays of C intersected with the orthogonal complement of L, as unit
+// Output convention, shared by both: the lineality space L = { x : H x = 0 } as an orthonormal
+// basis (lines), and the extreme rays of C intersected with the orthogonal complement of L, as unit
 // vectors (rays). So a pointed cone (L = {0}) gives its extreme rays; C = {0} gives no ray and no
 // line; a cone containing a line gives its lines plus the rays of its pointed part.
 //
@@ -23,12 +23,11 @@
 // - rays closer than max(1e-9, 16 eps / s) are one ray.
 // Positive scaling and reordering of rows therefore give the same rays (up to rounding and order).
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <span>
 #include <string_view>
-
-#include <Eigen/Core>
 
 namespace graspkit::mechanics {
 

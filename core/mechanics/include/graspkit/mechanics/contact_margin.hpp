@@ -9,10 +9,9 @@
 //   Phi(i) = 2 sin(phi) dr_i + 2 (phi - sin phi) (r - p_i.n_i),   in m rad;
 // Psi = min_i Phi(i). All functions are allocation-free.
 
+#include <Eigen/Core>
 #include <array>
 #include <span>
-
-#include <Eigen/Core>
 
 #include "graspkit/mechanics/planar_contacts.hpp"
 
@@ -39,8 +38,8 @@ struct ContactMargins {
 // Samples r - d_i(theta) at dr_out.size() evenly spaced theta over [-phi, phi] (both ends
 // included; one sample is taken at theta = 0). theta_out is either empty or the same size and then
 // receives the angles. Returns false (writing nothing) when the sizes disagree.
-bool sample_depth_margin(const Eigen::Vector2d& p_OC, const Eigen::Vector2d& n_hat,
-                         double radius_m, double depth_m, double phi_rad,
-                         std::span<double> dr_out, std::span<double> theta_out = {}) noexcept;
+bool sample_depth_margin(const Eigen::Vector2d& p_OC, const Eigen::Vector2d& n_hat, double radius_m,
+                         double depth_m, double phi_rad, std::span<double> dr_out,
+                         std::span<double> theta_out = {}) noexcept;
 
 }  // namespace graspkit::mechanics

@@ -6,17 +6,16 @@
 // a_ti = [t_hat_i; p_i x t_hat_i], with the scalar 2-D cross product a x b = a_x b_y - a_y b_x.
 // Rows 0-1 of A f_all are the net force (N), row 2 the net moment about O_obj (N m).
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "graspkit/mechanics/planar_contacts.hpp"
 
 namespace graspkit::mechanics {
 
 using EquilibriumMatrix = Eigen::Matrix<double, 3, 6>;
-using ForceVector = Eigen::Matrix<double, 6, 1>;   // f_all, N
-using PaperBasis = Eigen::Matrix<double, 6, 3>;    // E = [a_e1 a_e2 a_e3]
+using ForceVector = Eigen::Matrix<double, 6, 1>;  // f_all, N
+using PaperBasis = Eigen::Matrix<double, 6, 3>;   // E = [a_e1 a_e2 a_e3]
 
 // Slot of n_i / t_i in f_all, finger i in 0..2.
 [[nodiscard]] constexpr int normal_slot(int finger) noexcept { return 2 * finger; }
@@ -49,6 +48,7 @@ struct PaperBasisResult {
 [[nodiscard]] PaperBasisResult paper_basis(const EquilibriumMatrix& A);
 
 // |A f| / (|A|_F |f|): dimensionless, 0 for exact equilibrium; 0 when f = 0.
-[[nodiscard]] double equilibrium_residual(const EquilibriumMatrix& A, const ForceVector& f) noexcept;
+[[nodiscard]] double equilibrium_residual(const EquilibriumMatrix& A,
+                                          const ForceVector& f) noexcept;
 
 }  // namespace graspkit::mechanics

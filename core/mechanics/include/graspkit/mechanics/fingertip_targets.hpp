@@ -4,10 +4,9 @@
 // p_ri = p_i - (r - dr_i) n_hat_i with dr_i = sqrt(n_i / k_e) (Eq. 1 inverted): the hemisphere's
 // centre sits r - dr_i behind the contact point along the inward normal. Object frame, m, N.
 
+#include <Eigen/Core>
 #include <array>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "graspkit/mechanics/planar_contacts.hpp"
 

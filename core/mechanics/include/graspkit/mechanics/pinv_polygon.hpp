@@ -18,12 +18,11 @@
 // - the success path is allocation-free and throws nothing; reason strings are built only when the
 //   plan fails or falls back.
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
-
-#include <Eigen/Core>
 
 #include "graspkit/mechanics/cone.hpp"
 #include "graspkit/mechanics/equilibrium.hpp"
@@ -37,11 +36,11 @@ enum class Eq14Fallback : std::uint8_t {
 };
 
 struct PinvPolygonParams {
-  double friction_coefficient = 0.5;     // mu_0, >= 0
-  double max_normal_force_N = 5.0;       // f_max, > 0
-  double stiffness_N_per_m2 = 4.20e5;    // k_e, > 0 (only for Eq. 14: dr_max)
-  double phi_rad = 0.25;                 // rotation range of Eq. 11, in (0, pi) (only Eq. 14)
-  bool maximize_psi = false;             // add Eq. 14
+  double friction_coefficient = 0.5;   // mu_0, >= 0
+  double max_normal_force_N = 5.0;     // f_max, > 0
+  double stiffness_N_per_m2 = 4.20e5;  // k_e, > 0 (only for Eq. 14: dr_max)
+  double phi_rad = 0.25;               // rotation range of Eq. 11, in (0, pi) (only Eq. 14)
+  bool maximize_psi = false;           // add Eq. 14
   Eq14Fallback fallback = Eq14Fallback::kNone;
 };
 
@@ -51,20 +50,20 @@ inline constexpr std::string_view kMethodFallback = "equilibrium (fallback: Eq. 
 
 struct PinvPolygonPlan {
   bool feasible = false;
-  std::string reason;             // why infeasible, or why the fallback was taken; else empty
-  std::string_view method_used;   // one of kMethod*, empty when infeasible
+  std::string reason;            // why infeasible, or why the fallback was taken; else empty
+  std::string_view method_used;  // one of kMethod*, empty when infeasible
   bool used_eq14 = false;
-  int alpha = -1;                 // 0-based finger alpha of Eq. 14 (set whenever maximize_psi)
-  std::array<double, 3> c{};      // c_i of Eq. 14 (0 for alpha)
-  std::array<double, 3> n_N{};    // normal forces
-  std::array<double, 3> t_N{};    // friction forces along t_hat_i
+  int alpha = -1;               // 0-based finger alpha of Eq. 14 (set whenever maximize_psi)
+  std::array<double, 3> c{};    // c_i of Eq. 14 (0 for alpha)
+  std::array<double, 3> n_N{};  // normal forces
+  std::array<double, 3> t_N{};  // friction forces along t_hat_i
   ForceVector f_all = ForceVector::Zero();
   Eigen::Vector3d a_e = Eigen::Vector3d::Zero();      // unit direction s / |s| in Sigma_a
   Eigen::Vector3d ray_sum = Eigen::Vector3d::Zero();  // s
   double f_norm = 0.0;                                // N, f_all = f_norm E a_e
   PaperBasis E = PaperBasis::Zero();
-  ConeGenerators rays{};          // generators of the cone that was used (or that failed)
-  int row_count = 0;              // 9 or 13
+  ConeGenerators rays{};              // generators of the cone that was used (or that failed)
+  int row_count = 0;                  // 9 or 13
   double equilibrium_residual = 0.0;  // |A f| / (|A|_F |f|)
 };
 
@@ -72,8 +71,9 @@ struct PinvPolygonPlan {
                                                 const PinvPolygonParams& params);
 
 // The labelled H-rows, in a_e, of the Eqs. 7-8 (9 rows: n_i >= 0, then t_i <= mu n_i and
-// -mu n_i <= t_i per finger) and, when alpha >= 0, the 4 Eq. 14 rows built from c. Exposed so that
-// tests and diagnostics can see exactly the cone the planner enumerates.
+// -mu n_i <= t_i per finger) and, when alpha >= 0, the 4 Eq. 14 rows built from c. A combined row
+// that is only cancellation noise (norm below 1e-13 of its terms' norms) is stored as exactly 0.
+// Exposed so that tests and diagnostics can see exactly the cone the planner enumerates.
 void build_solution_cone(const PaperBasis& E, double mu, int alpha, const std::array<double, 3>& c,
                          HomogeneousCone3& cone) noexcept;
 

@@ -6,11 +6,10 @@
 // is O_obj -> P_i in metres; n_hat[i] is the unit contact normal pointing from the fingertip INTO
 // the object; the tangent t_hat[i] is n_hat[i] rotated by +pi/2 (counter-clockwise).
 
+#include <Eigen/Core>
 #include <array>
 #include <span>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace graspkit::mechanics {
 
@@ -27,9 +26,9 @@ struct PlanarContacts {
 }
 
 struct PlanarizeTolerances {
-  double height_m = 1e-9;    // max |z_i - z_1|: a nanometre is far below any fixture error but
-                             // well above rounding of coordinates of metre-scale objects
-  double normal_z = 1e-9;    // max |z| of the unit 3-D normal (about 1e-9 rad out of plane)
+  double height_m = 1e-9;  // max |z_i - z_1|: a nanometre is far below any fixture error but
+                           // well above rounding of coordinates of metre-scale objects
+  double normal_z = 1e-9;  // max |z| of the unit 3-D normal (about 1e-9 rad out of plane)
 };
 
 struct PlanarizeResult {

@@ -1,9 +1,9 @@
 #pragma once
 // Arimoto's lumped soft-fingertip model (paper Eq. 1): f_n = k_e dr^2 + xi(dr) d(dr)/dt.
 //
-// Units: stiffness k_e in N/m^2 (the paper measured 4.20e5), depth dr in m, force in N, radius in m.
-// dr is the deformation depth of the hemispherical tip along the contact normal; dr <= 0 means the
-// tip does not touch, so the force is 0. The model is only meaningful for 0 <= dr <= r.
+// Units: stiffness k_e in N/m^2 (the paper measured 4.20e5), depth dr in m, force in N, radius in
+// m. dr is the deformation depth of the hemispherical tip along the contact normal; dr <= 0 means
+// the tip does not touch, so the force is 0. The model is only meaningful for 0 <= dr <= r.
 
 #include <optional>
 
