@@ -1,6 +1,7 @@
 add_subdirectory(fixtures/plugins)
 add_subdirectory(unit/loader)
 add_subdirectory(unit/config)
+add_subdirectory(unit/mechanics)
 add_subdirectory(integration)
 if(GRASPKIT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
