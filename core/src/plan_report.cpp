@@ -87,18 +87,18 @@ std::string plan_table(const PlanResult& r) {
   if (!r.reason.empty()) out += fmt::format("reason       {}\n", r.reason);
   if (!r.forces.method_used.empty()) out += fmt::format("method       {}\n", r.forces.method_used);
   if (r.feasible) {
-    out += fmt::format("\n{:>6} {:>22} {:>10} {:>10} {:>9} {:>30}\n", "finger", "contact p [mm]",
+    out += fmt::format("\n{:>6} {:>27} {:>9} {:>9} {:>8} {:>27}\n", "finger", "contact p [mm]",
                        "n [N]", "t [N]", "dr [mm]", "fingertip target [mm]");
     for (std::size_t i = 0; i < r.contacts.contacts.size(); ++i) {
       const auto& p = r.contacts.contacts[i].p_OC;
       const auto& t = r.fingertip_targets_O[i];
-      out += fmt::format("{:>6} {:>22} {:>10.4f} {:>10.4f} {:>9.4f} {:>30}\n", i + 1,
+      out += fmt::format("{:>6} {:>27} {:>9.4f} {:>9.4f} {:>8.4f} {:>27}\n", i + 1,
                          fmt::format("({:.3f}, {:.3f}, {:.3f})", p.x() * 1e3, p.y() * 1e3, p.z() * 1e3),
                          r.forces.normal_n[i], r.forces.tangential_n[i], r.deformation_m[i] * 1e3,
                          fmt::format("({:.3f}, {:.3f}, {:.3f})", t.x() * 1e3, t.y() * 1e3, t.z() * 1e3));
     }
     if (r.index) {
-      out += "\nindex";
+      out += "\nindex [m rad]";
       for (const auto& [name, value] : r.index->scalars) out += fmt::format("  {} = {:.6g}", name, value);
       out += "\n";
       for (const auto& [name, values] : r.index->per_contact) {
