@@ -83,7 +83,7 @@ std::string explain(const Attempt& a, const std::string& context) {
 }
 
 std::string eq14_context(int alpha, const std::array<double, 3>& c) {
-  std::string s = format("with Eq. 14 (alpha = finger %d", alpha + 1);
+  std::string s = format("(alpha = finger %d", alpha + 1);
   for (int i = 0; i < kContactCount; ++i) {
     if (i != alpha) s += format(", c_%d = %.6g", i + 1, c[i]);
   }

@@ -13,7 +13,7 @@
 // (dd_AddArtificialRay / dd_AddRay memory that dd_FreePolyhedra never releases). The leak is inside
 // the library, so LeakSanitizer is told to ignore frames from libcdd only; leaks of ours still
 // fail.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libcdd.so\n"; }
+extern "C" __attribute__((visibility("default"))) const char* __lsan_default_suppressions() { return "leak:libcdd.so\n"; }
 
 namespace graspkit::mechanics {
 namespace {
