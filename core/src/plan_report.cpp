@@ -35,6 +35,7 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
   json vectors = json::array();
   for (const auto& f : r.forces.force_O_n) vectors.push_back(vec3(f));
   doc["forces"] = {{"status", to_string(r.forces.status)},
+                   {"reason", r.forces.reason},
                    {"normal", r.forces.normal_n},
                    {"tangential", r.forces.tangential_n},
                    {"vectors", vectors},
@@ -86,6 +87,7 @@ std::string plan_table(const PlanResult& r) {
   out += fmt::format("feasible     {}\n", r.feasible ? "yes" : "no");
   if (!r.reason.empty()) out += fmt::format("reason       {}\n", r.reason);
   if (!r.forces.method_used.empty()) out += fmt::format("method       {}\n", r.forces.method_used);
+  if (r.feasible && !r.forces.reason.empty()) out += fmt::format("note         {}\n", r.forces.reason);
   if (r.feasible) {
     out += fmt::format("\n{:>6} {:>27} {:>9} {:>9} {:>8} {:>27}\n", "finger", "contact p [mm]",
                        "n [N]", "t [N]", "dr [mm]", "fingertip target [mm]");

@@ -90,6 +90,35 @@ std::string eq14_context(int alpha, const std::array<double, 3>& c) {
   return s + ")";
 }
 
+// Why Eq. 14 fails when Eqs. 7-8 do not, cheaply (the fallback path is common: 70 % of random
+// grasps): over the Eqs. 7-8 cone each ratio n_i / n_alpha is a ratio of linear functions, so its
+// range is spanned by the extreme rays. Eq. 14 asks for [max(0, 1 - c_i)^2, 1]. The exact
+// smallest incompatible subset (explain()) costs ~20 us and is kept for plans that end
+// infeasible.
+std::string explain_eq14_ranges(const Attempt& eq, const PaperBasis& E, int alpha,
+                                const std::array<double, 3>& c) {
+  std::string out = ": Eq. 14 needs";
+  std::string allowed = "; Eqs. 7-8 allow";
+  bool separately_ok = true;
+  const char* separator = " ";
+  for (int i = 0; i < kContactCount; ++i) {
+    if (i == alpha) continue;
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& r : eq.gens.ray_span()) {
+      const double n_alpha = E.row(normal_slot(alpha)).dot(r);
+      const double ratio = n_alpha > 0.0 ? E.row(normal_slot(i)).dot(r) / n_alpha : INFINITY;
+      lo = std::min(lo, ratio);
+      hi = std::max(hi, ratio);
+    }
+    const double lower = c[i] >= 1.0 ? 0.0 : (1.0 - c[i]) * (1.0 - c[i]);
+    out += format("%sn_%d/n_%d in [%.4g, 1]", separator, i + 1, alpha + 1, lower);
+    allowed += format("%sn_%d/n_%d in [%.4g, %.4g]", separator, i + 1, alpha + 1, lo, hi);
+    separator = ", ";
+    if (hi < lower || lo > 1.0) separately_ok = false;
+  }
+  return out + allowed + (separately_ok ? " (each range overlaps, but not both at once)" : "");
+}
+
 void finish(const Attempt& a, const EquilibriumMatrix& A, const PaperBasis& E, double f_max,
             PinvPolygonPlan& plan) {
   Eigen::Vector3d s = Eigen::Vector3d::Zero();
@@ -222,8 +251,9 @@ PinvPolygonPlan plan_pinv_polygon(const PlanarContacts& contacts, const PinvPoly
     plan.reason = explain(eq, "Eqs. 7-8 infeasible (so Eq. 14 is too)");
     return plan;
   }
-  std::string why = explain(psi, "Eq. 14 infeasible " + eq14_context(alpha, plan.c));
   if (params.fallback == Eq14Fallback::kBalance) {
+    std::string why = "Eq. 14 infeasible " + eq14_context(alpha, plan.c) +
+                      explain_eq14_ranges(eq, plan.E, alpha, plan.c);
     finish(eq, A, plan.E, params.max_normal_force_N, plan);
     plan.method_used = kMethodFallback;
     plan.reason = std::move(why);
@@ -231,7 +261,7 @@ PinvPolygonPlan plan_pinv_polygon(const PlanarContacts& contacts, const PinvPoly
   }
   plan.rays = psi.gens;
   plan.row_count = psi.cone.size();
-  plan.reason = std::move(why);
+  plan.reason = explain(psi, "Eq. 14 infeasible " + eq14_context(alpha, plan.c));
   return plan;
 }
 
