@@ -39,7 +39,10 @@ stages:
   # Contacts and normals exactly as printed in Sec. 6.1 (normals point from the fingertip
   # into the object; |n1| = 1.000285 as printed, the planner normalizes it).
   contacts: {plugin: fixed, with: {points: [[0.0120, -0.0180], [-0.0137, -0.00130], [0.00172, 0.0193]], normals: [[-0.663, 0.749], [1.0, 0.0], [0.0, -1.0]]}}
-  # Eqs. (5)-(8); maximize_psi adds the 4 rows of Eq. (14) (-> Eq. 16), false gives Eq. (15).
-  forces:   {plugin: pinv_polygon, with: {maximize_psi: true, fallback: balance}}
+  # Eqs. (5)-(8) with the 4 rows of Eq. (14) (-> Eq. 16): pinv_polygon's defaults are
+  # maximize_psi: true, fallback: balance; --set stages.forces.with.maximize_psi=false gives
+  # Eq. (15). No `with:` block here, so that --set stages.forces.plugin=exact_max_psi (or
+  # ipopt_max_psi, nlopt_max_psi) runs the same problem with another planner's defaults.
+  forces:   {plugin: pinv_polygon}
   # Eqs. (10)-(11); 101 samples of theta in [-phi, phi] for the Fig. 5 curves.
   index:    {plugin: contact_margin, with: {samples: 101}}

@@ -12,6 +12,7 @@ add_library(graspkit_core SHARED
   src/manifest.cpp
   src/param_binding.cpp
   src/pipeline.cpp
+  src/max_psi_plan.cpp
   src/planar.cpp
   src/plan_report.cpp
   src/plugin_error.cpp

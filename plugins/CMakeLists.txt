@@ -2,3 +2,4 @@
 add_subdirectory(contacts/fixed)
 add_subdirectory(forces/pinv_polygon)
 add_subdirectory(index/contact_margin)
+add_subdirectory(forces/exact_max_psi)

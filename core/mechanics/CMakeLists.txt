@@ -10,7 +10,9 @@ add_library(graspkit_mechanics OBJECT
   src/cone_diagnosis.cpp
   src/pinv_polygon.cpp
   src/fingertip_targets.cpp
-  src/contact_margin.cpp)
+  src/contact_margin.cpp
+  src/max_psi_problem.cpp
+  src/max_psi_exact.cpp)
 # The objects land in libgraspkit, whose API is exported whole; visibility is decided when the
 # objects are compiled, so a hidden preset at the top level must not apply here.
 set_target_properties(graspkit_mechanics PROPERTIES
