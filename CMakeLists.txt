@@ -23,6 +23,8 @@ find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 find_package(spdlog 1.10 REQUIRED CONFIG)
 find_package(fmt 9 REQUIRED CONFIG)
 find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(assimp 5.2 REQUIRED CONFIG)
+find_package(fcl 0.7 REQUIRED CONFIG)
 find_path(CDD_INCLUDE_DIR cdd/cdd.h REQUIRED)
 find_library(CDD_LIBRARY cdd REQUIRED)
 

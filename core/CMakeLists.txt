@@ -3,6 +3,7 @@ configure_file(include/graspkit/core/version.hpp.in
                "${CMAKE_CURRENT_BINARY_DIR}/include/graspkit/core/version.hpp" @ONLY)
 
 add_subdirectory(mechanics)
+add_subdirectory(geometry)
 
 add_library(graspkit_core SHARED
   src/atomic_file.cpp
@@ -18,7 +19,8 @@ add_library(graspkit_core SHARED
   src/plugin_error.cpp
   src/plugin_loader.cpp
   src/problem_config.cpp
-  $<TARGET_OBJECTS:graspkit_mechanics>)
+  $<TARGET_OBJECTS:graspkit_mechanics>
+  $<TARGET_OBJECTS:graspkit_geometry>)
 add_library(graspkit::core ALIAS graspkit_core)
 set_target_properties(graspkit_core PROPERTIES
   OUTPUT_NAME graspkit
@@ -33,10 +35,11 @@ target_include_directories(graspkit_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/mechanics/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/geometry/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(graspkit_core
   PUBLIC graspkit::interfaces yaml-cpp
-  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt ${CDD_LIBRARY} ${CMAKE_DL_LIBS}
+  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt ${CDD_LIBRARY} assimp::assimp fcl ${CMAKE_DL_LIBS}
           graspkit_warnings)
 target_compile_definitions(graspkit_core PRIVATE
   GRASPKIT_INSTALL_PLUGIN_DIR="${GRASPKIT_INSTALL_PLUGIN_DIR}")

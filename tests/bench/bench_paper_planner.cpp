@@ -4,11 +4,14 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <numbers>
+#include <cstdio>
 #include <random>
 
+#include "../support/random_grasps.hpp"
+#include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/pipeline.hpp"
 #include "graspkit/mechanics/contact_margin.hpp"
+#include "graspkit/mechanics/max_psi_exact.hpp"
 #include "graspkit/mechanics/equilibrium.hpp"
 #include "graspkit/mechanics/pinv_polygon.hpp"
 
@@ -36,29 +39,23 @@ gm::PinvPolygonParams paper_params(bool maximize_psi) {
   return p;
 }
 
-// Random three-finger grasps: contacts near a circle of radius 20 mm at spread-out angles,
-// normals pointing inwards within +-0.3 rad. Seeded: the same set on every run.
-std::vector<gm::PlanarContacts> random_contacts(std::size_t count) {
-  std::mt19937 rng(20261213);
-  std::uniform_real_distribution<double> jitter(-0.5, 0.5);
-  std::vector<gm::PlanarContacts> cases;
-  while (cases.size() < count) {
-    gm::PlanarContacts c;
-    for (int i = 0; i < 3; ++i) {
-      const double angle = 2 * std::numbers::pi * (i + 0.4 * jitter(rng)) / 3;
-      const double radius = 0.02 * (1 + 0.3 * jitter(rng));
-      c.p_OC[i] = radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-      const double normal_angle = angle + std::numbers::pi + 0.6 * jitter(rng);
-      c.n_hat[i] = Eigen::Vector2d(std::cos(normal_angle), std::sin(normal_angle));
+// Seeded random grasps on random convex polygons (tests/support/random_grasps.hpp), the same set
+// on every run: 256 with force closure (the equilibrium-only paper planner finds forces), and 256
+// without, where every planner takes its failure path and builds a reason.
+const std::vector<gm::PlanarContacts>& random_set(bool force_closure = true) {
+  static const auto split = [] {
+    std::array<std::vector<gm::PlanarContacts>, 2> sets;
+    gm::PinvPolygonParams p;
+    p.maximize_psi = false;
+    std::mt19937 rng(20261213);
+    while (sets[0].size() < 256 || sets[1].size() < 256) {
+      const gm::PlanarContacts c = graspkit::test::random_grasp(rng);
+      auto& set = sets[gm::plan_pinv_polygon(c, p).feasible ? 1 : 0];
+      if (set.size() < 256) set.push_back(c);
     }
-    cases.push_back(c);
-  }
-  return cases;
-}
-
-const std::vector<gm::PlanarContacts>& random_set() {
-  static const auto cases = random_contacts(256);
-  return cases;
+    return sets;
+  }();
+  return split[force_closure ? 1 : 0];
 }
 
 void BM_Baseline_EquilibriumMatrix(benchmark::State& state) {
@@ -103,6 +100,81 @@ void BM_ContactMargin_Random(benchmark::State& state) {
 }
 BENCHMARK(BM_ContactMargin_Random);
 
+gm::MaxPsiProblem max_psi_problem(const gm::PlanarContacts& c) {
+  gm::MaxPsiParams p;
+  return gm::make_max_psi_problem(c, p).problem;  // defaults are the paper's values
+}
+
+void BM_ExactMaxPsi_Paper(benchmark::State& state) {
+  const gm::MaxPsiProblem problem = max_psi_problem(paper_contacts());
+  for (auto _ : state) benchmark::DoNotOptimize(gm::solve_max_psi_exact(problem));
+}
+BENCHMARK(BM_ExactMaxPsi_Paper);
+
+void BM_ExactMaxPsi_Random(benchmark::State& state) {
+  std::vector<gm::MaxPsiProblem> problems;
+  for (const auto& c : random_set()) problems.push_back(max_psi_problem(c));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(gm::solve_max_psi_exact(problems[i]));
+    i = (i + 1) % problems.size();
+  }
+}
+BENCHMARK(BM_ExactMaxPsi_Random);
+
+// Every force planner through its plugin interface, on the paper's case and the random set, so
+// that they compare on equal terms (BM_Planner/pinv_polygon/... is the reference for ratios).
+graspkit::ContactSet contact_set(const gm::PlanarContacts& c) {
+  graspkit::ContactSet set;
+  for (int i = 0; i < 3; ++i) {
+    set.contacts.push_back({Eigen::Vector3d(c.p_OC[i].x(), c.p_OC[i].y(), 0.028),
+                            Eigen::Vector3d(c.n_hat[i].x(), c.n_hat[i].y(), 0.0)});
+  }
+  return set;
+}
+
+void register_planner_benchmarks(const graspkit::PluginLoader& loader) {
+  static graspkit::GraspProblem problem;  // defaults: the paper's mu, f_max, phi, r, k_e
+  for (const char* name : {"pinv_polygon", "exact_max_psi", "nlopt_max_psi", "ipopt_max_psi"}) {
+    std::shared_ptr<graspkit::ForceDistributor> planner;
+    try {
+      const graspkit::ClassInfo info = loader.load_class(name);
+      graspkit::Params params;
+      for (const auto& p : info.params) params.set(p.name, graspkit::parse_default(p));
+      planner = loader.create<graspkit::ForceDistributor>(name, params);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "skipping planner %s: %s\n", name, e.what());
+      continue;
+    }
+    benchmark::RegisterBenchmark(
+        (std::string("BM_Planner/") + name + "/paper").c_str(), [planner](benchmark::State& state) {
+          const graspkit::ContactSet set = contact_set(paper_contacts());
+          for (auto _ : state) benchmark::DoNotOptimize(planner->distribute(problem, set));
+        });
+    benchmark::RegisterBenchmark(
+        (std::string("BM_Planner/") + name + "/random").c_str(), [planner](benchmark::State& state) {
+          std::vector<graspkit::ContactSet> sets;
+          for (const auto& c : random_set()) sets.push_back(contact_set(c));
+          std::size_t i = 0;
+          for (auto _ : state) {
+            benchmark::DoNotOptimize(planner->distribute(problem, sets[i]));
+            i = (i + 1) % sets.size();
+          }
+        });
+    benchmark::RegisterBenchmark(
+        (std::string("BM_Planner/") + name + "/no_closure").c_str(),
+        [planner](benchmark::State& state) {
+          std::vector<graspkit::ContactSet> sets;
+          for (const auto& c : random_set(false)) sets.push_back(contact_set(c));
+          std::size_t i = 0;
+          for (auto _ : state) {
+            benchmark::DoNotOptimize(planner->distribute(problem, sets[i]));
+            i = (i + 1) % sets.size();
+          }
+        });
+  }
+}
+
 // The whole plan as the CLI runs it: plugins through their interfaces, JSON-ready results
 // (vectors, strings), Eq. 9 targets and the index with its 101-point curves.
 void BM_Pipeline_PaperPentagon(benchmark::State& state) {
@@ -117,4 +189,13 @@ BENCHMARK(BM_Pipeline_PaperPentagon)->ArgName("samples")->Arg(0)->Arg(101);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  graspkit::LoaderOptions options;
+  options.use_environment = false;
+  const graspkit::PluginLoader loader(options);
+  register_planner_benchmarks(loader);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,223 @@
+// Mesh import through assimp, exact welding, binary STL output.
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <assimp/Importer.hpp>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+#include <unordered_map>
+
+#include "graspkit/geometry/mesh.hpp"
+
+namespace graspkit::geometry {
+namespace {
+
+std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+MeshLoadResult fail(const std::filesystem::path& path, const std::string& why) {
+  MeshLoadResult r;
+  r.ok = false;
+  r.message = "cannot load mesh " + quoted(path) + ": " + why;
+  return r;
+}
+
+struct PositionKey {
+  std::uint64_t x, y, z;
+  bool operator==(const PositionKey&) const = default;
+};
+
+std::uint64_t bits_of(double v) {
+  if (v == 0.0) v = 0.0;  // -0 and +0 weld
+  return std::bit_cast<std::uint64_t>(v);
+}
+
+struct PositionHash {
+  std::size_t operator()(const PositionKey& k) const noexcept {
+    // splitmix-style mixing of the three words
+    std::uint64_t h = k.x * 0x9E3779B97F4A7C15ULL;
+    h ^= (k.y + 0x632BE59BD9B4E019ULL + (h << 6) + (h >> 2));
+    h ^= (k.z + 0x85157AF5ULL + (h << 6) + (h >> 2));
+    h ^= h >> 31;
+    return static_cast<std::size_t>(h * 0xBF58476D1CE4E5B9ULL);
+  }
+};
+
+void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, TriangleMesh& out,
+             MeshLoadResult& info) {
+  const aiMatrix4x4 X = parent * node->mTransformation;
+  for (unsigned m = 0; m < node->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
+    ++info.mesh_count;
+    const int base = static_cast<int>(out.vertices_m.size());
+    info.imported_vertices += static_cast<int>(mesh->mNumVertices);
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D& p = mesh->mVertices[v];
+      // Apply the node transform in double (assimp's matrix is float; the product is exact
+      // for the identity, which is what STL/OBJ/PLY scenes carry).
+      const double x = static_cast<double>(p.x), y = static_cast<double>(p.y),
+                   z = static_cast<double>(p.z);
+      Eigen::Vector3d q(X.a1 * x + X.a2 * y + X.a3 * z + X.a4,
+                        X.b1 * x + X.b2 * y + X.b3 * z + X.b4,
+                        X.c1 * x + X.c2 * y + X.c3 * z + X.c4);
+      out.vertices_m.push_back(q);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) {
+        ++info.dropped_faces;
+        continue;
+      }
+      out.triangles.push_back({base + static_cast<int>(face.mIndices[0]),
+                               base + static_cast<int>(face.mIndices[1]),
+                               base + static_cast<int>(face.mIndices[2])});
+    }
+  }
+  for (unsigned c = 0; c < node->mNumChildren; ++c)
+    collect(scene, node->mChildren[c], X, out, info);
+}
+
+}  // namespace
+
+TriangleMesh weld_exact(const TriangleMesh& mesh) {
+  TriangleMesh out;
+  const std::size_t n = mesh.vertices_m.size();
+  std::vector<int> remap(n, -1);
+  std::vector<char> used(n, 0);
+  for (const auto& t : mesh.triangles)
+    for (int i : t)
+      if (i >= 0 && static_cast<std::size_t>(i) < n) used[static_cast<std::size_t>(i)] = 1;
+  std::unordered_map<PositionKey, int, PositionHash> index;
+  index.reserve(n);
+  out.vertices_m.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!used[i]) continue;
+    const Eigen::Vector3d& p = mesh.vertices_m[i];
+    const PositionKey key{bits_of(p.x()), bits_of(p.y()), bits_of(p.z())};
+    auto [it, inserted] = index.try_emplace(key, static_cast<int>(out.vertices_m.size()));
+    if (inserted) out.vertices_m.push_back(p);
+    remap[i] = it->second;
+  }
+  out.triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) {
+    std::array<int, 3> r{};
+    bool valid = true;
+    for (int k = 0; k < 3; ++k) {
+      const int i = t[static_cast<std::size_t>(k)];
+      if (i < 0 || static_cast<std::size_t>(i) >= n) {
+        valid = false;
+        break;
+      }
+      r[static_cast<std::size_t>(k)] = remap[static_cast<std::size_t>(i)];
+    }
+    if (valid) out.triangles.push_back(r);
+  }
+  return out;
+}
+
+void transform_mesh(TriangleMesh& mesh, const Eigen::Isometry3d& X) {
+  for (auto& p : mesh.vertices_m) p = X * p;
+}
+
+MeshLoadResult load_mesh(const std::filesystem::path& path, double scale,
+                         const Eigen::Isometry3d& X_OM) {
+  if (!std::isfinite(scale) || scale <= 0.0) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", scale);
+    return fail(path, std::string("scale must be finite and > 0, got ") + buf);
+  }
+  if (!X_OM.matrix().allFinite()) return fail(path, "the pose X_OM is not finite");
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return fail(path, "no such file");
+  if (std::filesystem::is_directory(path, ec)) return fail(path, "is a directory");
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) return fail(path, "cannot open the file for reading");
+  }
+  if (std::filesystem::file_size(path, ec) == 0 && !ec) return fail(path, "the file is empty");
+
+  Assimp::Importer importer;
+  // Ask assimp for triangles only where it can (points and lines stay as 1-2 index faces and
+  // are counted as dropped).
+  const aiScene* scene =
+      importer.ReadFile(path.string(), aiProcess_JoinIdenticalVertices | aiProcess_Triangulate);
+  if (scene == nullptr) {
+    std::string why = importer.GetErrorString();
+    if (why.empty()) why = "assimp could not read it";
+    return fail(path, "assimp: " + why);
+  }
+  if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mRootNode == nullptr ||
+      scene->mNumMeshes == 0)
+    return fail(path, "the file holds no mesh (empty or incomplete scene)");
+
+  MeshLoadResult info;
+  TriangleMesh raw;
+  collect(scene, scene->mRootNode, aiMatrix4x4(), raw, info);
+  if (raw.triangles.empty())
+    return fail(path, "the file holds no triangle (" + std::to_string(info.dropped_faces) +
+                          " point/line faces, " + std::to_string(info.imported_vertices) +
+                          " vertices)");
+  for (const auto& p : raw.vertices_m)
+    if (!p.allFinite()) return fail(path, "a vertex coordinate is not finite");
+
+  MeshLoadResult r;
+  r.ok = true;
+  r.imported_vertices = info.imported_vertices;
+  r.dropped_faces = info.dropped_faces;
+  r.mesh_count = info.mesh_count;
+  r.mesh = weld_exact(raw);
+  for (auto& p : r.mesh.vertices_m) p = X_OM * (scale * p);
+  return r;
+}
+
+WriteResult write_stl(const TriangleMesh& mesh, const std::filesystem::path& path) {
+  WriteResult r;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) {
+    r.message = "cannot write STL " + quoted(path) + ": cannot open the file for writing";
+    return r;
+  }
+  static_assert(std::endian::native == std::endian::little, "binary STL is little-endian");
+  char header[80] = {};
+  std::strncpy(header, "graspkit binary STL", sizeof header - 1);
+  out.write(header, sizeof header);
+  const auto count = static_cast<std::uint32_t>(mesh.triangles.size());
+  out.write(reinterpret_cast<const char*>(&count), sizeof count);
+  const std::size_t nv = mesh.vertices_m.size();
+  for (const auto& t : mesh.triangles) {
+    for (int i : t)
+      if (i < 0 || static_cast<std::size_t>(i) >= nv) {
+        r.message = "cannot write STL " + quoted(path) + ": a triangle index is out of range";
+        return r;
+      }
+    const Eigen::Vector3d& a = mesh.vertices_m[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d& b = mesh.vertices_m[static_cast<std::size_t>(t[1])];
+    const Eigen::Vector3d& c = mesh.vertices_m[static_cast<std::size_t>(t[2])];
+    Eigen::Vector3d n = (b - a).cross(c - a);
+    const double len = n.norm();
+    if (len > 0.0) n /= len;
+    float rec[12];
+    for (int k = 0; k < 3; ++k) {
+      rec[k] = static_cast<float>(n[k]);
+      rec[3 + k] = static_cast<float>(a[k]);
+      rec[6 + k] = static_cast<float>(b[k]);
+      rec[9 + k] = static_cast<float>(c[k]);
+    }
+    out.write(reinterpret_cast<const char*>(rec), sizeof rec);
+    const std::uint16_t attr = 0;
+    out.write(reinterpret_cast<const char*>(&attr), sizeof attr);
+  }
+  out.flush();
+  if (!out) {
+    r.message = "cannot write STL " + quoted(path) + ": write failed";
+    return r;
+  }
+  r.ok = true;
+  return r;
+}
+
+}  // namespace graspkit::geometry

@@ -1,0 +1,21 @@
+# Object geometry: one executable per area, so that two cores build them in parallel.
+get_filename_component(_geometry_fixtures "${CMAKE_CURRENT_SOURCE_DIR}/../../fixtures/meshes" ABSOLUTE)
+get_filename_component(_geometry_repo "${CMAKE_CURRENT_SOURCE_DIR}/../../.." ABSOLUTE)
+set(_geometry_defs
+  GEOMETRY_FIXTURES_DIR="${_geometry_fixtures}"
+  GEOMETRY_REPO_DIR="${_geometry_repo}")
+graspkit_add_gtest(geometry_mesh_test
+  SOURCES mesh_io_test.cpp mesh_check_test.cpp
+  LIBS graspkit_geometry)
+graspkit_add_gtest(geometry_slice_test
+  SOURCES slice_test.cpp polygon_test.cpp
+  LIBS graspkit_geometry)
+graspkit_add_gtest(geometry_collision_test
+  SOURCES collision_test.cpp
+  LIBS graspkit_geometry)
+graspkit_add_gtest(geometry_ycb_test
+  SOURCES ycb_mesh_test.cpp
+  LIBS graspkit_geometry)
+foreach(_t geometry_mesh_test geometry_slice_test geometry_collision_test geometry_ycb_test)
+  target_compile_definitions(${_t} PRIVATE ${_geometry_defs})
+endforeach()
