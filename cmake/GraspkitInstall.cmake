@@ -7,7 +7,7 @@ install(TARGETS graspkit_interfaces graspkit_core graspkit_app
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY interfaces/graspkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.hpp")
+              FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT graspkitTargets NAMESPACE graspkit::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspkit)
 configure_package_config_file(cmake/graspkitConfig.cmake.in

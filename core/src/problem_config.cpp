@@ -3,8 +3,15 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+
+#include <spdlog/spdlog.h>
+
 #include "graspkit/core/did_you_mean.hpp"
 #include "graspkit/core/param_binding.hpp"
+#include "graspkit/geometry/mesh.hpp"
+#include "graspkit/geometry/slice.hpp"
 
 namespace graspkit {
 namespace {
@@ -41,6 +48,20 @@ constexpr ParamDecl kPrismKeys[] = {
      .doc = "counter-clockwise convex cross-section vertices [[x, y], ...] in the object frame"},
 };
 
+constexpr ParamDecl kMeshKeys[] = {
+    {.name = "file", .type = ParamType::kString, .default_yaml = nullptr,
+     .doc = "mesh file (STL, OBJ, PLY, ... anything assimp reads), relative to the config"},
+    {.name = "scale", .type = ParamType::kDouble, .default_yaml = "1.0", .min = 1e-9,
+     .doc = "factor from the file's units to metres"},
+    {.name = "xyz", .type = ParamType::kVector, .default_yaml = "[0, 0, 0]", .unit = "m",
+     .doc = "position of the mesh frame in the object frame (after scaling)"},
+    {.name = "rpy", .type = ParamType::kVector, .default_yaml = "[0, 0, 0]", .unit = "rad",
+     .doc = "roll, pitch, yaw of the mesh frame in the object frame (fixed axes x, y, z)"},
+    {.name = "outline_tolerance", .type = ParamType::kDouble, .default_yaml = "0.0005",
+     .unit = "m", .min = 0.0, .max = 0.01,
+     .doc = "the slice's convex outline drops vertices closer than this to it"},
+};
+
 const std::vector<std::string> kTopLevelKeys = {"plugin_paths", "fingertip", "grasp", "object",
                                                 "stages"};
 
@@ -48,20 +69,72 @@ YAML::Node section(const YAML::Node& parent, const char* key) {
   return parent.IsMap() ? parent[key] : YAML::Node();
 }
 
-void read_prism(const Config& config, const YAML::Node& node, GraspProblem& problem) {
-  const YAML::Node prism_node = section(node, "prism");
-  if (!prism_node.IsDefined() || prism_node.IsNull()) return;
-  std::vector<std::string> prism_children = {"prism"};
+Eigen::Vector3d vector3(const Params& params, const char* key, const Config& config,
+                        const YAML::Node& node, const std::string& path) {
+  const std::vector<double>& v = params.get_vector(key);
+  if (v.size() != 3) config.fail(node[key], path + "." + key, "needs 3 numbers");
+  return {v[0], v[1], v[2]};
+}
+
+// A mesh object: loaded, checked, and sliced at the contact height into the convex polygon the
+// planar planners use.
+void read_mesh(const Config& config, const YAML::Node& mesh_node, GraspProblem& problem) {
+  const std::string path = "object.mesh";
+  const Params mesh = bind_params(param_infos(kMeshKeys), mesh_node, config, path);
+  const std::filesystem::path file = config.resolve_path(mesh.get_string("file"));
+  const Eigen::Vector3d xyz = vector3(mesh, "xyz", config, mesh_node, path);
+  const Eigen::Vector3d rpy = vector3(mesh, "rpy", config, mesh_node, path);
+  Eigen::Isometry3d X_OM = Eigen::Isometry3d::Identity();
+  X_OM.translate(xyz);
+  X_OM.rotate(Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+              Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+              Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()));
+  const geometry::MeshLoadResult loaded = geometry::load_mesh(file, mesh.get_double("scale"), X_OM);
+  if (!loaded.ok) config.fail(mesh_node["file"], path + ".file", loaded.message);
+  const geometry::MeshReport report = geometry::check_mesh(loaded.mesh);
+  if (!report.watertight) {
+    spdlog::warn("{}: {} is not closed ({} boundary edges): contacts may fall on holes",
+                 config.where(mesh_node["file"], path + ".file"), file.string(),
+                 report.boundary_edges);
+  }
+  const double z = problem.contact_height_m;
+  const geometry::SliceResult slice = geometry::slice_mesh(loaded.mesh, z);
+  std::vector<Eigen::Vector2d> outline =
+      geometry::planar_outline(slice, mesh.get_double("outline_tolerance"));
+  if (outline.size() < 3) {
+    config.fail(mesh_node["file"], path + ".file",
+                fmt::format("the slice at grasp.contact_height = {} m is empty; the mesh spans z "
+                            "in [{:.4g}, {:.4g}] m in the object frame (move it with xyz, or "
+                            "change the contact height)",
+                            z, report.bbox_min_m.z(), report.bbox_max_m.z()));
+  }
+  problem.prism.polygon_O_m = std::move(outline);
+  problem.prism.height_m = report.bbox_max_m.z();
+  problem.mesh.vertices_O_m = loaded.mesh.vertices_m;
+  problem.mesh.triangles = loaded.mesh.triangles;
+}
+
+void read_shape(const Config& config, const YAML::Node& node, GraspProblem& problem) {
+  const std::vector<std::string> object_keys = {"mass", "prism", "mesh"};
   if (node.IsMap()) {
     for (auto it = node.begin(); it != node.end(); ++it) {
-      // object: may only hold mass and one shape.
+      // object: holds its mass and exactly one shape.
       const std::string key = it->first.Scalar();
-      if (key != "mass" && key != "prism") {
+      if (std::find(object_keys.begin(), object_keys.end(), key) == object_keys.end()) {
         config.fail(it->first, "object." + key,
-                    "unknown key" + did_you_mean(key, {"mass", "prism"}) + "; known: mass, prism");
+                    "unknown key" + did_you_mean(key, object_keys) + "; known: mass, prism, mesh");
       }
     }
   }
+  const YAML::Node mesh_node = section(node, "mesh");
+  const YAML::Node prism_node = section(node, "prism");
+  const bool has_mesh = mesh_node.IsDefined() && !mesh_node.IsNull();
+  const bool has_prism = prism_node.IsDefined() && !prism_node.IsNull();
+  if (has_mesh && has_prism) {
+    config.fail(mesh_node, "object.mesh", "give either object.prism or object.mesh, not both");
+  }
+  if (has_mesh) return read_mesh(config, mesh_node, problem);
+  if (!has_prism) return;
   const Params prism = bind_params(param_infos(kPrismKeys), prism_node, config, "object.prism");
   problem.prism.height_m = prism.get_double("height");
   const YAML::Node polygon_node = prism_node["polygon"];
@@ -116,16 +189,7 @@ GraspProblem problem_from_config(const Config& config) {
   if (object.IsDefined() && !object.IsNull()) {
     if (!object.IsMap()) config.fail(object, "object", "expected a mapping (mass:, prism:)");
     if (object["mass"].IsDefined()) object_scalars["mass"] = object["mass"];
-    read_prism(config, object, problem);
-    if (!object["prism"].IsDefined()) {
-      for (auto it = object.begin(); it != object.end(); ++it) {
-        if (it->first.Scalar() != "mass") {
-          config.fail(it->first, "object." + it->first.Scalar(),
-                      "unknown key" + did_you_mean(it->first.Scalar(), {"mass", "prism"}) +
-                          "; known: mass, prism");
-        }
-      }
-    }
+    read_shape(config, object, problem);
   }
   const Params object_params = bind_params(param_infos(kObjectKeys), object_scalars, config, "object");
   problem.object_mass_kg = object_params.get_double("mass");

@@ -3,11 +3,14 @@
 // containers. Frames follow docs/notation.md: O is the object frame (origin O_obj), so p_OC is
 // a contact point C measured in O. Units are SI: m, N, rad, s.
 #include <Eigen/Core>
+#include <array>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "graspkit/export.hpp"
+#include "graspkit/hand.hpp"
 
 namespace graspkit {
 
@@ -21,10 +24,18 @@ struct FingertipModel {
   double stiffness_n_per_m2 = 4.2e5;  // k_e of f_n = k_e dr^2 (paper Eq. 1)
 };
 
-// A right prism: a convex polygon (counter-clockwise, object frame) extruded along +z from z = 0.
+// The object's cross-section for planar methods: a convex polygon (counter-clockwise, object
+// frame) and the height it is extruded to from z = 0. For `object.prism` it is the prism itself;
+// for `object.mesh` it is the convex outline of the mesh's slice at grasp.contact_height.
 struct PrismShape {
   std::vector<Eigen::Vector2d> polygon_O_m;
   double height_m = 0.0;
+};
+
+// The object's surface when it was given as a mesh (empty for a prism), object frame, m.
+struct MeshShape {
+  std::vector<Eigen::Vector3d> vertices_O_m;
+  std::vector<std::array<int, 3>> triangles;
 };
 
 // Everything a planner needs to know about one grasping problem.
@@ -36,6 +47,7 @@ struct GraspProblem {
   double contact_height_m = 0.0;  // z of the contacts in O for planar methods
   double object_mass_kg = 0.0;
   PrismShape prism;
+  MeshShape mesh;
   std::size_t finger_count = 3;
 };
 
@@ -88,15 +100,18 @@ struct IndexReport {
 
 // Inverse kinematics: fingertip centre targets -> joint angles.
 struct IkRequest {
-  std::vector<Eigen::Vector3d> p_HF_targets;  // fingertip centres in the hand frame H, m
-  std::vector<double> q_seed_rad;
+  std::shared_ptr<const HandModel> hand;
+  std::vector<Eigen::Vector3d> p_HF_targets;  // fingertip centres in the palm frame H, m
+  std::vector<double> q_seed_rad;             // all fingers' joints in order; empty: preferred
 };
 
 struct IkResult {
-  StageStatus status = StageStatus::kOk;
+  StageStatus status = StageStatus::kOk;  // kInfeasible when some finger cannot reach
   std::string reason;
-  std::vector<double> q_rad;
-  std::vector<double> residual_m;  // per finger, |FK(q) - target|
+  std::vector<double> q_rad;       // all fingers' joints in order, within the joint limits
+  std::vector<bool> reachable;     // per finger
+  std::vector<double> residual_m;  // per finger, |FK(q) - target|: the distance to the workspace
+                                   // (within limits) when unreachable
 };
 
 struct JointCommand {
