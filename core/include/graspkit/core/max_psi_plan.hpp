@@ -15,6 +15,11 @@ inline constexpr ParamDecl kMinNormalForceParam = {
     .min = 1e-9, .max = 1e3,
     .doc = "smallest normal force a finger may apply (> 0; keeps sqrt(n) differentiable)"};
 
+// The least-force tie-break keeps Psi within this relative margin of the optimum it found: a
+// solver's second solve needs a little room to be strictly feasible, and 1e-10 keeps the result
+// within the 1e-9 the tests ask of every planner.
+inline constexpr double kTieBreakSlackRel = 1e-10;
+
 struct MaxPsiSetup {
   bool ok = false;
   mechanics::MaxPsiProblem problem;

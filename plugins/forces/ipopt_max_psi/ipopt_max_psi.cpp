@@ -1,0 +1,270 @@
+// ForceDistributor `ipopt_max_psi`: the max-Psi problem (graspkit/mechanics/max_psi_problem.hpp)
+// solved by Ipopt with exact first and second derivatives (max_psi_tnlp.hpp).
+//
+// 1. maximize s subject to s <= Phi_i(n_i), A f = 0, |t_i| <= mu n_i, n_min <= n_i <= f_max
+//    (the epigraph form; convex, so Ipopt's local optimum is the global one);
+// 2. tie_break = least_force: minimize sum_i n_i subject to the same constraints and
+//    Phi_i(n_i) >= s* - kTieBreakSlackRel |s*| (keep Psi, press no harder than needed); when that
+//    second solve fails, the first solution is kept and the reason says so.
+//    tie_break = central (the default) skips it: an interior-point method's iterates follow the
+//    central path, so among several maximizers Ipopt ends near the analytic centre of the optimal
+//    set (as far from every friction-cone edge and force bound as the log barrier puts it). That
+//    is a secondary goal too, and saves the second solve (about 4 ms, the bulk of the cost).
+// The result is projected onto exact equilibrium and checked by fill_force_plan.
+#include <IpIpoptApplication.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "graspkit/core/max_psi_plan.hpp"
+#include "graspkit/mechanics/pinv_polygon.hpp"
+#include "graspkit/plugin.hpp"
+#include "max_psi_tnlp.hpp"
+
+namespace graspkit::plugins {
+namespace {
+
+using mechanics::ForceVector;
+using mechanics::MaxPsiProblem;
+using mechanics::normal_slot;
+
+// fill_force_plan's acceptance of the final forces, relative to f_max (after projection onto
+// exact equilibrium): Ipopt's constr_viol_tol is `tolerance` (1e-10 N by default), so 1e-9 of
+// f_max leaves a margin of 5x-50x for f_max in 0.5..5 N.
+constexpr double kAcceptRel = 1e-9;
+
+const char* status_text(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "unknown Ipopt status";
+}
+
+template <class... Args>
+std::string format(const char* pattern, Args... args) {
+  char text[320];
+  std::snprintf(text, sizeof text, pattern, args...);
+  return text;
+}
+
+bool solved(Ipopt::ApplicationReturnStatus status) {
+  // Acceptable-level solutions still go through fill_force_plan's constraint check.
+  return status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+}
+
+class IpoptMaxPsi final : public ForceDistributor {
+ public:
+  static constexpr ParamDecl kParams[] = {
+      kMinNormalForceParam,
+      {.name = "tie_break", .type = ParamType::kString, .default_yaml = "central",
+       .choices = "central|least_force",
+       .doc = "secondary goal among the maximizers: central = one solve, ending near the "
+              "analytic centre of the optimal set; least_force = a second solve minimizing "
+              "sum n_i with Psi kept to 1e-10 relative (about twice the time)"},
+      {.name = "tolerance", .type = ParamType::kDouble, .default_yaml = "1e-10",
+       .min = 1e-300,
+       .max = 1e-2,
+       .doc = "Ipopt's tol and constr_viol_tol (N); the epigraph variable is in sqrt(N), so Psi "
+              "comes out to about this, relative"},
+      {.name = "max_iter", .type = ParamType::kInt, .default_yaml = "200", .min = 1, .max = 10000,
+       .doc = "Ipopt iteration limit per solve"},
+      {.name = "print_level", .type = ParamType::kInt, .default_yaml = "0", .min = 0, .max = 12,
+       .doc = "Ipopt's print_level (0 = silent, 5 = Ipopt's usual iteration log, on stdout: "
+              "it mixes with graspkit's own output, --json included)"},
+      {.name = "warm_start", .type = ParamType::kString, .default_yaml = "none",
+       .choices = "none|pinv_polygon",
+       .doc = "starting point: none = n_i = (n_min + f_max)/2, t_i = 0 projected onto "
+              "equilibrium; pinv_polygon = the paper planner's forces (Eqs. 4-8) when they "
+              "satisfy every constraint"},
+  };
+
+  explicit IpoptMaxPsi(const Params& params)
+      : n_min_(params.get_double("n_min")),
+        least_force_(params.get_string("tie_break") == "least_force"),
+        tolerance_(params.get_double("tolerance")),
+        max_iter_(static_cast<int>(params.get_int("max_iter"))),
+        warm_start_pinv_(params.get_string("warm_start") == "pinv_polygon"),
+        app_(new Ipopt::IpoptApplication()) {
+    // One application per instance: constructing it registers every option (expensive).
+    Ipopt::OptionsList& o = *app_->Options();
+    o.SetIntegerValue("print_level", static_cast<int>(params.get_int("print_level")));
+    o.SetStringValue("sb", "yes");  // the banner; print_level 0 alone does not silence it
+    o.SetNumericValue("tol", tolerance_);
+    o.SetNumericValue("constr_viol_tol", tolerance_);
+    o.SetIntegerValue("max_iter", max_iter_);
+    // Ipopt relaxes bounds by 1e-8 (absolute, for |bound| < 1) by default, which would let n_i
+    // fall 1e-8 N below n_min and break the 1e-9 f_max acceptance; the problem is small and well
+    // conditioned, so the exact bounds cost nothing.
+    o.SetNumericValue("bound_relax_factor", 0.0);
+    // Speed (measured on this machine, Ipopt 3.11.9 + MUMPS 5.5): an iteration costs ~0.5 ms
+    // whatever the problem size, mostly fixed overhead (Ipopt 3.11 times every task with
+    // getrusage, ~100 calls an iteration; MUMPS's per-call setup). So fewer, cheaper iterations:
+    // - max-Psi solve: monotone mu, one linear solve per iteration; Ipopt's default adaptive
+    //   quality-function oracle needs about as many iterations here but makes 3x the timed
+    //   calls (~1.5x the time), and is ~2x slower on infeasible problems (restoration); the
+    //   tie-break LP: see solve();
+    // - mumps_mem_percent 0: MUMPS's default 1000 % workspace is allocated and freed at every
+    //   factorization, and glibc returns it to the kernel each time (brk, page faults: ~25 % of
+    //   the time); Ipopt enlarges the workspace itself if MUMPS reports it too small.
+    // (mehrotra_algorithm yes with monotone mu crashed Ipopt 3.11 here: not used.)
+    o.SetIntegerValue("mumps_mem_percent", 0);
+    o.SetStringValue("jac_c_constant", "yes");  // A f = 0
+    // Initialize("") reads no ipopt.opt from the working directory: the declared parameters
+    // are the whole configuration.
+    init_status_ = app_->Initialize("");
+  }
+
+  ForcePlan distribute(const GraspProblem& problem, const ContactSet& contacts) override {
+    ForcePlan plan;
+    plan.method_used = "ipopt_max_psi";
+    const MaxPsiSetup setup = max_psi_setup(problem, contacts, n_min_);
+    if (!setup.ok) {
+      plan.status = StageStatus::kInfeasible;
+      plan.reason = "ipopt_max_psi " + setup.reason;
+      return plan;
+    }
+    if (init_status_ != Ipopt::Solve_Succeeded) {
+      plan.status = StageStatus::kFailed;
+      plan.solver_status = status_text(init_status_);
+      plan.reason = std::string("Ipopt did not initialize: ") + plan.solver_status;
+      return plan;
+    }
+    const MaxPsiProblem& p = setup.problem;
+    bool warm = false;
+    const ForceVector f0 = starting_forces(p, &warm);
+    plan.diagnostics["warm_started"] = warm ? 1.0 : 0.0;
+
+    // Solve 1: maximize Psi.
+    Eigen::Matrix<double, 7, 1> start;
+    start.head<6>() = f0;
+    start(6) = mechanics::psi_of(p, f0) / p.gain;  // s0 = Psi(f0), in sqrt(N) units
+    const std::array<double, 3> unused{};
+    const Solve first = solve(p, MaxPsiTnlp::Mode::kMaxPsi, start, unused);
+    plan.iterations = first.iterations;
+    plan.solver_status = status_text(first.status);
+    plan.diagnostics["solves"] = 1;
+    if (!solved(first.status)) return failed(first, plan);
+    ForceVector f = first.f;
+
+    // Solve 2: least total normal force at (almost) that Psi.
+    if (least_force_) {
+      const double s_star = mechanics::psi_of(p, mechanics::project_to_equilibrium(p, f));
+      const double s_target = s_star - kTieBreakSlackRel * std::abs(s_star);
+      std::array<double, 3> lower{};
+      for (int i = 0; i < 3; ++i) {
+        const double root = (s_target - p.offset_m_rad[i]) / p.gain;
+        lower[i] = std::clamp(root > 0.0 ? root * root : 0.0, p.n_min, p.f_max);
+      }
+      start.head<6>() = f;
+      const Solve second = solve(p, MaxPsiTnlp::Mode::kLeastForce, start, lower);
+      plan.iterations += second.iterations;
+      plan.diagnostics["solves"] = 2;
+      if (solved(second.status)) {
+        f = second.f;
+      } else {
+        plan.reason = format(
+            "the least-force tie-break solve ended with %s; the max-Psi solution is returned",
+            status_text(second.status));
+        plan.solver_status += std::string(" (tie-break: ") + status_text(second.status) + ")";
+      }
+    }
+    fill_force_plan(p, f, kAcceptRel, plan);
+    return plan;
+  }
+
+ private:
+  struct Solve {
+    Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+    ForceVector f = ForceVector::Zero();
+    int iterations = 0;
+  };
+
+  Solve solve(const MaxPsiProblem& p, MaxPsiTnlp::Mode mode,
+              const Eigen::Matrix<double, 7, 1>& start, const std::array<double, 3>& lower) {
+    Ipopt::SmartPtr<MaxPsiTnlp> nlp = new MaxPsiTnlp(p, mode, start, lower);
+    const bool lp = mode == MaxPsiTnlp::Mode::kLeastForce;
+    app_->Options()->SetStringValue("jac_d_constant", lp ? "yes" : "no");
+    app_->Options()->SetStringValue("hessian_constant", lp ? "yes" : "no");
+    // See the constructor: monotone mu for the max-Psi solve; for the linear tie-break the
+    // adaptive strategy with Mehrotra's probing oracle (made for LPs) takes ~8 iterations
+    // instead of ~20.
+    app_->Options()->SetStringValue("mu_strategy", lp ? "adaptive" : "monotone");
+    app_->Options()->SetStringValue("mu_oracle", lp ? "probing" : "quality-function");
+    Solve result;
+    // OptimizeTNLP catches Ipopt's and other exceptions and returns them as a status.
+    result.status = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
+    result.f = nlp->x().head<6>();
+    result.iterations = nlp->iterations();
+    return result;
+  }
+
+  ForcePlan& failed(const Solve& solve, ForcePlan& plan) const {
+    if (solve.status == Ipopt::Infeasible_Problem_Detected) {
+      plan.status = StageStatus::kInfeasible;
+      plan.reason = format(
+          "Ipopt found no force set with A f = 0, |t_i| <= mu n_i and %g <= n_i <= f_max N "
+          "(Infeasible_Problem_Detected after %d iterations): the contacts admit no balanced "
+          "grasp within the friction cones",
+          n_min_, solve.iterations);
+    } else {
+      plan.status = StageStatus::kFailed;
+      plan.reason = format("Ipopt stopped with %s after %d iterations (max_iter %d)",
+                           status_text(solve.status), solve.iterations, max_iter_);
+    }
+    return plan;
+  }
+
+  ForceVector starting_forces(const MaxPsiProblem& p, bool* warm) const {
+    *warm = false;
+    if (warm_start_pinv_) {
+      mechanics::PinvPolygonParams pp;
+      pp.friction_coefficient = p.mu;
+      pp.max_normal_force_N = p.f_max;
+      pp.maximize_psi = false;
+      const mechanics::PinvPolygonPlan paper = mechanics::plan_pinv_polygon(p.contacts, pp);
+      if (paper.feasible && mechanics::constraint_violation(p, paper.f_all).within(kAcceptRel)) {
+        *warm = true;
+        return paper.f_all;
+      }
+    }
+    ForceVector f = ForceVector::Zero();
+    for (int i = 0; i < 3; ++i) f(normal_slot(i)) = 0.5 * (p.n_min + p.f_max);
+    return mechanics::project_to_equilibrium(p, f);
+  }
+
+  double n_min_;
+  bool least_force_;
+  double tolerance_;
+  int max_iter_;
+  bool warm_start_pinv_;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  Ipopt::ApplicationReturnStatus init_status_ = Ipopt::Internal_Error;
+};
+
+}  // namespace
+}  // namespace graspkit::plugins
+
+GRASPKIT_PLUGIN_LIBRARY(GRASPKIT_CLASS(
+    graspkit::plugins::IpoptMaxPsi, graspkit::ForceDistributor, "ipopt_max_psi",
+    "Maximizes Psi = min_i Phi_i over balanced, friction-feasible forces with Ipopt (exact "
+    "Hessian), then the least total normal force at that Psi"))
