@@ -266,5 +266,5 @@ class IpoptMaxPsi final : public ForceDistributor {
 
 GRASPKIT_PLUGIN_LIBRARY(GRASPKIT_CLASS(
     graspkit::plugins::IpoptMaxPsi, graspkit::ForceDistributor, "ipopt_max_psi",
-    "Maximizes Psi = min_i Phi_i over balanced, friction-feasible forces with Ipopt (exact "
-    "Hessian), then the least total normal force at that Psi"))
+    "Maximizes Psi = min_i Phi_i over balanced, friction-feasible forces with Ipopt (interior "
+    "point, exact Hessian)"))
