@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "graspkit/core/planar.hpp"
+#include "graspkit/mechanics/pinv_polygon.hpp"
 
 namespace graspkit {
 
@@ -28,6 +29,27 @@ MaxPsiSetup max_psi_setup(const GraspProblem& problem, const ContactSet& contact
   setup.problem = made.problem;
   setup.ok = true;
   return setup;
+}
+
+mechanics::ForceVector max_psi_start(const mechanics::MaxPsiProblem& p, bool warm_start_pinv,
+                                     double tol_rel, bool* warm) {
+  *warm = false;
+  if (warm_start_pinv) {
+    mechanics::PinvPolygonParams pp;
+    pp.friction_coefficient = p.mu;
+    pp.max_normal_force_N = p.f_max;
+    pp.maximize_psi = false;
+    const mechanics::PinvPolygonPlan paper = mechanics::plan_pinv_polygon(p.contacts, pp);
+    if (paper.feasible && mechanics::constraint_violation(p, paper.f_all).within(tol_rel)) {
+      *warm = true;
+      return paper.f_all;
+    }
+  }
+  mechanics::ForceVector f = mechanics::ForceVector::Zero();
+  for (int i = 0; i < mechanics::kContactCount; ++i) {
+    f(mechanics::normal_slot(i)) = 0.5 * (p.n_min + p.f_max);
+  }
+  return mechanics::project_to_equilibrium(p, f);
 }
 
 void fill_force_plan(const mechanics::MaxPsiProblem& problem, const mechanics::ForceVector& raw,

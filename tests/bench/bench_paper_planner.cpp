@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <random>
 
+#include "../support/paper_example.hpp"
 #include "../support/random_grasps.hpp"
 #include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/pipeline.hpp"
@@ -19,14 +20,7 @@ namespace gm = graspkit::mechanics;
 
 namespace {
 
-gm::PlanarContacts paper_contacts() {
-  gm::PlanarContacts c;
-  c.p_OC = {Eigen::Vector2d(0.0120, -0.0180), Eigen::Vector2d(-0.0137, -0.00130),
-            Eigen::Vector2d(0.00172, 0.0193)};
-  c.n_hat = {Eigen::Vector2d(-0.663, 0.749).normalized(), Eigen::Vector2d(1, 0),
-             Eigen::Vector2d(0, -1)};
-  return c;
-}
+using graspkit::test::paper_contacts;
 
 gm::PinvPolygonParams paper_params(bool maximize_psi) {
   gm::PinvPolygonParams p;

@@ -39,6 +39,20 @@ inline mechanics::PlanarContacts random_grasp(std::mt19937& rng) {
   return c;
 }
 
+// Three contacts anywhere in a 10 cm square with any normal direction: not necessarily a grasp,
+// for tests of the algebra.
+inline mechanics::PlanarContacts random_contact_triple(std::mt19937& rng) {
+  std::uniform_real_distribution<double> pos(-0.05, 0.05);
+  std::uniform_real_distribution<double> ang(-std::numbers::pi, std::numbers::pi);
+  mechanics::PlanarContacts c;
+  for (int i = 0; i < mechanics::kContactCount; ++i) {
+    c.p_OC[i] = {pos(rng), pos(rng)};
+    const double a = ang(rng);
+    c.n_hat[i] = {std::cos(a), std::sin(a)};
+  }
+  return c;
+}
+
 inline std::vector<mechanics::PlanarContacts> random_grasps(std::size_t count, unsigned seed) {
   std::mt19937 rng(seed);
   std::vector<mechanics::PlanarContacts> grasps;

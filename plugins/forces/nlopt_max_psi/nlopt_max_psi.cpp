@@ -225,21 +225,7 @@ class NloptMaxPsi final : public ForceDistributor {
   }
 
   ForceVector starting_forces(const MaxPsiProblem& p, bool* warm) const {
-    *warm = false;
-    if (warm_start_pinv_) {
-      mechanics::PinvPolygonParams pp;
-      pp.friction_coefficient = p.mu;
-      pp.max_normal_force_N = p.f_max;
-      pp.maximize_psi = false;
-      const mechanics::PinvPolygonPlan paper = mechanics::plan_pinv_polygon(p.contacts, pp);
-      if (paper.feasible && mechanics::constraint_violation(p, paper.f_all).within(kAcceptRel)) {
-        *warm = true;
-        return paper.f_all;
-      }
-    }
-    ForceVector f = ForceVector::Zero();
-    for (int i = 0; i < 3; ++i) f(normal_slot(i)) = 0.5 * (p.n_min + p.f_max);
-    return mechanics::project_to_equilibrium(p, f);
+    return max_psi_start(p, warm_start_pinv_, kAcceptRel, warm);
   }
 
   double n_min_;

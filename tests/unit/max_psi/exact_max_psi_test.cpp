@@ -2,6 +2,8 @@
 // checked against closed forms, the constraints, the paper's planner, and random sampling.
 #include <gtest/gtest.h>
 
+#include "../../support/paper_example.hpp"
+
 #include <cmath>
 #include <random>
 
@@ -25,14 +27,7 @@ MaxPsiParams paper_params() {
   return p;
 }
 
-PlanarContacts paper_contacts() {
-  PlanarContacts c;
-  c.p_OC = {Eigen::Vector2d(0.0120, -0.0180), Eigen::Vector2d(-0.0137, -0.00130),
-            Eigen::Vector2d(0.00172, 0.0193)};
-  c.n_hat = {Eigen::Vector2d(-0.663, 0.749).normalized(), Eigen::Vector2d(1, 0),
-             Eigen::Vector2d(0, -1)};
-  return c;
-}
+using test::paper_contacts;
 
 MaxPsiProblem problem_for(const PlanarContacts& c, double mu = kMu) {
   MaxPsiParams params = paper_params();

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "../../support/paper_example.hpp"
 #include "../../support/random_grasps.hpp"
 #include "graspkit/core/max_psi_plan.hpp"
 #include "graspkit/core/param_binding.hpp"
@@ -62,12 +63,7 @@ class PlannerComparison : public ::testing::Test {
 };
 
 TEST_F(PlannerComparison, PaperExampleEveryMaxPsiPlannerReachesEq16) {
-  mechanics::PlanarContacts c;
-  c.p_OC = {Eigen::Vector2d(0.0120, -0.0180), Eigen::Vector2d(-0.0137, -0.00130),
-            Eigen::Vector2d(0.00172, 0.0193)};
-  c.n_hat = {Eigen::Vector2d(-0.663, 0.749).normalized(), Eigen::Vector2d(1, 0),
-             Eigen::Vector2d(0, -1)};
-  const ContactSet set = contact_set(c);
+  const ContactSet set = contact_set(test::paper_contacts());
   for (std::size_t k = 0; k < planners_.size(); ++k) {
     const ForcePlan plan = planners_[k]->distribute(problem_, set);
     ASSERT_EQ(plan.status, StageStatus::kOk) << kPlanners[k] << ": " << plan.reason;

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include "../../support/random_grasps.hpp"
+
+#include "../../support/paper_example.hpp"
+
 #include <Eigen/LU>
 #include <cmath>
 #include <random>
@@ -9,26 +13,10 @@
 namespace graspkit::mechanics {
 namespace {
 
-PlanarContacts paper_contacts() {
-  PlanarContacts c;
-  c.p_OC = {Eigen::Vector2d(0.0120, -0.0180), Eigen::Vector2d(-0.0137, -0.00130),
-            Eigen::Vector2d(0.00172, 0.0193)};
-  c.n_hat = {Eigen::Vector2d(-0.663, 0.749).normalized(), Eigen::Vector2d(1, 0),
-             Eigen::Vector2d(0, -1)};
-  return c;
-}
+using test::paper_contacts;
 
-PlanarContacts random_contacts(std::mt19937& rng) {
-  std::uniform_real_distribution<double> pos(-0.05, 0.05);
-  std::uniform_real_distribution<double> ang(-3.14159, 3.14159);
-  PlanarContacts c;
-  for (int i = 0; i < kContactCount; ++i) {
-    c.p_OC[i] = {pos(rng), pos(rng)};
-    const double a = ang(rng);
-    c.n_hat[i] = {std::cos(a), std::sin(a)};
-  }
-  return c;
-}
+// Contacts anywhere in a 10 cm square with any normal direction (not necessarily a grasp).
+PlanarContacts random_contacts(std::mt19937& rng) { return test::random_contact_triple(rng); }
 
 TEST(Equilibrium, MatrixColumnsByHand) {
   // Finger 2 of the paper: n = (1, 0), t = (0, 1), p = (-0.0137, -0.0013).

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../../support/random_grasps.hpp"
+
 #include <cmath>
 #include <random>
 
@@ -13,17 +15,8 @@ namespace {
 constexpr double kKe = 4.20e5;
 constexpr double kR = 0.012;
 
-PlanarContacts random_contacts(std::mt19937& rng) {
-  std::uniform_real_distribution<double> pos(-0.05, 0.05);
-  std::uniform_real_distribution<double> ang(-3.14159, 3.14159);
-  PlanarContacts c;
-  for (int i = 0; i < kContactCount; ++i) {
-    c.p_OC[i] = {pos(rng), pos(rng)};
-    const double a = ang(rng);
-    c.n_hat[i] = {std::cos(a), std::sin(a)};
-  }
-  return c;
-}
+// Contacts anywhere in a 10 cm square with any normal direction (not necessarily a grasp).
+PlanarContacts random_contacts(std::mt19937& rng) { return test::random_contact_triple(rng); }
 
 TEST(FingertipTargets, Eq9GeometryByHand) {
   // p = (0.01, 0), n = (-1, 0) (pushing toward -x), n = 4.2 N -> dr = sqrt(1e-5) = 3.16227766e-3,

@@ -19,6 +19,8 @@
 //     1.85514040441966e-3) m rad.
 #include <gtest/gtest.h>
 
+#include "../../support/paper_example.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -38,14 +40,7 @@ constexpr double kPhi = 0.25;
 // relative, so 1e-12 relative is loose for agreement and tight for any real difference.
 constexpr double kRel = 1e-12;
 
-PlanarContacts paper_contacts() {
-  PlanarContacts c;
-  c.p_OC = {Eigen::Vector2d(0.0120, -0.0180), Eigen::Vector2d(-0.0137, -0.00130),
-            Eigen::Vector2d(0.00172, 0.0193)};
-  c.n_hat = {Eigen::Vector2d(-0.663, 0.749).normalized(), Eigen::Vector2d(1, 0),
-             Eigen::Vector2d(0, -1)};
-  return c;
-}
+using test::paper_contacts;
 
 struct Reproduced {
   PinvPolygonPlan plan;

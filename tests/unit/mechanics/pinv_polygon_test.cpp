@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../../support/paper_example.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -10,14 +12,7 @@
 namespace graspkit::mechanics {
 namespace {
 
-PlanarContacts paper_contacts() {
-  PlanarContacts c;
-  c.p_OC = {Eigen::Vector2d(0.0120, -0.0180), Eigen::Vector2d(-0.0137, -0.00130),
-            Eigen::Vector2d(0.00172, 0.0193)};
-  c.n_hat = {Eigen::Vector2d(-0.663, 0.749).normalized(), Eigen::Vector2d(1, 0),
-             Eigen::Vector2d(0, -1)};
-  return c;
-}
+using test::paper_contacts;
 
 bool contains(const std::string& s, const char* part) { return s.find(part) != std::string::npos; }
 

@@ -28,6 +28,12 @@ struct MaxPsiSetup {
 
 MaxPsiSetup max_psi_setup(const GraspProblem& problem, const ContactSet& contacts, double n_min_N);
 
+// Where a max-Psi solver starts: with `warm_start_pinv`, the paper planner's equilibrium-only
+// forces (Eqs. 4-8) when they satisfy every constraint to tol_rel (*warm set true); otherwise
+// n_i = (n_min + f_max) / 2, t_i = 0, projected onto equilibrium.
+mechanics::ForceVector max_psi_start(const mechanics::MaxPsiProblem& problem, bool warm_start_pinv,
+                                     double tol_rel, bool* warm);
+
 // Fills normal_n, tangential_n, force_O_n, and diagnostics (psi, equilibrium residual, friction
 // and bound violations) from f, after projecting it onto exact equilibrium. Marks the plan
 // kFailed with a reason when f violates a constraint by more than tol_rel (relative to f_max).
