@@ -4,6 +4,7 @@ configure_file(include/graspkit/core/version.hpp.in
 
 add_subdirectory(mechanics)
 add_subdirectory(geometry)
+add_subdirectory(kinematics)
 
 add_library(graspkit_core SHARED
   src/atomic_file.cpp
@@ -20,7 +21,8 @@ add_library(graspkit_core SHARED
   src/plugin_loader.cpp
   src/problem_config.cpp
   $<TARGET_OBJECTS:graspkit_mechanics>
-  $<TARGET_OBJECTS:graspkit_geometry>)
+  $<TARGET_OBJECTS:graspkit_geometry>
+  $<TARGET_OBJECTS:graspkit_kinematics>)
 add_library(graspkit::core ALIAS graspkit_core)
 set_target_properties(graspkit_core PROPERTIES
   OUTPUT_NAME graspkit
@@ -36,10 +38,12 @@ target_include_directories(graspkit_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/mechanics/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/geometry/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/kinematics/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(graspkit_core
   PUBLIC graspkit::interfaces yaml-cpp
-  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt ${CDD_LIBRARY} assimp::assimp fcl ${CMAKE_DL_LIBS}
+  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt ${CDD_LIBRARY} assimp::assimp fcl ${GRASPKIT_KINEMATICS_LIBRARIES}
+          ${CMAKE_DL_LIBS}
           graspkit_warnings)
 target_compile_definitions(graspkit_core PRIVATE
   GRASPKIT_INSTALL_PLUGIN_DIR="${GRASPKIT_INSTALL_PLUGIN_DIR}")
