@@ -35,6 +35,12 @@ object:
               [0.00227415046091570, -0.0266091298323270],
               [0.0293108655353287, -0.00267676388528312],
               [0.0283, 0.0193]]
+# The reference hand (docs/hand.md) above the object, palm normal down (roll pi), yawed -50 deg
+# so that finger i reaches Eq. 16 target i with margin to every joint limit.
+hand:
+  model: hands/reference_hand.yaml
+  palm_xyz: [0.0, 0.0, 0.145]
+  palm_rpy: [3.141592653589793, 0.0, -0.8726646259971648]
 stages:
   # Contacts and normals exactly as printed in Sec. 6.1 (normals point from the fingertip
   # into the object; |n1| = 1.000285 as printed, the planner normalizes it).
@@ -46,3 +52,5 @@ stages:
   forces:   {plugin: pinv_polygon}
   # Eqs. (10)-(11); 101 samples of theta in [-phi, phi] for the Fig. 5 curves.
   index:    {plugin: contact_margin, with: {samples: 101}}
+  # Fingertip targets -> joint angles (closed form for the reference finger).
+  ik:       {plugin: analytic}

@@ -7,6 +7,7 @@
 #include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/plugin_error.hpp"
 #include "graspkit/core/problem_config.hpp"
+#include "graspkit/kinematics/hand_loader.hpp"
 
 namespace graspkit {
 namespace {
@@ -17,12 +18,30 @@ struct StageSpec {
   bool required;
 };
 
-// Stages in the order they run; ik and actuation join with their issues.
+// Stages in the order they run; actuation joins with its issue.
 constexpr StageSpec kStages[] = {
     {"contacts", ContactSelector::kInterfaceName, true},
     {"forces", ForceDistributor::kInterfaceName, true},
     {"index", IndexEvaluator::kInterfaceName, false},
+    {"ik", IkSolver::kInterfaceName, false},
 };
+
+constexpr ParamDecl kHandKeys[] = {
+    {.name = "model", .type = ParamType::kString, .default_yaml = nullptr,
+     .doc = "hand YAML (names the URDF, the finger chains, fingertips, servos), relative to the "
+            "config"},
+    {.name = "palm_xyz", .type = ParamType::kVector, .default_yaml = nullptr, .unit = "m",
+     .doc = "position of the palm frame H in the object frame O"},
+    {.name = "palm_rpy", .type = ParamType::kVector, .default_yaml = "[0, 0, 0]", .unit = "rad",
+     .doc = "roll, pitch, yaw of H in O (fixed axes x, y, z): R_OH = Rz(yaw) Ry(pitch) Rx(roll)"},
+};
+
+Eigen::Vector3d three(const Params& params, const char* key, const Config& config,
+                      const YAML::Node& node) {
+  const std::vector<double>& v = params.get_vector(key);
+  if (v.size() != 3) config.fail(node[key], std::string("hand.") + key, "needs 3 numbers");
+  return {v[0], v[1], v[2]};
+}
 
 template <class Interface>
 std::shared_ptr<Interface> make_stage(const Config& config, const PluginLoader& loader,
@@ -126,7 +145,7 @@ std::vector<Eigen::Vector3d> fingertip_targets(const FingertipModel& tip, const 
 }
 
 const std::vector<std::string>& Pipeline::stage_names() {
-  static const std::vector<std::string> names = {"contacts", "forces", "index"};
+  static const std::vector<std::string> names = {"contacts", "forces", "index", "ik"};
   return names;
 }
 
@@ -148,7 +167,8 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
     const auto& names = stage_names();
     if (std::find(names.begin(), names.end(), key) == names.end()) {
       config.fail(it->first, "stages." + key,
-                  "unknown stage" + did_you_mean(key, names) + "; known: contacts, forces, index");
+                  "unknown stage" + did_you_mean(key, names) +
+                      "; known: contacts, forces, index, ik");
     }
   }
   for (const StageSpec& spec : kStages) {
@@ -164,6 +184,27 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
     if (name == "contacts") contacts_ = make_stage<ContactSelector>(config, loader, spec, node, stages_);
     if (name == "forces") forces_ = make_stage<ForceDistributor>(config, loader, spec, node, stages_);
     if (name == "index") index_ = make_stage<IndexEvaluator>(config, loader, spec, node, stages_);
+    if (name == "ik") ik_ = make_stage<IkSolver>(config, loader, spec, node, stages_);
+  }
+  const YAML::Node hand = config.root()["hand"];
+  const bool has_hand = hand.IsDefined() && !hand.IsNull();
+  if (ik_ && !has_hand) {
+    config.fail(stages["ik"], "stages.ik", "needs a hand: add hand: {model: ..., palm_xyz: ...}");
+  }
+  if (has_hand) {
+    const Params params = bind_params(param_infos(kHandKeys), hand, config, "hand");
+    try {
+      hand_ = std::make_shared<const HandModel>(
+          kinematics::load_hand(config.resolve_path(params.get_string("model"))).hand);
+    } catch (const kinematics::HandLoadError& e) {
+      config.fail(hand["model"], "hand.model", e.what());
+    }
+    const Eigen::Vector3d xyz = three(params, "palm_xyz", config, hand);
+    const Eigen::Vector3d rpy = three(params, "palm_rpy", config, hand);
+    palm_rpy_ = rpy;
+    X_OH_ = Eigen::Translation3d(xyz) * Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+            Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+            Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX());
   }
 }
 
@@ -202,6 +243,24 @@ PlanResult Pipeline::plan() const {
     StageClock clock(result.timing, "index");
     result.index = guarded(stage("index"),
                            [&] { return index_->evaluate(problem_, result.contacts, result.forces); });
+  }
+  if (hand_) {
+    result.hand_name = hand_->name;
+    result.X_OH = X_OH_;
+    result.palm_rpy = palm_rpy_;
+    for (const FingerModel& f : hand_->fingers) result.joints_per_finger.push_back(f.joints.size());
+  }
+  if (ik_) {
+    StageClock clock(result.timing, "ik");
+    IkRequest request;
+    request.hand = hand_;
+    const Eigen::Isometry3d X_HO = X_OH_.inverse();
+    for (const Eigen::Vector3d& p_OF : result.fingertip_targets_O) request.p_HF_targets.push_back(X_HO * p_OF);
+    result.ik = guarded(stage("ik"), [&] { return ik_->solve(request); });
+    if (result.ik->status != StageStatus::kOk) {
+      result.reason = "ik: " + result.ik->reason;
+      return result;
+    }
   }
   result.feasible = true;
   return result;

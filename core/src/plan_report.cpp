@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "graspkit/core/version.hpp"
@@ -63,6 +64,30 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
   } else {
     doc["index"] = nullptr;
   }
+  if (r.ik) {
+    // Joint targets grouped per finger, in the hand model's joint order (rad).
+    json joints = json::array();
+    std::size_t k = 0;
+    for (std::size_t count : r.joints_per_finger) {
+      json finger = json::array();
+      for (std::size_t j = 0; j < count && k < r.ik->q_rad.size(); ++j) finger.push_back(r.ik->q_rad[k++]);
+      joints.push_back(finger);
+    }
+    doc["joint_targets"] = joints;
+    doc["reachable"] = r.ik->reachable;
+    doc["ik"] = {{"status", to_string(r.ik->status)}, {"reason", r.ik->reason},
+                 {"residual_m", r.ik->residual_m}};
+  } else {
+    doc["joint_targets"] = nullptr;
+  }
+  if (!r.hand_name.empty()) {
+    json rotation = json::array();
+    for (int i = 0; i < 3; ++i) rotation.push_back(vec3(r.X_OH.rotation().row(i).transpose()));
+    doc["palm_pose"] = {{"hand", r.hand_name},
+                        {"xyz", vec3(r.X_OH.translation())},
+                        {"rpy", vec3(r.palm_rpy)},
+                        {"R_OH", rotation}};
+  }
   json timing = json::object();
   for (const StageTiming& t : r.timing) timing[t.stage] = t.seconds;
   doc["timing_s"] = timing;
@@ -98,6 +123,18 @@ std::string plan_table(const PlanResult& r) {
                          fmt::format("({:.3f}, {:.3f}, {:.3f})", p.x() * 1e3, p.y() * 1e3, p.z() * 1e3),
                          r.forces.normal_n[i], r.forces.tangential_n[i], r.deformation_m[i] * 1e3,
                          fmt::format("({:.3f}, {:.3f}, {:.3f})", t.x() * 1e3, t.y() * 1e3, t.z() * 1e3));
+    }
+    if (r.ik) {
+      out += "\njoint targets [rad]";
+      std::size_t k = 0;
+      for (std::size_t f = 0; f < r.joints_per_finger.size(); ++f) {
+        out += fmt::format("\n  finger {} {}", f + 1,
+                           f < r.ik->reachable.size() && r.ik->reachable[f] ? "" : "(unreachable)");
+        for (std::size_t j = 0; j < r.joints_per_finger[f] && k < r.ik->q_rad.size(); ++j) {
+          out += fmt::format(" {:8.4f}", r.ik->q_rad[k++]);
+        }
+      }
+      out += "\n";
     }
     if (r.index) {
       out += "\nindex [m rad]";

@@ -7,6 +7,8 @@
 
 #include "graspkit/core/pipeline.hpp"
 #include "graspkit/core/problem_config.hpp"
+#include "graspkit/kinematics/forward.hpp"
+#include "graspkit/kinematics/hand_loader.hpp"
 
 namespace graspkit {
 namespace {
@@ -103,6 +105,51 @@ TEST(PaperConfig, NoFallbackWithMuTooSmallIsInfeasibleWithAReason) {
   const PlanResult fallback = plan({"grasp.friction=0.3"});
   ASSERT_TRUE(fallback.feasible) << fallback.reason;
   EXPECT_EQ(fallback.forces.method_used, "equilibrium (fallback: Eq. 14 infeasible)");
+}
+
+}  // namespace
+}  // namespace graspkit
+
+namespace graspkit {
+namespace {
+
+TEST(PaperConfig, HandReachesTheEq16TargetsWithinItsJointLimits) {
+  const PlanResult result = plan();
+  ASSERT_TRUE(result.feasible) << result.reason;
+  ASSERT_TRUE(result.ik.has_value());
+  ASSERT_EQ(result.ik->q_rad.size(), 9u);
+  const auto hand = kinematics::load_hand(std::string(GRASPKIT_SOURCE_DIR) +
+                                          "/configs/hands/reference_hand.yaml").hand;
+  std::size_t k = 0;
+  for (std::size_t f = 0; f < 3; ++f) {
+    EXPECT_TRUE(result.ik->reachable[f]) << "finger " << f + 1;
+    std::vector<double> q;
+    for (const JointModel& joint : hand.fingers[f].joints) {
+      const double value = result.ik->q_rad[k++];
+      EXPECT_GE(value, joint.lower_rad);
+      EXPECT_LE(value, joint.upper_rad);
+      q.push_back(value);
+    }
+    // Independent check of the IK: forward kinematics of the joint targets, mapped into the
+    // object frame with the configured palm pose, lands on the Eq. 9 fingertip target. 1e-9 m:
+    // the analytic IK is exact to rounding.
+    const Eigen::Vector3d p_OF = result.X_OH * kinematics::fingertip_position(hand.fingers[f], q);
+    EXPECT_LT((p_OF - result.fingertip_targets_O[f]).norm(), 1e-9) << "finger " << f + 1;
+  }
+}
+
+TEST(PaperConfig, IkWithoutAHandIsAConfigError) {
+  const std::string config_text = "stages:\n  contacts: {plugin: fixed, with: {points: [[0.01, 0]], "
+                                  "normals: [[-1, 0]]}}\n  forces: {plugin: exact_max_psi}\n"
+                                  "  ik: {plugin: analytic}\n";
+  try {
+    const Config config = Config::load_string(config_text, "ik.yaml", "/tmp");
+    const PluginLoader loader(loader_options(config));
+    Pipeline pipeline(config, loader);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("stages.ik: needs a hand"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

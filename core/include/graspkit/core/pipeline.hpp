@@ -2,7 +2,7 @@
 // The planning pipeline: contacts -> forces -> fingertip targets (Eq. 9) -> index.
 // Built from a config: each stage's plugin is found, its `with:` block bound to the declared
 // parameters, and an instance created. Running it is a pure function of the config.
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,6 +37,12 @@ struct PlanResult {
   std::vector<double> deformation_m;                 // dr_i = sqrt(n_i / k_e)
   std::vector<Eigen::Vector3d> fingertip_targets_O;  // Eq. 9, fingertip centres in O
   std::optional<IndexReport> index;
+  // With a hand: the palm pose in O and the IK stage's result (joint targets per finger).
+  std::string hand_name;
+  Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d palm_rpy = Eigen::Vector3d::Zero();  // as configured: X_OH's rotation
+  std::optional<IkResult> ik;
+  std::vector<std::size_t> joints_per_finger;
   std::vector<StageTiming> timing;
 };
 
@@ -59,6 +65,10 @@ class Pipeline {
   std::shared_ptr<ContactSelector> contacts_;
   std::shared_ptr<ForceDistributor> forces_;
   std::shared_ptr<IndexEvaluator> index_;
+  std::shared_ptr<IkSolver> ik_;
+  std::shared_ptr<const HandModel> hand_;
+  Eigen::Isometry3d X_OH_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d palm_rpy_ = Eigen::Vector3d::Zero();
 };
 
 // Loader options for a config: its plugin_paths plus the environment and default folders.
