@@ -165,4 +165,20 @@ double descend_within_limits(const FingerModel& finger, const Eigen::Vector3d& p
   return std::sqrt(cost);
 }
 
+std::string check_ik_request(const IkRequest& request) {
+  if (!request.hand) return "IkRequest::hand is empty";
+  const HandModel& hand = *request.hand;
+  const std::size_t nf = hand.fingers.size();
+  if (request.p_HF_targets.size() != nf) {
+    return "got " + std::to_string(request.p_HF_targets.size()) +
+           " fingertip targets for a hand with " + std::to_string(nf) + " fingers";
+  }
+  const std::size_t dof = joint_count(hand);
+  if (!request.q_seed_rad.empty() && request.q_seed_rad.size() != dof) {
+    return "q_seed_rad has " + std::to_string(request.q_seed_rad.size()) +
+           " values, the hand has " + std::to_string(dof) + " joints";
+  }
+  return "";
+}
+
 }  // namespace graspkit::kinematics

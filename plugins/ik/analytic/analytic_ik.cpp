@@ -184,19 +184,12 @@ class AnalyticIk final : public IkSolver {
 
   IkResult solve(const IkRequest& request) override {
     IkResult result;
-    if (!request.hand) return failed(result, "IkRequest::hand is empty");
+    if (std::string why = kinematics::check_ik_request(request); !why.empty()) {
+      return failed(result, std::move(why));
+    }
     const HandModel& hand = *request.hand;
     const std::size_t nf = hand.fingers.size();
-    if (request.p_HF_targets.size() != nf) {
-      return failed(result, "got " + std::to_string(request.p_HF_targets.size()) +
-                                " fingertip targets for a hand with " + std::to_string(nf) +
-                                " fingers");
-    }
     const std::size_t dof = kinematics::joint_count(hand);
-    if (!request.q_seed_rad.empty() && request.q_seed_rad.size() != dof) {
-      return failed(result, "q_seed_rad has " + std::to_string(request.q_seed_rad.size()) +
-                                " values, the hand has " + std::to_string(dof) + " joints");
-    }
     std::vector<PlanarFinger> planar(nf);
     for (std::size_t i = 0; i < nf; ++i) {
       const FingerModel& f = hand.fingers[i];

@@ -116,19 +116,12 @@ class NloptIk final : public IkSolver {
 
   IkResult solve(const IkRequest& request) override {
     IkResult result;
-    if (!request.hand) return failed(result, "IkRequest::hand is empty");
+    if (std::string why = kinematics::check_ik_request(request); !why.empty()) {
+      return failed(result, std::move(why));
+    }
     const HandModel& hand = *request.hand;
     const std::size_t nf = hand.fingers.size();
-    if (request.p_HF_targets.size() != nf) {
-      return failed(result, "got " + std::to_string(request.p_HF_targets.size()) +
-                                " fingertip targets for a hand with " + std::to_string(nf) +
-                                " fingers");
-    }
     const std::size_t dof = kinematics::joint_count(hand);
-    if (!request.q_seed_rad.empty() && request.q_seed_rad.size() != dof) {
-      return failed(result, "q_seed_rad has " + std::to_string(request.q_seed_rad.size()) +
-                                " values, the hand has " + std::to_string(dof) + " joints");
-    }
     for (const FingerModel& f : hand.fingers) {
       if (f.joints.size() < 3) {
         return failed(result, "finger " + f.name + " has " + std::to_string(f.joints.size()) +

@@ -13,7 +13,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <span>
+#include <string>
 #include <vector>
+
+#include "graspkit/types.hpp"
 
 #include "graspkit/hand.hpp"
 
@@ -41,6 +44,10 @@ void fingertip_and_jacobian(const FingerModel& finger, std::span<const double> q
 // Total joint count of a hand, and the offset of finger i's first joint in the flat q vector
 // (IkRequest::q_seed_rad, IkResult::q_rad).
 [[nodiscard]] std::size_t joint_count(const HandModel& hand) noexcept;
+
+// Why an IkRequest cannot be served (no hand, one target per finger missing, a seed of the
+// wrong length), or "" when it is well-formed. Shared by the IK plugins.
+[[nodiscard]] std::string check_ik_request(const IkRequest& request);
 [[nodiscard]] std::size_t joint_offset(const HandModel& hand, std::size_t finger) noexcept;
 
 // True when lower - tol <= q_k <= upper + tol for every joint.
