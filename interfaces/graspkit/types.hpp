@@ -122,7 +122,8 @@ struct JointCommand {
 struct JointState {
   std::vector<double> q_rad;
   std::vector<double> qdot_rad_s;
-  double stamp_s = 0.0;
+  double stamp_s = 0.0;              // actuator time: wall clock for hardware, simulated for sim
+  bool busy = false;                 // still executing (moving, settling, a scripted phase)
   std::vector<std::string> faults;  // empty when healthy
 };
 

@@ -1,5 +1,7 @@
+#include <chrono>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "graspkit/interfaces.hpp"
 
@@ -24,9 +26,9 @@ void Actuator::require(State wanted, const char* call) const {
   }
 }
 
-void Actuator::configure() {
+void Actuator::configure(const ActuatorSetup& setup) {
   require(State::kUnconfigured, "configure");
-  on_configure();
+  on_configure(setup);
   state_ = State::kInactive;
 }
 
@@ -59,6 +61,27 @@ JointState Actuator::read() {
     deactivate();
     throw;
   }
+}
+
+void Actuator::wait(double seconds) {
+  require(State::kActive, "wait");
+  try {
+    on_wait(seconds);
+  } catch (...) {
+    deactivate();
+    throw;
+  }
+}
+
+ExecutionReport Actuator::report() {
+  if (state_ == State::kUnconfigured) {
+    throw std::logic_error("Actuator::report needs a configured actuator");
+  }
+  return on_report();
+}
+
+void Actuator::on_wait(double seconds) {
+  if (seconds > 0) std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
 }
 
 void Actuator::deactivate() noexcept {

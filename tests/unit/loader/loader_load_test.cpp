@@ -73,10 +73,10 @@ TEST(LoaderLoad, ActuatorHandleFinalizesBeforeDestroying) {
   test::stage_plugin(dir, "good");
   const PluginLoader loader(only(dir));
   auto actuator = loader.create<Actuator>("counted_actuator", Params{});
-  actuator->configure();
+  actuator->configure(ActuatorSetup{});
   actuator->activate();
   EXPECT_EQ(actuator->state(), Actuator::State::kActive);
-  EXPECT_THROW(actuator->configure(), std::logic_error);  // lifecycle enforced
+  EXPECT_THROW(actuator->configure(ActuatorSetup{}), std::logic_error);  // lifecycle enforced
   actuator.reset();  // finalize() then destroy: no crash, no leak under ASan
 }
 
