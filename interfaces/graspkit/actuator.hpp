@@ -29,6 +29,7 @@ namespace graspkit {
 // the hand (servo data, limits); a simulator needs all of it.
 struct ActuatorSetup {
   std::shared_ptr<const HandModel> hand;
+  std::filesystem::path hand_file;  // the hand YAML (servo ids, offsets, limits): see load_hand
   GraspProblem problem;
   Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();  // palm frame H in the object frame O
   ContactSet contacts;
