@@ -10,8 +10,10 @@ add_library(graspkit_core SHARED
   src/atomic_file.cpp
   src/config.cpp
   src/did_you_mean.cpp
+  src/hand_collision.cpp
   src/library_registry.cpp
   src/manifest.cpp
+  src/palm_placement.cpp
   src/param_binding.cpp
   src/pipeline.cpp
   src/max_psi_plan.cpp

@@ -7,6 +7,8 @@
 #include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/plugin_error.hpp"
 #include "graspkit/core/problem_config.hpp"
+#include "graspkit/geometry/mesh.hpp"
+#include "graspkit/kinematics/forward.hpp"
 #include "graspkit/kinematics/hand_loader.hpp"
 
 namespace graspkit {
@@ -30,10 +32,24 @@ constexpr ParamDecl kHandKeys[] = {
     {.name = "model", .type = ParamType::kString, .default_yaml = nullptr,
      .doc = "hand YAML (names the URDF, the finger chains, fingertips, servos), relative to the "
             "config"},
-    {.name = "palm_xyz", .type = ParamType::kVector, .default_yaml = nullptr, .unit = "m",
-     .doc = "position of the palm frame H in the object frame O"},
+    {.name = "palm_pose", .type = ParamType::kString, .default_yaml = "fixed",
+     .choices = "fixed|auto",
+     .doc = "fixed: palm_xyz and palm_rpy; auto: search palm yaw and height (docs/hand.md)"},
+    {.name = "palm_xyz", .type = ParamType::kVector, .default_yaml = "[]", .unit = "m",
+     .doc = "position of the palm frame H in the object frame O (palm_pose: fixed)"},
     {.name = "palm_rpy", .type = ParamType::kVector, .default_yaml = "[0, 0, 0]", .unit = "rad",
      .doc = "roll, pitch, yaw of H in O (fixed axes x, y, z): R_OH = Rz(yaw) Ry(pitch) Rx(roll)"},
+    {.name = "search_yaw_step", .type = ParamType::kDouble, .default_yaml = "0.0872664626",
+     .unit = "rad", .min = 1e-3, .max = 6.2832, .doc = "palm_pose auto: yaw grid step over [-pi, pi)"},
+    {.name = "search_height", .type = ParamType::kVector, .default_yaml = "[0.05, 0.25]",
+     .unit = "m", .doc = "palm_pose auto: [lowest, highest] palm origin above z = 0 of O"},
+    {.name = "search_height_step", .type = ParamType::kDouble, .default_yaml = "0.0025",
+     .unit = "m", .min = 1e-4, .max = 1.0, .doc = "palm_pose auto: height grid step"},
+    {.name = "clearance", .type = ParamType::kDouble, .default_yaml = "0.0005", .unit = "m",
+     .min = 0.0, .max = 0.1,
+     .doc = "smallest gap between the object and any link but the fingertips"},
+    {.name = "support_plane", .type = ParamType::kBool, .default_yaml = "true",
+     .doc = "the object stands on a table at z = 0 of O: no link may go below it"},
 };
 
 Eigen::Vector3d three(const Params& params, const char* key, const Config& config,
@@ -111,6 +127,17 @@ auto guarded(const StageInfo& stage, F&& call) {
                       "plugin '" + stage.plugin + "' (stage " + stage.stage +
                           ") threw a non-standard exception");
   }
+}
+
+// The object's surface for collision checks: its mesh, or the prism's.
+geometry::TriangleMesh object_surface(const GraspProblem& problem) {
+  geometry::TriangleMesh mesh;
+  if (!problem.mesh.triangles.empty()) {
+    mesh.vertices_m = problem.mesh.vertices_O_m;
+    mesh.triangles = problem.mesh.triangles;
+    return mesh;
+  }
+  return geometry::prism_mesh(problem.prism.polygon_O_m, problem.prism.height_m);
 }
 
 class StageClock {
@@ -193,18 +220,43 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
   }
   if (has_hand) {
     const Params params = bind_params(param_infos(kHandKeys), hand, config, "hand");
+    std::optional<kinematics::HandLoadResult> loaded;
     try {
-      hand_ = std::make_shared<const HandModel>(
-          kinematics::load_hand(config.resolve_path(params.get_string("model"))).hand);
+      loaded = kinematics::load_hand(config.resolve_path(params.get_string("model")));
     } catch (const kinematics::HandLoadError& e) {
       config.fail(hand["model"], "hand.model", e.what());
     }
-    const Eigen::Vector3d xyz = three(params, "palm_xyz", config, hand);
-    const Eigen::Vector3d rpy = three(params, "palm_rpy", config, hand);
-    palm_rpy_ = rpy;
-    X_OH_ = Eigen::Translation3d(xyz) * Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-            Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-            Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX());
+    hand_ = std::make_shared<const HandModel>(loaded->hand);
+    palm_auto_ = params.get_string("palm_pose") == "auto";
+    if (palm_auto_) {
+      if (!ik_) config.fail(hand["palm_pose"], "hand.palm_pose", "auto needs an ik stage");
+      if (hand["palm_xyz"].IsDefined() && !hand["palm_xyz"].IsNull()) {
+        config.fail(hand["palm_xyz"], "hand.palm_xyz", "is searched with palm_pose: auto; remove it");
+      }
+      const std::vector<double>& h = params.get_vector("search_height");
+      if (h.size() != 2 || !(h[0] < h[1])) {
+        config.fail(hand["search_height"], "hand.search_height", "needs [lowest, highest], lowest < highest");
+      }
+      palm_search_.yaw_step_rad = params.get_double("search_yaw_step");
+      palm_search_.height_min_m = h[0];
+      palm_search_.height_max_m = h[1];
+      palm_search_.height_step_m = params.get_double("search_height_step");
+    } else {
+      if (!hand["palm_xyz"].IsDefined() || hand["palm_xyz"].IsNull()) {
+        config.fail(hand, "hand.palm_xyz", "missing: the palm position (or palm_pose: auto)");
+      }
+      const Eigen::Vector3d xyz = three(params, "palm_xyz", config, hand);
+      const Eigen::Vector3d rpy = three(params, "palm_rpy", config, hand);
+      palm_rpy_ = rpy;
+      X_OH_ = Eigen::Translation3d(xyz) * Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+              Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+              Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX());
+    }
+    HandCollisionOptions collision;
+    collision.clearance_m = params.get_double("clearance");
+    collision.support_plane = params.get_bool("support_plane");
+    collision_ = std::make_shared<const HandCollisionChecker>(*loaded, object_surface(problem_),
+                                                              collision);
   }
 }
 
@@ -250,16 +302,50 @@ PlanResult Pipeline::plan() const {
     result.palm_rpy = palm_rpy_;
     for (const FingerModel& f : hand_->fingers) result.joints_per_finger.push_back(f.joints.size());
   }
-  if (ik_) {
+  if (ik_ && palm_auto_) {
     StageClock clock(result.timing, "ik");
-    IkRequest request;
-    request.hand = hand_;
-    const Eigen::Isometry3d X_HO = X_OH_.inverse();
-    for (const Eigen::Vector3d& p_OF : result.fingertip_targets_O) request.p_HF_targets.push_back(X_HO * p_OF);
-    result.ik = guarded(stage("ik"), [&] { return ik_->solve(request); });
+    result.palm_search = guarded(stage("ik"), [&] {
+      return search_palm_pose(hand_, *ik_, *collision_, result.fingertip_targets_O,
+                              result.deformation_m, palm_search_);
+    });
+    if (!result.palm_search->found) {
+      result.reason = "palm: " + result.palm_search->reason;
+      return result;
+    }
+    result.X_OH = result.palm_search->X_OH;
+    result.palm_rpy = result.palm_search->rpy;
+    result.ik = result.palm_search->ik;
+    result.collision = result.palm_search->collision;
+  } else if (ik_) {
+    {
+      StageClock clock(result.timing, "ik");
+      IkRequest request;
+      request.hand = hand_;
+      const Eigen::Isometry3d X_HO = X_OH_.inverse();
+      for (const Eigen::Vector3d& p_OF : result.fingertip_targets_O) request.p_HF_targets.push_back(X_HO * p_OF);
+      result.ik = guarded(stage("ik"), [&] { return ik_->solve(request); });
+    }
     if (result.ik->status != StageStatus::kOk) {
       result.reason = "ik: " + result.ik->reason;
       return result;
+    }
+    StageClock clock(result.timing, "collision");
+    result.collision = collision_->check(X_OH_, result.ik->q_rad, result.deformation_m);
+    if (!result.collision->collision_free) {
+      result.reason = "collision: " + result.collision->reason;
+      return result;
+    }
+  }
+  if (result.ik) {
+    for (std::size_t f = 0; f < hand_->fingers.size(); ++f) {
+      const FingerModel& finger = hand_->fingers[f];
+      const kinematics::FingerPose pose = kinematics::forward_kinematics(
+          finger, std::span<const double>(result.ik->q_rad)
+                      .subspan(kinematics::joint_offset(*hand_, f), finger.joints.size()));
+      std::vector<Eigen::Vector3d> points;
+      for (const Eigen::Isometry3d& X_HJ : pose.X_HJ) points.push_back(result.X_OH * X_HJ.translation());
+      points.push_back(result.X_OH * pose.p_HF);
+      result.finger_points_O.push_back(std::move(points));
     }
   }
   result.feasible = true;

@@ -75,6 +75,13 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
     }
     doc["joint_targets"] = joints;
     doc["reachable"] = r.ik->reachable;
+    json chains = json::array();
+    for (const auto& points : r.finger_points_O) {
+      json chain = json::array();
+      for (const Eigen::Vector3d& p : points) chain.push_back(vec3(p));
+      chains.push_back(chain);
+    }
+    doc["finger_points"] = chains;
     doc["ik"] = {{"status", to_string(r.ik->status)}, {"reason", r.ik->reason},
                  {"residual_m", r.ik->residual_m}};
   } else {
@@ -87,6 +94,30 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
                         {"xyz", vec3(r.X_OH.translation())},
                         {"rpy", vec3(r.palm_rpy)},
                         {"R_OH", rotation}};
+    doc["palm_pose"]["source"] = r.palm_search ? "auto" : "fixed";
+  }
+  if (r.palm_search) {
+    const PalmSearchResult& p = *r.palm_search;
+    doc["palm_search"] = {{"found", p.found},
+                          {"reason", p.reason},
+                          {"joint_margin_rad", p.found ? json(p.joint_margin_rad) : json(nullptr)},
+                          {"poses", p.poses},
+                          {"reachable_poses", p.reachable_poses},
+                          {"collision_checked", p.collision_checked}};
+  }
+  if (r.collision) {
+    const HandCollisionReport& c = *r.collision;
+    json shapes = json::array();
+    for (const ShapeClearance& s : c.shapes) {
+      shapes.push_back({{"link", s.link}, {"fingertip", s.fingertip}, {"object_m", s.object_m},
+                        {"table_m", s.table_m}});
+    }
+    doc["collision"] = {{"collision_free", c.collision_free},
+                        {"reason", c.reason},
+                        {"min_clearance_m", c.min_object_clearance_m},
+                        {"closest_link", c.closest_link},
+                        {"min_table_clearance_m", c.min_table_clearance_m},
+                        {"shapes", shapes}};
   }
   json timing = json::object();
   for (const StageTiming& t : r.timing) timing[t.stage] = t.seconds;

@@ -39,7 +39,7 @@ class GRASPKIT_EXPORT IkSolver {
  public:
   static constexpr const char* kInterfaceName = "graspkit.IkSolver";
   static constexpr unsigned kVersionMajor = 1;
-  static constexpr unsigned kVersionMinor = 0;
+  static constexpr unsigned kVersionMinor = 1;
   virtual ~IkSolver();
   virtual IkResult solve(const IkRequest& request) = 0;
 };

@@ -103,6 +103,12 @@ struct IkRequest {
   std::shared_ptr<const HandModel> hand;
   std::vector<Eigen::Vector3d> p_HF_targets;  // fingertip centres in the palm frame H, m
   std::vector<double> q_seed_rad;             // all fingers' joints in order; empty: preferred
+  // Feasibility only (a search over palm poses): stop at the first finger that cannot reach
+  // and skip the distance-to-workspace computation. That finger's residual is +inf (or the
+  // solver's residual, when it has one anyway); the
+  // fingers after it are not solved (reachable false, residual NaN, q meaningless). Added in
+  // IkSolver 1.1; a 1.0 plugin ignores it and answers in full, which is also correct.
+  bool stop_at_unreachable = false;
 };
 
 struct IkResult {

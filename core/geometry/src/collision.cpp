@@ -209,6 +209,7 @@ struct CollisionObject::Impl {
     fcl::DistanceRequestd request;
     request.enable_nearest_points = false;
     request.enable_signed_distance = false;
+    request.gjk_solver_type = fcl::GST_INDEP;
     fcl::DistanceResultd result;
     fcl::distance(model.get(), fcl::Transform3d::Identity(), &shape, X_O, request, result);
     // FCL may order the pair either way: take the primitive id that belongs to the mesh.
@@ -343,6 +344,63 @@ ShapeDistance CollisionObject::distance_capsule(const V3& p_WS0, const V3& p_WS1
       s0, s1, m.vertices[static_cast<std::size_t>(t[0])],
       m.vertices[static_cast<std::size_t>(t[1])], m.vertices[static_cast<std::size_t>(t[2])]);
   m.finish(out, st.q, st.p, tri, radius_m, st.d == 0.0);
+  return out;
+}
+
+ShapeDistance CollisionObject::distance_cylinder(const V3& p_WS0, const V3& p_WS1,
+                                                 double radius_m) const {
+  ShapeDistance out;
+  if (empty() || !(radius_m >= 0.0) || !std::isfinite(radius_m) || !p_WS0.allFinite() ||
+      !p_WS1.allFinite())
+    return out;
+  const Impl& m = *impl_;
+  const V3 s0 = m.X_OW * p_WS0, s1 = m.X_OW * p_WS1;
+  const V3 axis = s1 - s0;
+  const double length = axis.norm();
+  if (length == 0.0) return out;
+  const fcl::Cylinderd cylinder(radius_m, length);
+  fcl::Transform3d X = fcl::Transform3d::Identity();
+  X.linear() = Eigen::Quaterniond::FromTwoVectors(V3::UnitZ(), axis / length).toRotationMatrix();
+  X.translation() = 0.5 * (s0 + s1);
+  // One distance query: FCL reports min_distance <= 0 (an unspecified negative number) when the
+  // cylinder touches the surface, the gap otherwise.
+  fcl::DistanceRequestd request;
+  request.enable_nearest_points = true;
+  request.gjk_solver_type = fcl::GST_INDEP;
+  // FCL's default (1e-6) leaves errors of a few micrometres on curved rims; 1e-9 costs ~10 %.
+  request.distance_tolerance = 1e-9;
+  fcl::DistanceResultd result;
+  fcl::distance(m.model.get(), fcl::Transform3d::Identity(), &cylinder, X, request, result);
+  const bool mesh_first = result.o1 == m.model.get();
+  const int tri = mesh_first ? static_cast<int>(result.b1) : static_cast<int>(result.b2);
+  bool touching = result.min_distance <= 0.0;
+  bool inside = false;
+  if (!touching && m.closed && tri >= 0) {
+    // Apart from the surface: inside the solid when the gap points against the outward normal of
+    // the nearest triangle (a cylinder wholly inside touches no triangle).
+    const V3 p_A = mesh_first ? result.nearest_points[0] : result.nearest_points[1];
+    const V3 p_B = mesh_first ? result.nearest_points[1] : result.nearest_points[0];
+    inside = (p_B - p_A).dot(m.face_normal[static_cast<std::size_t>(tri)]) < 0.0;
+  }
+  out.ok = true;
+  if (touching || inside) {
+    // FCL gives no depth for mesh-shape pairs; the inscribed capsule's depth is a lower bound.
+    const ShapeDistance core = distance_capsule(p_WS0, p_WS1, std::min(radius_m, 0.5 * length));
+    out.penetrating = true;
+    out.depth_m = std::max(core.penetrating ? core.depth_m : 0.0, 1e-9);
+    out.signed_distance_m = -out.depth_m;
+    out.p_OA = core.p_OA;
+    out.p_OB = core.p_OB;
+    out.triangle = core.triangle;
+  } else {
+    out.distance_m = result.min_distance;
+    out.signed_distance_m = out.distance_m;
+    out.p_OA = mesh_first ? result.nearest_points[0] : result.nearest_points[1];
+    out.p_OB = mesh_first ? result.nearest_points[1] : result.nearest_points[0];
+    out.triangle = tri >= 0 ? m.original_index[static_cast<std::size_t>(tri)] : -1;
+  }
+  out.p_WA = m.X_WO * out.p_OA;
+  out.p_WB = m.X_WO * out.p_OB;
   return out;
 }
 

@@ -209,10 +209,22 @@ class AnalyticIk final : public IkSolver {
       const std::size_t off = kinematics::joint_offset(hand, i);
       const double* ref = request.q_seed_rad.empty() ? preferred(hand, i)
                                                      : request.q_seed_rad.data() + off;
-      const FingerSolution s = solve_finger(planar[i], f, request.p_HF_targets[i], ref);
+      const FingerSolution s = solve_finger(planar[i], f, request.p_HF_targets[i], ref,
+                                            !request.stop_at_unreachable);
       std::copy(s.q.begin(), s.q.end(), result.q_rad.begin() + static_cast<std::ptrdiff_t>(off));
       result.residual_m[i] = s.residual;
       result.reachable[i] = s.residual <= reach_tol_;
+      if (!result.reachable[i] && request.stop_at_unreachable) {
+        for (std::size_t k = i + 1; k < nf; ++k) {
+          result.residual_m[k] = std::numeric_limits<double>::quiet_NaN();
+          const std::size_t o = kinematics::joint_offset(hand, k);
+          const double* p = preferred(hand, k);
+          std::copy(p, p + 3, result.q_rad.begin() + static_cast<std::ptrdiff_t>(o));
+        }
+        result.status = StageStatus::kInfeasible;
+        result.reason = "finger " + f.name + " cannot reach its target (search stopped there)";
+        return result;
+      }
       if (!result.reachable[i]) {
         std::ostringstream msg;
         msg << (unreachable.empty() ? "" : "; ") << "finger " << f.name
@@ -229,8 +241,10 @@ class AnalyticIk final : public IkSolver {
   }
 
  private:
+  // distance: when unreachable, find the distance to the workspace (else residual = +inf).
   FingerSolution solve_finger(const PlanarFinger& pf, const FingerModel& f,
-                              const Eigen::Vector3d& target, const double* ref) const {
+                              const Eigen::Vector3d& target, const double* ref,
+                              bool distance) const {
     std::array<Q3, 4> q{};
     std::array<bool, 4> inside{};
     bool exact = false;
@@ -253,6 +267,10 @@ class AnalyticIk final : public IkSolver {
     }
     // Not reachable within the limits: the best bounded descent from each branch and from ref.
     best.residual = std::numeric_limits<double>::infinity();
+    if (!distance) {
+      std::copy(ref, ref + 3, best.q.begin());
+      return best;
+    }
     std::array<Q3, 5> starts{};
     for (int b = 0; b < n; ++b) starts[b] = q[b];
     for (std::size_t k = 0; k < 3; ++k) starts[4][k] = ref[k];

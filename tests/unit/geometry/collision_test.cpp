@@ -2,7 +2,6 @@
 // object frame and after moving the object (the frames are what FCL gets wrong most easily).
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -196,38 +195,65 @@ TEST(Collision, InvalidQueries) {
               kPosed);
 }
 
-TEST(Collision, TimingOnATenThousandTriangleCylinder) {
+// Accuracy on a fine mesh (the speed is in tests/bench/bench_hand.cpp).
+TEST(Collision, DistancesOnATenThousandTriangleCylinder) {
   std::vector<V2> circle;
   for (int i = 0; i < 2500; ++i)
     circle.emplace_back(0.04 * std::cos(2 * M_PI * i / 2500), 0.04 * std::sin(2 * M_PI * i / 2500));
-  const auto t0 = std::chrono::steady_clock::now();
   const CollisionObject obj(prism_mesh(circle, 0.1));
-  const double build_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  const int reps = 2000;
+  const int reps = 200;
   double sum = 0.0;
-  const auto t1 = std::chrono::steady_clock::now();
   for (int i = 0; i < reps; ++i) {
-    const double a = 0.01 * i;
-    sum += obj.distance_sphere(V3(0.06 * std::cos(a), 0.06 * std::sin(a), 0.05), 0.012).distance_m;
-  }
-  const double sphere_us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t1).count() /
-      reps;
-  const auto t2 = std::chrono::steady_clock::now();
-  for (int i = 0; i < reps; ++i) {
-    const double a = 0.01 * i;
+    const double a = 0.1 * i;
     const V3 p(0.06 * std::cos(a), 0.06 * std::sin(a), 0.05);
+    sum += obj.distance_sphere(p, 0.012).distance_m;
     sum += obj.distance_capsule(p, p + V3(0, 0, 0.02), 0.012).distance_m;
   }
-  const double capsule_us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t2).count() /
-      reps;
   // Gap 0.06 - 0.04 - 0.012 = 8 mm, plus at most the chord sagitta 0.04 (1 - cos(pi/2500))
   // = 3.2e-8.
   EXPECT_NEAR(sum / (2 * reps), 0.008, 4e-8);
-  std::printf("[ timing   ] 9996 triangles: BVH build %.2f ms, sphere %.1f us, capsule %.1f us\n",
-              build_ms, sphere_us, capsule_us);
+}
+
+// Cylinders go through FCL's GJK: distances to its tolerance, penetration as a flag.
+TEST(Collision, CylinderAboveBesideAndInsideTheCube) {
+  const CollisionObject obj(cube());
+  constexpr double kGjk = 1e-6;
+  // A flat disk (r 30 mm, 4 mm thick) 5 mm above the top face: a capsule around it would reach
+  // 30 mm further down and "collide".
+  const ShapeDistance above =
+      obj.distance_cylinder(V3(0.02, 0.02, kA + 0.005), V3(0.02, 0.02, kA + 0.009), 0.03);
+  ASSERT_TRUE(above.ok);
+  EXPECT_FALSE(above.penetrating);
+  EXPECT_NEAR(above.distance_m, 0.005, kGjk);
+  EXPECT_NEAR(above.p_OA.z(), kA, kGjk);
+  // Lying beside the x = a face, axis along y: the gap is the rim's 3 mm.
+  const ShapeDistance beside =
+      obj.distance_cylinder(V3(kA + 0.008, 0.01, 0.02), V3(kA + 0.008, 0.03, 0.02), 0.005);
+  EXPECT_NEAR(beside.distance_m, 0.003, kGjk);
+  // Pointing away from the top edge x = a, z = a at 45 degrees: its end cap faces the edge
+  // head on, so the nearest point is the cap's centre, sqrt(2) * 1 cm away (every rim point is
+  // sqrt(2 * 0.01^2 + r^2) away).
+  const double r = 0.004;
+  const V3 end(kA + 0.01, 0.02, kA + 0.01);
+  const V3 dir = V3(1, 0, 1).normalized();
+  const ShapeDistance tilted = obj.distance_cylinder(end, end + 0.02 * dir, r);
+  EXPECT_NEAR(tilted.distance_m, std::sqrt(2.0) * 0.01, kGjk);
+  // Through the top face, and wholly inside (touching no triangle): both penetrate.
+  EXPECT_TRUE(obj.distance_cylinder(V3(0.02, 0.02, kA - 0.002), V3(0.02, 0.02, kA + 0.01), 0.005)
+                  .penetrating);
+  const ShapeDistance inside =
+      obj.distance_cylinder(V3(0.02, 0.02, 0.015), V3(0.02, 0.02, 0.025), 0.005);
+  EXPECT_TRUE(inside.penetrating);
+  EXPECT_GT(inside.depth_m, 0.0);
+  EXPECT_LT(inside.signed_distance_m, 0.0);
+  // The same answers after moving the cube.
+  CollisionObject posed(cube());
+  posed.set_pose(some_pose());
+  EXPECT_NEAR(posed.distance_cylinder(some_pose() * V3(0.02, 0.02, kA + 0.005),
+                                      some_pose() * V3(0.02, 0.02, kA + 0.009), 0.03)
+                  .distance_m,
+              0.005, kGjk);
+  EXPECT_FALSE(obj.distance_cylinder(V3::Zero(), V3::Zero(), 0.01).ok);  // no axis
 }
 
 }  // namespace

@@ -5,6 +5,9 @@ graspkit_add_gtest(kinematics_fk_test SOURCES forward_test.cpp LIBS graspkit_kin
 # The IK test uses kinematics through libgraspkit, as the plugins do (the objects are in it).
 graspkit_add_gtest(kinematics_ik_test SOURCES ik_test.cpp LIBS graspkit::core)
 add_dependencies(kinematics_ik_test graspkit_ik_analytic graspkit_ik_nlopt)
-foreach(_t kinematics_hand_test kinematics_fk_test kinematics_ik_test)
+graspkit_add_gtest(kinematics_palm_test SOURCES palm_placement_test.cpp LIBS graspkit::core)
+add_dependencies(kinematics_palm_test graspkit_ik_analytic graspkit_ik_nlopt graspkit_fixed
+                 graspkit_pinv_polygon graspkit_contact_margin)
+foreach(_t kinematics_hand_test kinematics_fk_test kinematics_ik_test kinematics_palm_test)
   target_compile_definitions(${_t} PRIVATE KINEMATICS_REPO_DIR="${_kinematics_repo}")
 endforeach()

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "graspkit/core/config.hpp"
+#include "graspkit/core/palm_placement.hpp"
 #include "graspkit/core/plugin_loader.hpp"
 #include "graspkit/interfaces.hpp"
 
@@ -42,7 +43,12 @@ struct PlanResult {
   Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
   Eigen::Vector3d palm_rpy = Eigen::Vector3d::Zero();  // as configured: X_OH's rotation
   std::optional<IkResult> ik;
+  std::optional<PalmSearchResult> palm_search;    // hand.palm_pose: auto
+  std::optional<HandCollisionReport> collision;  // the hand at the joint targets vs the object
   std::vector<std::size_t> joints_per_finger;
+  // Per finger, in O at the joint targets: each joint's origin, then the fingertip centre (for
+  // plots and for checking the plan by eye).
+  std::vector<std::vector<Eigen::Vector3d>> finger_points_O;
   std::vector<StageTiming> timing;
 };
 
@@ -69,6 +75,9 @@ class Pipeline {
   std::shared_ptr<const HandModel> hand_;
   Eigen::Isometry3d X_OH_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d palm_rpy_ = Eigen::Vector3d::Zero();
+  bool palm_auto_ = false;
+  PalmSearchOptions palm_search_;
+  std::shared_ptr<const HandCollisionChecker> collision_;
 };
 
 // Loader options for a config: its plugin_paths plus the environment and default folders.

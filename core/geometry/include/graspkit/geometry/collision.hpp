@@ -1,5 +1,6 @@
 #pragma once
-// Distances between a fingertip-like shape (sphere, capsule) and an object mesh, through FCL.
+// Distances between a fingertip-like shape (sphere, capsule) or a link (cylinder) and an object
+// mesh, through FCL.
 //
 // FCL is hidden behind a pimpl: including this header pulls in no FCL header.
 //
@@ -78,6 +79,15 @@ class CollisionObject {
   // Capsule: the segment p_WS0 -> p_WS1 (may be equal: then a sphere) swept by radius_m >= 0.
   [[nodiscard]] ShapeDistance distance_capsule(const Eigen::Vector3d& p_WS0,
                                                const Eigen::Vector3d& p_WS1, double radius_m) const;
+  // Cylinder between the cap centres p_WS0 and p_WS1 (distinct), radius_m >= 0, through FCL's
+  // GJK: distance_m when apart (to GJK's tolerance, better than 1e-6 m in the tests, not exact
+  // like the two above);
+  // when it intersects the surface, or its centre is inside a closed solid, penetrating is true
+  // and depth_m is only a lower bound (that of the inscribed capsule, at least 1e-9 m). For
+  // flat cylinders (a palm disk) where the enclosing capsule would be far too conservative.
+  [[nodiscard]] ShapeDistance distance_cylinder(const Eigen::Vector3d& p_WS0,
+                                                const Eigen::Vector3d& p_WS1,
+                                                double radius_m) const;
 
  private:
   struct Impl;
