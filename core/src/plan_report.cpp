@@ -110,6 +110,7 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
     json shapes = json::array();
     for (const ShapeClearance& s : c.shapes) {
       shapes.push_back({{"link", s.link}, {"fingertip", s.fingertip}, {"object_m", s.object_m},
+                        {"exact", s.exact},
                         {"table_m", s.table_m}});
     }
     doc["collision"] = {{"collision_free", c.collision_free},
@@ -130,11 +131,15 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
   }
   doc["stages"] = stages;
   const GraspProblem& p = r.problem;
+  // The cross-section the planar planners used (the prism, or the mesh's slice), m.
+  json polygon = json::array();
+  for (const Eigen::Vector2d& v : p.prism.polygon_O_m) polygon.push_back({v.x(), v.y()});
   doc["problem"] = {{"fingertip", {{"radius", p.fingertip.radius_m},
                                    {"stiffness", p.fingertip.stiffness_n_per_m2}}},
                     {"grasp", {{"friction", p.friction}, {"f_max", p.f_max_n}, {"phi", p.phi_rad},
                                {"contact_height", p.contact_height_m}}},
-                    {"object", {{"mass", p.object_mass_kg}}}};
+                    {"object", {{"mass", p.object_mass_kg}, {"polygon", polygon},
+                                {"height", p.prism.height_m}}}};
   return doc.dump(2) + "\n";
 }
 
