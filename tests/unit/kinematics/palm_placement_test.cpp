@@ -13,6 +13,7 @@
 #include "graspkit/core/pipeline.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/kinematics/forward.hpp"
+#include "../../support/temp_dir.hpp"
 
 namespace graspkit {
 namespace {
@@ -228,6 +229,30 @@ TEST(IkFeasibilityOnly, SameVerdictAsTheFullSolve) {
       for (std::size_t k = first + 1; k < 3; ++k) EXPECT_TRUE(std::isnan(b.residual_m[k]));
     }
     EXPECT_GT(stopped, 5) << name;  // the sample set exercises the early exit
+  }
+}
+
+// The same grasp on the pentagon given as an STL (object.mesh): the slice at 28 mm is the
+// prism's polygon (to float32 rounding), so the plan, the collision check (now on the mesh) and
+// the palm search give the same joint targets.
+TEST(MeshObject, PaperGraspOnThePentagonStl) {
+  const PlanResult prism = plan({});
+  test::TempDir dir;
+  const std::filesystem::path stl = dir.path() / "pentagon.stl";
+  ASSERT_TRUE(geometry::write_stl(paper_prism(prism), stl).ok);
+  std::vector<std::string> mesh = {"object.prism=null", "object.mesh={file: " + stl.string() + "}"};
+  for (bool automatic : {false, true}) {
+    std::vector<std::string> overrides = mesh;
+    if (automatic) overrides.insert(overrides.end(), kAuto.begin(), kAuto.end());
+    const PlanResult r = plan(overrides);
+    const PlanResult& ref = automatic ? plan(kAuto) : prism;
+    ASSERT_TRUE(r.feasible) << r.reason;
+    EXPECT_FALSE(r.problem.mesh.triangles.empty());
+    ASSERT_TRUE(r.collision && r.collision->collision_free);
+    ASSERT_EQ(r.ik->q_rad.size(), 9u);
+    // float32 vertices move the faces by < 1e-8 m; the joint angles follow within 1e-6 rad.
+    for (std::size_t k = 0; k < 9; ++k) EXPECT_NEAR(r.ik->q_rad[k], ref.ik->q_rad[k], 1e-6) << k;
+    EXPECT_NEAR((r.X_OH.matrix() - ref.X_OH.matrix()).norm(), 0.0, 1e-12);
   }
 }
 
