@@ -41,6 +41,7 @@ include(GraspkitPlugin)
 
 add_subdirectory(interfaces)
 add_subdirectory(core)
+add_subdirectory(drivers/herkulex)
 add_subdirectory(apps/graspkit)
 add_subdirectory(plugins)
 
