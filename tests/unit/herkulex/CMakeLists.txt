@@ -7,3 +7,6 @@ graspkit_add_gtest(herkulex_emulator_test SOURCES emulator_test.cpp LIBS graspki
 graspkit_add_gtest(herkulex_actuator_test SOURCES actuator_test.cpp
                    LIBS graspkit::core graspkit::herkulex)
 add_dependencies(herkulex_actuator_test graspkit_actuator_herkulex)
+graspkit_add_gtest(herkulex_signal_test SOURCES signal_test.cpp
+                   LIBS graspkit::core graspkit::herkulex)
+add_dependencies(herkulex_signal_test graspkit_actuator_herkulex)
