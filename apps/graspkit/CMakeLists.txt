@@ -2,8 +2,9 @@ add_executable(graspkit_app
   main.cpp
   exit_codes.cpp
   plan_command.cpp
-  plugins_command.cpp)
+  plugins_command.cpp
+  servo_command.cpp)
 set_target_properties(graspkit_app PROPERTIES OUTPUT_NAME graspkit EXPORT_NAME graspkit
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_link_libraries(graspkit_app PRIVATE graspkit::core CLI11::CLI11 spdlog::spdlog fmt::fmt
+target_link_libraries(graspkit_app PRIVATE graspkit::core graspkit::herkulex CLI11::CLI11 spdlog::spdlog fmt::fmt
                                            graspkit_warnings)
