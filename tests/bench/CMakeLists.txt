@@ -6,3 +6,7 @@ add_dependencies(bench_paper_planner graspkit_fixed graspkit_pinv_polygon graspk
                  graspkit_exact_max_psi)
 # A smoke run so that the benchmarks keep working; the numbers come from scripts/bench.
 add_test(NAME bench.smoke COMMAND bench_paper_planner --benchmark_min_time=0.001)
+
+add_executable(bench_servo bench_servo.cpp)
+target_link_libraries(bench_servo PRIVATE graspkit::herkulex benchmark::benchmark graspkit_warnings)
+add_test(NAME bench.servo_smoke COMMAND bench_servo --benchmark_min_time=0.001)
