@@ -36,3 +36,16 @@ foreach(mode eq15 eq16)
                        PASS_REGULAR_EXPRESSION "all 10 keys match the reference")
 endforeach()
 graspkit_cli_test(plan_default 0 "method +max_psi" plan ${PROJECT_SOURCE_DIR}/configs/default.yaml)
+
+# The servo command (issue 8); the driver itself is tested in tests/unit/herkulex.
+graspkit_cli_test(servo_move_dry_run 0 "tx FF FF 0C FE 06 82 7C 2D 58 02 04 04"
+                  servo move --dry-run --port none --id 4 --count 600 --playtime 0.5)
+graspkit_cli_test(servo_move_out_of_range 3 "goal count 1010 is outside DRS-0201's default limits 21..1002"
+                  servo move --dry-run --port none --id 4 --count 1010)
+graspkit_cli_test(servo_scan_no_port 3 "serial port /nonexistent/tty: cannot open: No such file"
+                  servo scan --port /nonexistent/tty)
+graspkit_cli_test(servo_emulate_bad_fault 3 "unknown kind 'melt'" servo emulate --faults 3:melt)
+graspkit_cli_test(plugins_show_herkulex 0 "limit_policy +string +refuse" plugins show herkulex)
+add_test(NAME cli.servo_emulate_scan_move
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/servo_emulate.sh" $<TARGET_FILE:graspkit_app>)
+set_tests_properties(cli.servo_emulate_scan_move PROPERTIES TIMEOUT 30)
