@@ -37,7 +37,8 @@ void add_bus_options(CLI::App* cmd, BusArgs& a, bool port_required = true) {
   auto* port = cmd->add_option("--port", a.port, "serial device, e.g. /dev/ttyUSB0");
   if (port_required) port->required();
   cmd->add_option("--baud", a.baud, "baud rate: " + hx::supported_bauds_text())
-      ->check(CLI::IsMember(std::vector<int>(std::begin(hx::kBaudRates), std::end(hx::kBaudRates))));
+      ->check(
+          CLI::IsMember(std::vector<int>(std::begin(hx::kBaudRates), std::end(hx::kBaudRates))));
   cmd->add_option("--timeout", a.timeout_s, "seconds to wait for one answer")
       ->check(CLI::Range(0.001, 1.0));
   cmd->add_option("--retries", a.retries, "extra attempts for reads")->check(CLI::Range(0, 10));
@@ -80,7 +81,8 @@ std::optional<ServoInfo> probe(hx::Bus& bus, std::uint8_t id, bool full) {
   s.error = st->error;
   s.detail = st->detail;
   const auto model = read_model(bus, id, s.model);
-  if (auto r = bus.ram_read(id, hx::ram::kStatusError, hx::ram::kCalibratedPosition + 2 - hx::ram::kStatusError)) {
+  if (auto r = bus.ram_read(id, hx::ram::kStatusError,
+                            hx::ram::kCalibratedPosition + 2 - hx::ram::kStatusError)) {
     const auto& b = r->bytes;
     const int lo = hx::ram::kCalibratedPosition - hx::ram::kStatusError;
     const int raw = b[lo] | (b[lo + 1] << 8);
@@ -88,7 +90,8 @@ std::optional<ServoInfo> probe(hx::Bus& bus, std::uint8_t id, bool full) {
     if (model) s.angle_deg = (*s.count - model->center_count) * model->deg_per_count;
     if (full) {
       s.torque = b[hx::ram::kTorqueControl - hx::ram::kStatusError];
-      if (model && model->voltage_known) s.volts = 0.074 * b[hx::ram::kVoltage - hx::ram::kStatusError];
+      if (model && model->voltage_known)
+        s.volts = 0.074 * b[hx::ram::kVoltage - hx::ram::kStatusError];
       s.temperature_raw = b[hx::ram::kTemperature - hx::ram::kStatusError];
     }
   }
@@ -111,13 +114,14 @@ nlohmann::json to_json(const ServoInfo& s) {
 }
 
 void print_row(const ServoInfo& s) {
-  fmt::print("{:>4}  {:<9} {:>6} {:>8.1f}  {:<24} {}\n", s.id, s.model, s.count ? std::to_string(*s.count) : "?",
-             s.angle_deg.value_or(NAN), s.error ? hx::error_bits_text(s.error) : "ok",
-             hx::detail_bits_text(s.detail));
+  fmt::print("{:>4}  {:<9} {:>6} {:>8.1f}  {:<24} {}\n", s.id, s.model,
+             s.count ? std::to_string(*s.count) : "?", s.angle_deg.value_or(NAN),
+             s.error ? hx::error_bits_text(s.error) : "ok", hx::detail_bits_text(s.detail));
 }
 
 std::uint8_t checked_id(int id) {
-  if (id < 0 || id > hx::kMaxServoId) throw std::invalid_argument(fmt::format("--id {} is not 0..253", id));
+  if (id < 0 || id > hx::kMaxServoId)
+    throw std::invalid_argument(fmt::format("--id {} is not 0..253", id));
   return static_cast<std::uint8_t>(id);
 }
 
@@ -146,7 +150,8 @@ void add_scan(CLI::App* servo, int& exit_code) {
         for (const auto& s : found) all.push_back(to_json(s));
         fmt::print("{}\n", all.dump(2));
       } else if (!found.empty()) {
-        fmt::print("{:>4}  {:<9} {:>6} {:>8}  {:<24} {}\n", "id", "model", "count", "deg", "status", "detail");
+        fmt::print("{:>4}  {:<9} {:>6} {:>8}  {:<24} {}\n", "id", "model", "count", "deg", "status",
+                   "detail");
         for (const auto& s : found) print_row(s);
       }
       if (found.empty()) {
@@ -166,7 +171,8 @@ void add_read(CLI::App* servo, int& exit_code) {
     int id = 0;
   };
   auto a = std::make_shared<Args>();
-  CLI::App* cmd = servo->add_subcommand("read", "Status, position, voltage, temperature of one servo");
+  CLI::App* cmd =
+      servo->add_subcommand("read", "Status, position, voltage, temperature of one servo");
   add_bus_options(cmd, *a);
   cmd->add_option("--id", a->id, "servo id")->required();
   cmd->add_flag("--json", a->json, "print JSON");
@@ -175,17 +181,21 @@ void add_read(CLI::App* servo, int& exit_code) {
       auto bus = open_bus(*a);
       const auto s = probe(*bus, checked_id(a->id), true);
       if (a->dry_run) return kOk;
-      if (!s) throw std::runtime_error(fmt::format("no answer from servo {} on {}", a->id, bus->transport().description()));
+      if (!s)
+        throw std::runtime_error(
+            fmt::format("no answer from servo {} on {}", a->id, bus->transport().description()));
       if (a->json) {
         fmt::print("{}\n", to_json(*s).dump(2));
       } else {
-        fmt::print("id {}  model {}  count {}  angle {:.1f} deg  torque {}  voltage {}  temperature raw {}\n"
-                   "status_error 0x{:02X} {}\nstatus_detail 0x{:02X} {}\n",
-                   s->id, s->model, s->count.value_or(-1), s->angle_deg.value_or(NAN),
-                   s->torque ? fmt::format("0x{:02X}", *s->torque) : "?",
-                   s->volts ? fmt::format("{:.2f} V", *s->volts) : "?", s->temperature_raw.value_or(-1),
-                   s->error, s->error ? hx::error_bits_text(s->error) : "ok", s->detail,
-                   hx::detail_bits_text(s->detail));
+        fmt::print(
+            "id {}  model {}  count {}  angle {:.1f} deg  torque {}  voltage {}  temperature raw "
+            "{}\n"
+            "status_error 0x{:02X} {}\nstatus_detail 0x{:02X} {}\n",
+            s->id, s->model, s->count.value_or(-1), s->angle_deg.value_or(NAN),
+            s->torque ? fmt::format("0x{:02X}", *s->torque) : "?",
+            s->volts ? fmt::format("{:.2f} V", *s->volts) : "?", s->temperature_raw.value_or(-1),
+            s->error, s->error ? hx::error_bits_text(s->error) : "ok", s->detail,
+            hx::detail_bits_text(s->detail));
       }
       return kOk;
     });
@@ -221,15 +231,21 @@ void add_move(CLI::App* servo, int& exit_code) {
       std::string name = a->model;
       std::optional<hx::ModelSpec> model = hx::model_by_name(a->model);
       if (!a->dry_run) {
-        if (!bus->stat(id)) throw std::runtime_error(fmt::format("no answer from servo {} on {}", a->id, bus->transport().description()));
+        if (!bus->stat(id))
+          throw std::runtime_error(
+              fmt::format("no answer from servo {} on {}", a->id, bus->transport().description()));
         model = read_model(*bus, id, name);
       }
-      if (!model) throw std::runtime_error("servo " + std::to_string(a->id) + ": unknown model " + name);
-      const int goal = a->count ? *a->count
-                                : static_cast<int>(std::lround(model->center_count + *a->deg / model->deg_per_count));
+      if (!model)
+        throw std::runtime_error("servo " + std::to_string(a->id) + ": unknown model " + name);
+      const int goal =
+          a->count
+              ? *a->count
+              : static_cast<int>(std::lround(model->center_count + *a->deg / model->deg_per_count));
       if (goal < model->default_min_count || goal > model->default_max_count) {
-        throw std::invalid_argument(fmt::format("goal count {} is outside {}'s default limits {}..{}", goal,
-                                                model->name, model->default_min_count, model->default_max_count));
+        throw std::invalid_argument(
+            fmt::format("goal count {} is outside {}'s default limits {}..{}", goal, model->name,
+                        model->default_min_count, model->default_max_count));
       }
       const std::uint8_t zero2[] = {0, 0};
       bus->send(hx::encode_ram_write(id, hx::ram::kStatusError, zero2));
@@ -247,9 +263,10 @@ void add_move(CLI::App* servo, int& exit_code) {
         do {
           std::this_thread::sleep_for(std::chrono::milliseconds(20));
           s = probe(*bus, id, false);
-        } while (s && !(s->error & ~hx::error_bit::kInvalidPacket) &&
-                 !(s->detail & hx::detail_bit::kInPosition && !(s->detail & hx::detail_bit::kMoving)) &&
-                 std::chrono::steady_clock::now() < until);
+        } while (
+            s && !(s->error & ~hx::error_bit::kInvalidPacket) &&
+            !(s->detail & hx::detail_bit::kInPosition && !(s->detail & hx::detail_bit::kMoving)) &&
+            std::chrono::steady_clock::now() < until);
         if (!s) throw std::runtime_error(fmt::format("servo {} stopped answering", a->id));
         fmt::print("id {}  goal {}  reached {}  status {}\n", a->id, goal, s->count.value_or(-1),
                    s->error ? hx::error_bits_text(s->error) : "ok");
@@ -276,15 +293,18 @@ void add_torque_off(CLI::App* servo, int& exit_code) {
       bus->send(hx::encode_torque(id, hx::kTorqueFree));
       if (a->dry_run || !a->id) return kOk;
       const auto st = bus->stat(id);
-      if (!st) throw std::runtime_error(fmt::format("servo {} did not answer after torque off", *a->id));
-      if (st->detail & hx::detail_bit::kMotorOn) throw std::runtime_error(fmt::format("servo {} still reports motor on", *a->id));
+      if (!st)
+        throw std::runtime_error(fmt::format("servo {} did not answer after torque off", *a->id));
+      if (st->detail & hx::detail_bit::kMotorOn)
+        throw std::runtime_error(fmt::format("servo {} still reports motor on", *a->id));
       fmt::print("id {}  torque off\n", *a->id);
       return kOk;
     });
   });
 }
 
-// "5:overload", "3:no_answer@2", "7:corrupt_checksum:1", "4:delayed_bytes:0.05", "2:voltage_drop:5.5@1"
+// "5:overload", "3:no_answer@2", "7:corrupt_checksum:1", "4:delayed_bytes:0.05",
+// "2:voltage_drop:5.5@1"
 std::pair<double, std::pair<int, hx::Fault>> parse_fault(const std::string& text) {
   std::string spec = text;
   double at = 0;
@@ -293,7 +313,8 @@ std::pair<double, std::pair<int, hx::Fault>> parse_fault(const std::string& text
     spec = spec.substr(0, p);
   }
   const auto c1 = spec.find(':');
-  if (c1 == std::string::npos) throw std::invalid_argument("--faults '" + text + "': expected ID:KIND[:VALUE][@SECONDS]");
+  if (c1 == std::string::npos)
+    throw std::invalid_argument("--faults '" + text + "': expected ID:KIND[:VALUE][@SECONDS]");
   const int id = std::stoi(spec.substr(0, c1));
   std::string kind = spec.substr(c1 + 1), value;
   if (const auto c2 = kind.find(':'); c2 != std::string::npos) {
@@ -315,8 +336,9 @@ std::pair<double, std::pair<int, hx::Fault>> parse_fault(const std::string& text
     f.kind = hx::FaultKind::kVoltageDrop;
     if (!value.empty()) f.volts = std::stod(value);
   } else {
-    throw std::invalid_argument("--faults '" + text + "': unknown kind '" + kind +
-                                "' (no_answer, corrupt_checksum, delayed_bytes, overload, voltage_drop)");
+    throw std::invalid_argument(
+        "--faults '" + text + "': unknown kind '" + kind +
+        "' (no_answer, corrupt_checksum, delayed_bytes, overload, voltage_drop)");
   }
   return {at, {id, f}};
 }
@@ -330,21 +352,28 @@ void add_emulate(CLI::App* servo, int& exit_code) {
     std::vector<std::string> faults;
   };
   auto a = std::make_shared<Args>();
-  CLI::App* cmd = servo->add_subcommand("emulate", "Run the servo-bus emulator on a pty until Ctrl-C");
+  CLI::App* cmd =
+      servo->add_subcommand("emulate", "Run the servo-bus emulator on a pty until Ctrl-C");
   cmd->add_option("--servos", a->servos, "number of servos")->check(CLI::Range(1, 254));
   cmd->add_option("--first-id", a->first_id, "id of the first servo")->check(CLI::Range(0, 253));
-  cmd->add_option("--model", a->model, "DRS-0101, DRS-0201, DRS-0401, DRS-0601, DRS-0402, DRS-0602");
+  cmd->add_option("--model", a->model,
+                  "DRS-0101, DRS-0201, DRS-0401, DRS-0601, DRS-0402, DRS-0602");
   cmd->add_option("--baud", a->baud, "baud rate the wire pacing models");
   cmd->add_flag("--no-pacing", a->no_pacing, "answer at once instead of at the wire's pace");
   cmd->add_option("--time-scale", a->time_scale, "servo motion runs this many times faster")
       ->check(CLI::Range(0.01, 1000.0));
-  cmd->add_option("--faults", a->faults, "ID:KIND[:VALUE][@SECONDS], comma-separated")->delimiter(',');
+  cmd->add_option("--faults", a->faults, "ID:KIND[:VALUE][@SECONDS], comma-separated")
+      ->delimiter(',');
   cmd->callback([a, &exit_code] {
     exit_code = run_guarded([&] {
       std::vector<std::pair<double, std::pair<int, hx::Fault>>> faults;
       for (const auto& f : a->faults) faults.push_back(parse_fault(f));
-      hx::Emulator emu({.servo_count = a->servos, .first_id = a->first_id, .model = a->model,
-                        .baud = a->baud, .wire_pacing = !a->no_pacing, .time_scale = a->time_scale});
+      hx::Emulator emu({.servo_count = a->servos,
+                        .first_id = a->first_id,
+                        .model = a->model,
+                        .baud = a->baud,
+                        .wire_pacing = !a->no_pacing,
+                        .time_scale = a->time_scale});
       for (const auto& [at, f] : faults) {
         const auto ids = emu.ids();
         if (std::find(ids.begin(), ids.end(), f.first) == ids.end()) {
@@ -360,15 +389,16 @@ void add_emulate(CLI::App* servo, int& exit_code) {
       emu.start();
       fmt::print("{}\n", emu.port_path());
       std::fflush(stdout);
-      fmt::print(stderr, "graspkit: emulating {} x {} (ids {}..{}) on {}; Ctrl-C stops\n", a->servos, a->model,
-                 a->first_id, a->first_id + a->servos - 1, emu.port_path());
+      fmt::print(stderr, "graspkit: emulating {} x {} (ids {}..{}) on {}; Ctrl-C stops\n",
+                 a->servos, a->model, a->first_id, a->first_id + a->servos - 1, emu.port_path());
       const auto t0 = std::chrono::steady_clock::now();
       std::vector<bool> applied(faults.size(), false);
       for (;;) {
         const timespec tick{0, 10'000'000};
         const int sig = sigtimedwait(&set, nullptr, &tick);
         if (sig == SIGINT || sig == SIGTERM) break;
-        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double t =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         for (std::size_t i = 0; i < faults.size(); ++i) {
           if (applied[i] || t < faults[i].first) continue;
           emu.inject(faults[i].second.first, faults[i].second.second);
@@ -379,8 +409,10 @@ void add_emulate(CLI::App* servo, int& exit_code) {
       }
       emu.stop();
       const auto s = emu.stats();
-      fmt::print(stderr, "graspkit: emulator stopped: {} packets, {} answers, {} JOGs, {} discarded bytes\n",
-                 s.packets, s.answers, s.s_jogs, s.discarded_bytes);
+      fmt::print(
+          stderr,
+          "graspkit: emulator stopped: {} packets, {} answers, {} JOGs, {} discarded bytes\n",
+          s.packets, s.answers, s.s_jogs, s.discarded_bytes);
       return kOk;
     });
   });
@@ -389,7 +421,8 @@ void add_emulate(CLI::App* servo, int& exit_code) {
 }  // namespace
 
 void add_servo_command(CLI::App& app, int& exit_code) {
-  CLI::App* servo = app.add_subcommand("servo", "HerkuleX servos: scan, read, move, torque-off, emulate");
+  CLI::App* servo =
+      app.add_subcommand("servo", "HerkuleX servos: scan, read, move, torque-off, emulate");
   servo->require_subcommand(1);
   add_scan(servo, exit_code);
   add_read(servo, exit_code);

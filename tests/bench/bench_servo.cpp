@@ -85,7 +85,9 @@ void read_cycle(benchmark::State& state, std::uint8_t addr, std::uint8_t len) {
   report(state, total, 9 * (9 + 11 + std::size_t(len)));
 }
 
-void BM_ReadPositions(benchmark::State& state) { read_cycle(state, hx::ram::kCalibratedPosition, 2); }
+void BM_ReadPositions(benchmark::State& state) {
+  read_cycle(state, hx::ram::kCalibratedPosition, 2);
+}
 BENCHMARK(BM_ReadPositions)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_ReadState(benchmark::State& state) { read_cycle(state, hx::ram::kStatusError, 12); }

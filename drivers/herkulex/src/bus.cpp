@@ -44,8 +44,8 @@ void Bus::take_events(std::uint8_t id, Cmd request, std::uint8_t addr, std::uint
   }
 }
 
-std::optional<Ack> Bus::transact(std::span<const std::uint8_t> packet, std::uint8_t id,
-                                 Cmd request, bool retry, std::uint8_t addr, std::uint8_t len) {
+std::optional<Ack> Bus::transact(std::span<const std::uint8_t> packet, std::uint8_t id, Cmd request,
+                                 bool retry, std::uint8_t addr, std::uint8_t len) {
   const int attempts = retry ? 1 + options_.retries : 1;
   std::array<std::uint8_t, 256> buf{};
   for (int attempt = 1; attempt <= attempts; ++attempt) {
@@ -60,8 +60,8 @@ std::optional<Ack> Bus::transact(std::span<const std::uint8_t> packet, std::uint
     send(packet);
     if (dry_run_) return std::nullopt;
     std::optional<Ack> found;
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::duration<double>(options_.timeout_s);
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.timeout_s);
     while (!found) {
       const double left =
           std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();

@@ -102,7 +102,8 @@ Bytes encode_s_jog(std::uint8_t playtime, std::span<const JogEntry> entries, std
   Bytes data{playtime};
   for (const JogEntry& e : entries) {
     check_jog(e);
-    data.insert(data.end(), {std::uint8_t(e.value & 0xFF), std::uint8_t(e.value >> 8), e.set, e.id});
+    data.insert(data.end(),
+                {std::uint8_t(e.value & 0xFF), std::uint8_t(e.value >> 8), e.set, e.id});
   }
   return encode(id, std::uint8_t(Cmd::kSJog), data);
 }
@@ -111,8 +112,8 @@ Bytes encode_i_jog(std::span<const JogEntry> entries, std::uint8_t id) {
   Bytes data;
   for (const JogEntry& e : entries) {
     check_jog(e);
-    data.insert(data.end(),
-                {std::uint8_t(e.value & 0xFF), std::uint8_t(e.value >> 8), e.set, e.id, e.playtime});
+    data.insert(data.end(), {std::uint8_t(e.value & 0xFF), std::uint8_t(e.value >> 8), e.set, e.id,
+                             e.playtime});
   }
   return encode(id, std::uint8_t(Cmd::kIJog), data);
 }
@@ -124,8 +125,8 @@ std::optional<std::vector<JogEntry>> decode_s_jog(const Packet& p, std::string* 
   }
   std::vector<JogEntry> out;
   for (std::size_t i = 1; i + 4 <= p.data.size(); i += 4) {
-    out.push_back({std::uint16_t(p.data[i] | (p.data[i + 1] << 8)), p.data[i + 2], p.data[i + 3],
-                   p.data[0]});
+    out.push_back(
+        {std::uint16_t(p.data[i] | (p.data[i + 1] << 8)), p.data[i + 2], p.data[i + 3], p.data[0]});
   }
   return out;
 }

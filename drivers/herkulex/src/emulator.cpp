@@ -84,11 +84,16 @@ void load_ram(Servo& s) {
 
 const char* to_string(FaultKind kind) {
   switch (kind) {
-    case FaultKind::kNoAnswer: return "no_answer";
-    case FaultKind::kCorruptChecksum: return "corrupt_checksum";
-    case FaultKind::kDelayedBytes: return "delayed_bytes";
-    case FaultKind::kOverload: return "overload";
-    case FaultKind::kVoltageDrop: return "voltage_drop";
+    case FaultKind::kNoAnswer:
+      return "no_answer";
+    case FaultKind::kCorruptChecksum:
+      return "corrupt_checksum";
+    case FaultKind::kDelayedBytes:
+      return "delayed_bytes";
+    case FaultKind::kOverload:
+      return "overload";
+    case FaultKind::kVoltageDrop:
+      return "voltage_drop";
   }
   return "?";
 }
@@ -126,7 +131,8 @@ struct Emulator::Impl {
     const int count = static_cast<int>(std::lround(s.pos));
     s.put16(ram::kCalibratedPosition, count);
     s.put16(ram::kAbsolutePosition, count);
-    s.put16(ram::kDesiredTrajectoryPosition, static_cast<int>(std::lround(s.moving ? s.pos : s.to)));
+    s.put16(ram::kDesiredTrajectoryPosition,
+            static_cast<int>(std::lround(s.moving ? s.pos : s.to)));
     std::uint8_t& d = s.ram[ram::kStatusDetail];
     d &= ~(detail_bit::kMoving | detail_bit::kInPosition | detail_bit::kMotorOn);
     if (s.moving) d |= detail_bit::kMoving;
@@ -160,7 +166,8 @@ struct Emulator::Impl {
       if (f->count == 0 || s.corrupt_left > 0) {
         bytes[5] ^= 0x02;
         if (s.corrupt_left > 0 && --s.corrupt_left == 0) {
-          std::erase_if(s.faults, [](const Fault& x) { return x.kind == FaultKind::kCorruptChecksum; });
+          std::erase_if(s.faults,
+                        [](const Fault& x) { return x.kind == FaultKind::kCorruptChecksum; });
         }
       }
     }
@@ -174,7 +181,8 @@ struct Emulator::Impl {
       out.push_back({tx_free + std::chrono::duration_cast<Clock::duration>(
                                    std::chrono::duration<double>(f->delay_s)),
                      Bytes(bytes.begin() + static_cast<long>(half), bytes.end())});
-      std::stable_sort(out.begin(), out.end(), [](const Out& a, const Out& b) { return a.at < b.at; });
+      std::stable_sort(out.begin(), out.end(),
+                       [](const Out& a, const Out& b) { return a.at < b.at; });
     } else {
       out.push_back({tx_free, std::move(bytes)});
     }
@@ -243,8 +251,9 @@ struct Emulator::Impl {
       }
       if (a == ram::kStatusDetail) {
         // Only the latched diagnostic bits are writable; moving/in-position/motor-on are state.
-        s.ram[a] = (s.ram[a] & (detail_bit::kMoving | detail_bit::kInPosition | detail_bit::kMotorOn)) |
-                   (v & ~(detail_bit::kMoving | detail_bit::kInPosition | detail_bit::kMotorOn));
+        s.ram[a] =
+            (s.ram[a] & (detail_bit::kMoving | detail_bit::kInPosition | detail_bit::kMotorOn)) |
+            (v & ~(detail_bit::kMoving | detail_bit::kInPosition | detail_bit::kMotorOn));
         continue;
       }
       s.ram[a] = v;
@@ -294,7 +303,8 @@ struct Emulator::Impl {
       auto entries = s_jog ? decode_s_jog(p) : decode_i_jog(p);
       if (!entries) {
         for (Servo& s : servos) {
-          if (broadcast || s.id == p.id) flag(s, error_bit::kInvalidPacket, detail_bit::kUnknownCommand);
+          if (broadcast || s.id == p.id)
+            flag(s, error_bit::kInvalidPacket, detail_bit::kUnknownCommand);
         }
         return;
       }
@@ -302,7 +312,8 @@ struct Emulator::Impl {
         if (Servo* s = by_id(e.id)) jog(*s, e, e.playtime * kTickS, now);
       }
       for (Servo& s : servos) {
-        if (!broadcast && s.id == p.id && s.ram[ram::kAckPolicy] == kAckAll) answer(s, cmd, {}, now);
+        if (!broadcast && s.id == p.id && s.ram[ram::kAckPolicy] == kAckAll)
+          answer(s, cmd, {}, now);
       }
       return;
     }
@@ -356,7 +367,8 @@ struct Emulator::Impl {
 Emulator::Emulator(EmulatorOptions options) : options_(std::move(options)), impl_(new Impl) {
   const auto model = model_by_name(options_.model);
   const auto numbers = model_numbers(options_.model);
-  if (!model || !numbers) throw std::invalid_argument("emulator: unknown servo model " + options_.model);
+  if (!model || !numbers)
+    throw std::invalid_argument("emulator: unknown servo model " + options_.model);
   if (options_.servo_count < 1 || options_.first_id < 0 ||
       options_.first_id + options_.servo_count - 1 > kMaxServoId) {
     throw std::invalid_argument("emulator: ids " + std::to_string(options_.first_id) + ".." +
@@ -415,7 +427,8 @@ void Emulator::run() {
       std::lock_guard lock(mutex_);
       if (!impl_->out.empty()) {
         const auto dt = impl_->out.front().at - Clock::now();
-        wait_ms = std::clamp(static_cast<int>(std::chrono::duration<double>(dt).count() * 1000), 0, 2);
+        wait_ms =
+            std::clamp(static_cast<int>(std::chrono::duration<double>(dt).count() * 1000), 0, 2);
       }
     }
     pollfd pfd{master_, POLLIN, 0};

@@ -7,15 +7,24 @@ namespace graspkit::herkulex {
 
 const char* to_string(Cmd cmd) {
   switch (cmd) {
-    case Cmd::kEepWrite: return "EEP_WRITE";
-    case Cmd::kEepRead: return "EEP_READ";
-    case Cmd::kRamWrite: return "RAM_WRITE";
-    case Cmd::kRamRead: return "RAM_READ";
-    case Cmd::kIJog: return "I_JOG";
-    case Cmd::kSJog: return "S_JOG";
-    case Cmd::kStat: return "STAT";
-    case Cmd::kRollback: return "ROLLBACK";
-    case Cmd::kReboot: return "REBOOT";
+    case Cmd::kEepWrite:
+      return "EEP_WRITE";
+    case Cmd::kEepRead:
+      return "EEP_READ";
+    case Cmd::kRamWrite:
+      return "RAM_WRITE";
+    case Cmd::kRamRead:
+      return "RAM_READ";
+    case Cmd::kIJog:
+      return "I_JOG";
+    case Cmd::kSJog:
+      return "S_JOG";
+    case Cmd::kStat:
+      return "STAT";
+    case Cmd::kRollback:
+      return "ROLLBACK";
+    case Cmd::kReboot:
+      return "REBOOT";
   }
   return "?";
 }
@@ -36,16 +45,20 @@ std::string bits_text(std::uint8_t bits, const char* const (&names)[7]) {
 }  // namespace
 
 std::string error_bits_text(std::uint8_t status_error) {
-  static const char* const kNames[7] = {"input voltage", "position limit", "temperature",
-                                        "invalid packet", "overload",      "driver fault",
+  static const char* const kNames[7] = {"input voltage",         "position limit", "temperature",
+                                        "invalid packet",        "overload",       "driver fault",
                                         "EEP register distorted"};
   return bits_text(status_error, kNames);
 }
 
 std::string detail_bits_text(std::uint8_t status_detail) {
-  static const char* const kNames[7] = {"moving",           "in position",     "checksum error",
-                                        "unknown command",  "register range exceeded",
-                                        "garbage detected", "motor on"};
+  static const char* const kNames[7] = {"moving",
+                                        "in position",
+                                        "checksum error",
+                                        "unknown command",
+                                        "register range exceeded",
+                                        "garbage detected",
+                                        "motor on"};
   return bits_text(status_detail, kNames);
 }
 
@@ -61,14 +74,22 @@ std::string supported_bauds_text() {
 
 std::uint8_t baud_code(int baud) {
   switch (baud) {
-    case 666666: return 0x02;
-    case 500000: return 0x03;
-    case 400000: return 0x04;
-    case 250000: return 0x07;
-    case 200000: return 0x09;
-    case 115200: return 0x10;
-    case 57600: return 0x22;
-    default: return 0;
+    case 666666:
+      return 0x02;
+    case 500000:
+      return 0x03;
+    case 400000:
+      return 0x04;
+    case 250000:
+      return 0x07;
+    case 200000:
+      return 0x09;
+    case 115200:
+      return 0x10;
+    case 57600:
+      return 0x22;
+    default:
+      return 0;
   }
 }
 

@@ -20,10 +20,14 @@ namespace {
 
 speed_t standard_speed(int baud) {
   switch (baud) {
-    case 57600: return B57600;
-    case 115200: return B115200;
-    case 500000: return B500000;
-    default: return 0;
+    case 57600:
+      return B57600;
+    case 115200:
+      return B115200;
+    case 500000:
+      return B500000;
+    default:
+      return 0;
   }
 }
 
@@ -46,7 +50,8 @@ SerialPort::SerialPort(std::string device, int baud) : device_(std::move(device)
   fd_ = ::open(device_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd_ < 0) throw port_error(device_, "cannot open", errno);
   try {
-    if (!isatty(fd_)) throw std::runtime_error("serial port " + device_ + ": not a terminal device");
+    if (!isatty(fd_))
+      throw std::runtime_error("serial port " + device_ + ": not a terminal device");
     termios tio{};
     if (tcgetattr(fd_, &tio) != 0) throw port_error(device_, "tcgetattr", errno);
     cfmakeraw(&tio);

@@ -80,9 +80,7 @@ double JointServo::highest_rad() const {
   return std::min(upper_rad, std::max(angle(min_count), angle(max_count)));
 }
 
-std::string JointServo::label() const {
-  return "servo " + std::to_string(id) + " (" + joint + ")";
-}
+std::string JointServo::label() const { return "servo " + std::to_string(id) + " (" + joint + ")"; }
 
 LimitCheck check_limits(const JointServo& s, double q_rad, LimitPolicy policy) {
   LimitCheck out;
@@ -97,8 +95,9 @@ LimitCheck check_limits(const JointServo& s, double q_rad, LimitPolicy policy) {
   const bool above = q_rad > hi;
   const double limit = above ? hi : lo;
   const std::string text = "joint " + s.joint + " (servo " + std::to_string(s.id) + "): target " +
-                           fmt6(q_rad) + " rad is " + (above ? "above its upper" : "below its lower") +
-                           " limit " + fmt6(limit) + " rad";
+                           fmt6(q_rad) + " rad is " +
+                           (above ? "above its upper" : "below its lower") + " limit " +
+                           fmt6(limit) + " rad";
   if (policy == LimitPolicy::kRefuse) {
     out.refused = true;
     out.message = text + " (limit_policy refuse)";

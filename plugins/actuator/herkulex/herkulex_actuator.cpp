@@ -65,28 +65,64 @@ struct Sample {
 class HerkulexActuator final : public Actuator {
  public:
   static constexpr ParamDecl kParams[] = {
-      {.name = "port", .type = ParamType::kString, .default_yaml = nullptr,
+      {.name = "port",
+       .type = ParamType::kString,
+       .default_yaml = nullptr,
        .doc = "serial device of the servo bus, e.g. /dev/ttyUSB0 (or the emulator's pty)"},
-      {.name = "baud", .type = ParamType::kInt, .default_yaml = "115200", .unit = "1/s",
-       .min = 57600, .max = 666666,
+      {.name = "baud",
+       .type = ParamType::kInt,
+       .default_yaml = "115200",
+       .unit = "1/s",
+       .min = 57600,
+       .max = 666666,
        .doc = "57600, 115200 (factory), 200000, 250000, 400000, 500000 or 666666"},
-      {.name = "limit_policy", .type = ParamType::kString, .default_yaml = "refuse",
-       .choices = "refuse|clamp", .doc = "a target outside a joint's limits: refuse or clamp"},
-      {.name = "timeout_s", .type = ParamType::kDouble, .default_yaml = "0.025", .unit = "s",
-       .min = 0.001, .max = 1.0, .doc = "wait for one answer (per attempt)"},
-      {.name = "retries", .type = ParamType::kInt, .default_yaml = "2", .min = 0, .max = 10,
+      {.name = "limit_policy",
+       .type = ParamType::kString,
+       .default_yaml = "refuse",
+       .choices = "refuse|clamp",
+       .doc = "a target outside a joint's limits: refuse or clamp"},
+      {.name = "timeout_s",
+       .type = ParamType::kDouble,
+       .default_yaml = "0.025",
+       .unit = "s",
+       .min = 0.001,
+       .max = 1.0,
+       .doc = "wait for one answer (per attempt)"},
+      {.name = "retries",
+       .type = ParamType::kInt,
+       .default_yaml = "2",
+       .min = 0,
+       .max = 10,
        .doc = "extra attempts for reads and STAT (writes are never repeated blindly)"},
-      {.name = "min_playtime_s", .type = ParamType::kDouble, .default_yaml = "0.1", .unit = "s",
-       .min = 0.0, .max = 2.856, .doc = "shortest motion time; duration_s 0 uses it"},
-      {.name = "long_motion", .type = ParamType::kString, .default_yaml = "clamp",
+      {.name = "min_playtime_s",
+       .type = ParamType::kDouble,
+       .default_yaml = "0.1",
+       .unit = "s",
+       .min = 0.0,
+       .max = 2.856,
+       .doc = "shortest motion time; duration_s 0 uses it"},
+      {.name = "long_motion",
+       .type = ParamType::kString,
+       .default_yaml = "clamp",
        .choices = "clamp|refuse",
        .doc = "duration_s above 2.856 s (255 ticks): move in 2.856 s, or refuse"},
-      {.name = "settle_s", .type = ParamType::kDouble, .default_yaml = "0.05", .unit = "s",
-       .min = 0.0, .max = 5.0, .doc = "busy this long after the playtime has elapsed"},
-      {.name = "tracking_tolerance_rad", .type = ParamType::kDouble, .default_yaml = "0.035",
-       .unit = "rad", .min = 0.0, .max = 1.0,
+      {.name = "settle_s",
+       .type = ParamType::kDouble,
+       .default_yaml = "0.05",
+       .unit = "s",
+       .min = 0.0,
+       .max = 5.0,
+       .doc = "busy this long after the playtime has elapsed"},
+      {.name = "tracking_tolerance_rad",
+       .type = ParamType::kDouble,
+       .default_yaml = "0.035",
+       .unit = "rad",
+       .min = 0.0,
+       .max = 1.0,
        .doc = "final |read - commanded| above this marks the execution failed"},
-      {.name = "dry_run", .type = ParamType::kBool, .default_yaml = "false",
+      {.name = "dry_run",
+       .type = ParamType::kBool,
+       .default_yaml = "false",
        .doc = "print the packets in hex on stdout instead of opening the port"},
   };
 
@@ -94,7 +130,7 @@ class HerkulexActuator final : public Actuator {
       : port_(p.get_string("port")),
         baud_(static_cast<int>(p.get_int("baud"))),
         policy_(p.get_string("limit_policy") == "clamp" ? hx::LimitPolicy::kClamp
-                                                       : hx::LimitPolicy::kRefuse),
+                                                        : hx::LimitPolicy::kRefuse),
         bus_options_{p.get_double("timeout_s"), static_cast<int>(p.get_int("retries"))},
         min_playtime_s_(p.get_double("min_playtime_s")),
         refuse_long_(p.get_string("long_motion") == "refuse"),
@@ -102,7 +138,8 @@ class HerkulexActuator final : public Actuator {
         tolerance_rad_(p.get_double("tracking_tolerance_rad")),
         dry_run_(p.get_bool("dry_run")) {
     if (!hx::is_supported_baud(baud_)) {
-      throw ParamError("baud", std::to_string(baud_) + " is not a HerkuleX baud rate; choose one of " +
+      throw ParamError("baud", std::to_string(baud_) +
+                                   " is not a HerkuleX baud rate; choose one of " +
                                    hx::supported_bauds_text());
     }
     if (port_.empty() && !dry_run_) throw ParamError("port", "is empty");
@@ -188,8 +225,9 @@ void HerkulexActuator::load_servos(const std::filesystem::path& hand_file, const
   }
   if (info.min_count < 0 || info.max_count > model->max_count || info.min_count >= info.max_count) {
     throw std::runtime_error("herkulex: " + hand_file.string() + ": servo_model counts " +
-                             std::to_string(info.min_count) + ".." + std::to_string(info.max_count) +
-                             " are not within 0.." + std::to_string(model->max_count));
+                             std::to_string(info.min_count) + ".." +
+                             std::to_string(info.max_count) + " are not within 0.." +
+                             std::to_string(model->max_count));
   }
   joints_.clear();
   for (const auto& finger : loaded.servos) {
@@ -229,7 +267,8 @@ void HerkulexActuator::check_answers() {
         bus_->transport().description() + " (" + std::to_string(1 + bus_options_.retries) +
         " attempts of " + std::to_string(int(bus_options_.timeout_s * 1000 + 0.5)) +
         " ms): check power, wiring, the ids in the hand file and the baud rate; `graspkit servo "
-        "scan --port " + port_ + "` lists the servos that answer");
+        "scan --port " +
+        port_ + "` lists the servos that answer");
   }
 }
 
@@ -257,7 +296,9 @@ void HerkulexActuator::on_configure(const ActuatorSetup& setup) {
     check_answers();
     for (auto& j : joints_) {
       auto ack = bus_->eep_read(j.id, hx::eep::kModelNo1, 2);
-      if (!ack) throw std::runtime_error("herkulex: " + j.label() + " answered STAT but not EEP_READ of its model numbers");
+      if (!ack)
+        throw std::runtime_error("herkulex: " + j.label() +
+                                 " answered STAT but not EEP_READ of its model numbers");
       const std::string name = hx::model_name(ack->bytes[0], ack->bytes[1]);
       const auto model = hx::model_by_name(name);
       if (!model) {
@@ -286,7 +327,8 @@ void HerkulexActuator::on_configure(const ActuatorSetup& setup) {
   std::vector<std::string> stuck;
   for (const auto& j : joints_) {
     const auto st = bus_->stat(j.id);
-    if (!st) throw std::runtime_error("herkulex: " + j.label() + " stopped answering during configure");
+    if (!st)
+      throw std::runtime_error("herkulex: " + j.label() + " stopped answering during configure");
     if (st->error != 0) {
       stuck.push_back(j.label() + ": " + hx::error_bits_text(st->error) + " (status_error " +
                       hex2(st->error) + ")");
@@ -299,7 +341,8 @@ void HerkulexActuator::on_configure(const ActuatorSetup& setup) {
 }
 
 void HerkulexActuator::on_activate() {
-  if (fault_latched_) throw std::runtime_error("herkulex: not activating after a fault: " + join(faults_, "; "));
+  if (fault_latched_)
+    throw std::runtime_error("herkulex: not activating after a fault: " + join(faults_, "; "));
   const std::size_t n = joints_.size();
   std::vector<std::string> outside;
   for (std::size_t i = 0; i < n; ++i) {
@@ -309,7 +352,8 @@ void HerkulexActuator::on_activate() {
       continue;
     }
     auto ack = bus_->ram_read(j.id, hx::ram::kCalibratedPosition, 2);
-    if (!ack) throw std::runtime_error("herkulex: no answer from " + j.label() + " to a position read");
+    if (!ack)
+      throw std::runtime_error("herkulex: no answer from " + j.label() + " to a position read");
     const int count = (ack->bytes[0] | (ack->bytes[1] << 8)) & j.model.position_mask;
     q_read_[i] = j.angle(count);
     // One count of slack: a joint resting on its limit reads back within a count of it.
@@ -366,16 +410,17 @@ void HerkulexActuator::on_command(const JointCommand& command) {
   int ticks = static_cast<int>(std::ceil(d / hx::kTickS - 1e-9));
   if (ticks > hx::kMaxPlaytimeTicks) {
     if (refuse_long_) {
-      throw std::invalid_argument("herkulex: duration_s " + std::to_string(command.duration_s) +
-                                  " s is longer than one S_JOG can take (2.856 s; long_motion refuse)");
+      throw std::invalid_argument(
+          "herkulex: duration_s " + std::to_string(command.duration_s) +
+          " s is longer than one S_JOG can take (2.856 s; long_motion refuse)");
     }
     notes_.push_back("duration_s " + std::to_string(command.duration_s) + " s clamped to 2.856 s");
     ticks = hx::kMaxPlaytimeTicks;
   }
   std::vector<hx::JogEntry> entries;
   for (std::size_t i = 0; i < n; ++i) {
-    entries.push_back({static_cast<std::uint16_t>(joints_[i].command_count(q[i])), hx::jog_set::kGreen,
-                       joints_[i].id, 0});
+    entries.push_back({static_cast<std::uint16_t>(joints_[i].command_count(q[i])),
+                       hx::jog_set::kGreen, joints_[i].id, 0});
   }
   bus_->send(hx::encode_s_jog(static_cast<std::uint8_t>(ticks), entries));
   q_cmd_ = q;
@@ -420,8 +465,9 @@ JointState HerkulexActuator::on_read() {
     st.q_rad[i] = q_read_[i];
     if (detail & hx::detail_bit::kMoving) moving = true;
     if (error != 0) status_seen_.insert(j.label() + ": " + hx::error_bits_text(error));
-    const std::uint8_t diag = detail & (hx::detail_bit::kChecksumError | hx::detail_bit::kUnknownCommand |
-                                        hx::detail_bit::kRangeExceeded | hx::detail_bit::kGarbage);
+    const std::uint8_t diag =
+        detail & (hx::detail_bit::kChecksumError | hx::detail_bit::kUnknownCommand |
+                  hx::detail_bit::kRangeExceeded | hx::detail_bit::kGarbage);
     if (diag != 0) status_seen_.insert(j.label() + ": " + hx::detail_bits_text(diag));
     if (error & kStopBits) {
       faults.push_back(j.label() + ": " + hx::error_bits_text(error & kStopBits) +
@@ -434,9 +480,11 @@ JointState HerkulexActuator::on_read() {
   }
   // Line noise ("invalid packet" and its details) is logged and cleared, not a reason to stop.
   const std::uint8_t zero2[] = {0, 0};
-  for (std::uint8_t id : to_clear) bus_->send(hx::encode_ram_write(id, hx::ram::kStatusError, zero2));
+  for (std::uint8_t id : to_clear)
+    bus_->send(hx::encode_ram_write(id, hx::ram::kStatusError, zero2));
   if (t_prev_s_ >= 0 && t > t_prev_s_ && q_prev_.size() == n) {
-    for (std::size_t i = 0; i < n; ++i) st.qdot_rad_s[i] = (q_read_[i] - q_prev_[i]) / (t - t_prev_s_);
+    for (std::size_t i = 0; i < n; ++i)
+      st.qdot_rad_s[i] = (q_read_[i] - q_prev_[i]) / (t - t_prev_s_);
   }
   q_prev_ = q_read_;
   t_prev_s_ = t;
@@ -493,7 +541,8 @@ ExecutionReport HerkulexActuator::on_report() {
   r.fields.emplace_back("servos", double(n));
   std::set<std::string> models;
   for (const auto& j : joints_) models.insert(j.model.name);
-  r.fields.emplace_back("models", join(std::vector<std::string>(models.begin(), models.end()), ", "));
+  r.fields.emplace_back("models",
+                        join(std::vector<std::string>(models.begin(), models.end()), ", "));
   double max_err = 0;
   std::string worst;
   if (commanded_) {
@@ -512,8 +561,9 @@ ExecutionReport HerkulexActuator::on_report() {
   for (std::size_t i = 0; i < n; ++i) {
     if (std::isfinite(volts_[i])) r.fields.emplace_back("voltage_v." + joints_[i].joint, volts_[i]);
   }
-  r.fields.emplace_back("status_bits_seen",
-                        join(std::vector<std::string>(status_seen_.begin(), status_seen_.end()), "; "));
+  r.fields.emplace_back(
+      "status_bits_seen",
+      join(std::vector<std::string>(status_seen_.begin(), status_seen_.end()), "; "));
   const auto& s = bus_ ? bus_->stats() : hx::BusStats{};
   r.fields.emplace_back("bus_retries", double(s.retries));
   r.fields.emplace_back("bus_timeouts", double(s.timeouts));
@@ -534,7 +584,8 @@ ExecutionReport HerkulexActuator::on_report() {
       }
       csv += "\n";
     }
-    const auto path = output_dir_ / ((run_name_.empty() ? std::string("herkulex") : run_name_) + "_servo.csv");
+    const auto path =
+        output_dir_ / ((run_name_.empty() ? std::string("herkulex") : run_name_) + "_servo.csv");
     write_file_atomically(path, csv);
     r.fields.emplace_back("csv", path.string());
   }
@@ -545,8 +596,9 @@ ExecutionReport HerkulexActuator::on_report() {
   } else if (commanded_ && !dry_run_ && max_err > tolerance_rad_) {
     r.status = StageStatus::kFailed;
     char buf[200];
-    std::snprintf(buf, sizeof buf, "tracking error %.4f rad at %s exceeds tracking_tolerance_rad %.4f",
-                  max_err, worst.c_str(), tolerance_rad_);
+    std::snprintf(buf, sizeof buf,
+                  "tracking error %.4f rad at %s exceeds tracking_tolerance_rad %.4f", max_err,
+                  worst.c_str(), tolerance_rad_);
     r.reason = buf;
   }
   return r;
@@ -554,6 +606,6 @@ ExecutionReport HerkulexActuator::on_report() {
 
 }  // namespace graspkit::plugins
 
-GRASPKIT_PLUGIN_LIBRARY(GRASPKIT_CLASS(graspkit::plugins::HerkulexActuator, graspkit::Actuator,
-                                       "herkulex",
-                                       "HerkuleX smart servos over a serial port (S_JOG, torque off on any fault or signal)"))
+GRASPKIT_PLUGIN_LIBRARY(GRASPKIT_CLASS(
+    graspkit::plugins::HerkulexActuator, graspkit::Actuator, "herkulex",
+    "HerkuleX smart servos over a serial port (S_JOG, torque off on any fault or signal)"))

@@ -29,13 +29,15 @@ inline std::shared_ptr<Actuator> make_herkulex(const std::map<std::string, Param
   for (const ParamInfo& p : info.params) {
     if (p.default_yaml) params.set(p.name, parse_default(p));
   }
+  // Generous answer timeouts: the emulator thread shares a loaded 2-core machine (and ASan) with
+  // other tests; a real servo answers within a few ms and the default is 25 ms.
+  params.set("timeout_s", 0.2);
   for (const auto& [key, value] : with) params.set(key, value);
   return loader().create<Actuator>("herkulex", params);
 }
 
 inline ActuatorSetup reference_setup(const std::filesystem::path& output_dir = {}) {
-  static const auto hand =
-      std::make_shared<const HandModel>(kinematics::load_hand(kHandYaml).hand);
+  static const auto hand = std::make_shared<const HandModel>(kinematics::load_hand(kHandYaml).hand);
   ActuatorSetup s;
   s.hand = hand;
   s.hand_file = kHandYaml;

@@ -5,9 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "../../support/temp_dir.hpp"
 #include "actuator_fixture.hpp"
@@ -99,7 +99,10 @@ TEST_F(HerkulexActuatorTest, OutOfLimitsRefusedTorqueOff) {
     a->command({q, 0.2});
     FAIL() << "command must be refused";
   } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), HasSubstr("joint f1_abduction (servo 1): target 0.9 rad is above its upper limit 0.785398"));
+    EXPECT_THAT(
+        e.what(),
+        HasSubstr(
+            "joint f1_abduction (servo 1): target 0.9 rad is above its upper limit 0.785398"));
   }
   // The base class deactivated on the exception: torque is off and nothing moved.
   EXPECT_EQ(a->state(), Actuator::State::kInactive);
@@ -167,10 +170,14 @@ INSTANTIATE_TEST_SUITE_P(
     Faults, HerkulexFaultTest,
     ::testing::Values(
         FaultCase{"overload", 5, {hx::FaultKind::kOverload}, "servo 5 (f2_flexion1): overload"},
-        FaultCase{"voltage_drop", 2, {hx::FaultKind::kVoltageDrop, 0, 0, 5.0},
+        FaultCase{"voltage_drop",
+                  2,
+                  {hx::FaultKind::kVoltageDrop, 0, 0, 5.0},
                   "servo 2 (f1_flexion1): input voltage"},
         FaultCase{"no_answer", 3, {hx::FaultKind::kNoAnswer}, "servo 3 (f1_flexion2): no answer"},
-        FaultCase{"corrupt_checksum_always", 7, {hx::FaultKind::kCorruptChecksum, 0},
+        FaultCase{"corrupt_checksum_always",
+                  7,
+                  {hx::FaultKind::kCorruptChecksum, 0},
                   "servo 7 (f3_abduction): no answer"},
         // Recovered by the bus: a retry, or bytes that come together within the timeout.
         FaultCase{"corrupt_checksum_once", 7, {hx::FaultKind::kCorruptChecksum, 1}, ""},

@@ -34,7 +34,8 @@ TEST(HerkulexEncode, ByteExact) {
   const hx::JogEntry ijog[] = {{512, hx::jog_set::kGreen, 3, 60}};
   const EncodeCase cases[] = {
       // The manual's two examples.
-      {"stat 0xFD (manual)", hx::encode_stat(0xFD), bytes({0xFF, 0xFF, 0x07, 0xFD, 0x07, 0xFC, 0x02})},
+      {"stat 0xFD (manual)", hx::encode_stat(0xFD),
+       bytes({0xFF, 0xFF, 0x07, 0xFD, 0x07, 0xFC, 0x02})},
       {"torque on 0xFD (manual)", hx::encode_ram_write(0xFD, 0x34, torque_on),
        bytes({0xFF, 0xFF, 0x0A, 0xFD, 0x03, 0xA0, 0x5E, 0x34, 0x01, 0x60})},
       {"encode_torque == manual", hx::encode_torque(0xFD, hx::kTorqueOn),
@@ -153,8 +154,8 @@ TEST(HerkulexDecode, Rejections) {
 
 TEST(HerkulexDecode, AckMismatches) {
   std::string why;
-  const auto stat_ack = *hx::decode_packet(
-      bytes({0xFF, 0xFF, 0x09, 0xFD, 0x47, 0xB2, 0x4C, 0x00, 0x00}));
+  const auto stat_ack =
+      *hx::decode_packet(bytes({0xFF, 0xFF, 0x09, 0xFD, 0x47, 0xB2, 0x4C, 0x00, 0x00}));
   EXPECT_FALSE(hx::decode_ack(stat_ack, 3, hx::Cmd::kStat, &why));
   EXPECT_NE(why.find("expected id 3"), std::string::npos) << why;
   EXPECT_FALSE(hx::decode_ack(stat_ack, 0xFD, hx::Cmd::kRamRead, &why, 58, 2));

@@ -13,12 +13,16 @@ namespace hx = graspkit::herkulex;
 
 namespace {
 
+// Generous: the emulator thread competes with other tests (and ASan) for 2 cores.
+constexpr double kTimeoutS = 0.2;
+
 class BusOnEmulator : public ::testing::Test {
  protected:
   void SetUp() override {
     emulator_.start();
-    bus_ = std::make_unique<hx::Bus>(std::make_unique<hx::SerialPort>(emulator_.port_path(), 115200),
-                                     hx::BusOptions{0.025, 2});
+    bus_ =
+        std::make_unique<hx::Bus>(std::make_unique<hx::SerialPort>(emulator_.port_path(), 115200),
+                                  hx::BusOptions{kTimeoutS, 2});
   }
   // Waits (bounded) until `pred` holds: the emulator thread applies packets asynchronously.
   template <class Pred>
@@ -122,12 +126,12 @@ TEST_F(BusOnEmulator, FaultsSeenByTransactions) {
   EXPECT_GE(bus_->stats().discarded_bytes, 9u);
 
   emulator_.inject(2, {hx::FaultKind::kDelayedBytes, 0, 0.008});
-  EXPECT_TRUE(bus_->stat(2));  // 8 ms apart, within the 25 ms timeout
+  EXPECT_TRUE(bus_->stat(2));  // 8 ms apart, well within the timeout
   EXPECT_EQ(bus_->stats().retries, 1u);
 
-  emulator_.inject(3, {hx::FaultKind::kDelayedBytes, 0, 0.060});
+  emulator_.inject(3, {hx::FaultKind::kDelayedBytes, 0, 2 * kTimeoutS});
   const std::size_t timeouts = bus_->stats().timeouts;  // 1 so far: the corrupted answer
-  EXPECT_FALSE(bus_->stat(3, false));  // the second half comes after the timeout
+  EXPECT_FALSE(bus_->stat(3, false));                   // the second half comes after the timeout
   EXPECT_EQ(bus_->stats().timeouts, timeouts + 1);
 
   emulator_.inject(4, {hx::FaultKind::kNoAnswer});

@@ -64,7 +64,8 @@ TEST_P(HerkulexSignalTest, TorqueOffAndTheProcessEndsByTheSignal) {
   ASSERT_EQ(::kill(pid, sig), 0);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "exit status " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+  ASSERT_TRUE(WIFSIGNALED(status))
+      << "exit status " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1);
   EXPECT_EQ(WTERMSIG(status), sig) << "re-raised, so the process ends as the signal says";
   EXPECT_TRUE(eventually([&] { return all_torque_off(emulator); }));
   EXPECT_GT(emulator.stats().broadcast_torque_off, before);

@@ -26,11 +26,11 @@ struct BusStats {
   std::size_t bytes_sent = 0;
   std::size_t acks = 0;
   std::size_t retries = 0;
-  std::size_t timeouts = 0;          // attempts without an answer
-  std::size_t failed_requests = 0;   // requests that gave up after every attempt
-  std::size_t discarded_bytes = 0;   // garbage, bad checksums, truncated packets
+  std::size_t timeouts = 0;         // attempts without an answer
+  std::size_t failed_requests = 0;  // requests that gave up after every attempt
+  std::size_t discarded_bytes = 0;  // garbage, bad checksums, truncated packets
   std::size_t unexpected_packets = 0;
-  std::deque<std::string> events;    // the most recent kMaxEvents, oldest first
+  std::deque<std::string> events;  // the most recent kMaxEvents, oldest first
   static constexpr std::size_t kMaxEvents = 64;
 };
 

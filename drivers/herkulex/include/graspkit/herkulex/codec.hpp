@@ -56,7 +56,8 @@ std::optional<std::vector<JogEntry>> decode_i_jog(const Packet& p, std::string* 
 
 // Checks header, size, checksums of one complete packet (exactly `bytes`). On failure returns
 // nullopt and puts the reason into *why ("checksum 0x12 0x34, expected 0xA0 0x5E", ...).
-std::optional<Packet> decode_packet(std::span<const std::uint8_t> bytes, std::string* why = nullptr);
+std::optional<Packet> decode_packet(std::span<const std::uint8_t> bytes,
+                                    std::string* why = nullptr);
 
 struct Ack {
   std::uint8_t id = 0;

@@ -35,12 +35,12 @@ namespace graspkit::herkulex {
 
 struct EmulatorOptions {
   int servo_count = 9;
-  int first_id = 1;             // ids first_id .. first_id + servo_count - 1
+  int first_id = 1;  // ids first_id .. first_id + servo_count - 1
   std::string model = "DRS-0201";
-  int baud = 115200;            // for wire pacing only (a pty has no baud)
+  int baud = 115200;  // for wire pacing only (a pty has no baud)
   bool wire_pacing = false;
-  double time_scale = 1.0;      // servo motion runs this many times faster than real time
-  int initial_count = -1;       // -1: the model's centre
+  double time_scale = 1.0;  // servo motion runs this many times faster than real time
+  int initial_count = -1;   // -1: the model's centre
   double volts = 7.4;
 };
 
@@ -55,11 +55,11 @@ struct Fault {
 };
 
 struct EmulatorStats {
-  std::size_t packets = 0;           // valid packets received
+  std::size_t packets = 0;  // valid packets received
   std::size_t answers = 0;
-  std::size_t discarded_bytes = 0;   // garbage / bad checksums seen
+  std::size_t discarded_bytes = 0;  // garbage / bad checksums seen
   std::size_t s_jogs = 0;
-  std::size_t torque_off_writes = 0; // RAM_WRITE of torque free/brake, any id
+  std::size_t torque_off_writes = 0;  // RAM_WRITE of torque free/brake, any id
   std::size_t broadcast_torque_off = 0;
 };
 

@@ -59,7 +59,7 @@ struct JointServo {
 enum class LimitPolicy { kRefuse, kClamp };
 
 struct LimitCheck {
-  double q_rad = 0;    // what will be commanded
+  double q_rad = 0;  // what will be commanded
   bool clamped = false;
   std::string message;  // why refused or clamped; empty when the target was within limits
   bool refused = false;

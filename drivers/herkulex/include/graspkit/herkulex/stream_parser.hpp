@@ -19,9 +19,9 @@ namespace graspkit::herkulex {
 struct ParseEvent {
   enum class Kind { kPacket, kDiscarded };
   Kind kind = Kind::kPacket;
-  Packet packet;               // kPacket
-  std::size_t discarded = 0;   // kDiscarded: how many bytes
-  std::string reason;          // kDiscarded: why, naming the first byte
+  Packet packet;              // kPacket
+  std::size_t discarded = 0;  // kDiscarded: how many bytes
+  std::string reason;         // kDiscarded: why, naming the first byte
   // kDiscarded: the id byte when the bytes were a whole candidate packet whose checksum failed
   // (a servo flags a checksum error only for packets addressed to it), else -1.
   int bad_checksum_id = -1;
