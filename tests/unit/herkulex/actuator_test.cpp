@@ -138,6 +138,8 @@ struct FaultCase {
   const char* fault_text;  // empty: no fault expected
 };
 
+void PrintTo(const FaultCase& c, std::ostream* os) { *os << c.name; }
+
 class HerkulexFaultTest : public HerkulexActuatorTest,
                           public ::testing::WithParamInterface<FaultCase> {};
 
