@@ -369,7 +369,7 @@ void HerkulexActuator::on_activate() {
     throw std::runtime_error("herkulex: not turning torque on: " + join(outside, "; ") +
                              "; move the joints into range by hand (torque is off)");
   }
-  guard_.arm(bus_->transport().native_handle(), hx::torque_off_packets(ids()));
+  if (!dry_run_) guard_.arm(bus_->transport().native_handle(), hx::torque_off_packets(ids()));
   for (const auto& j : joints_) bus_->send(hx::encode_torque(j.id, hx::kTorqueOn));
   q_cmd_ = q_read_;
   if (dry_run_) return;

@@ -171,3 +171,24 @@ TEST_F(BusOnEmulator, RebootAppliesEepAndRollbackRestoresFactory) {
   bus_->send(hx::encode_reboot(42));
   EXPECT_TRUE(eventually([&] { return static_cast<bool>(bus_->stat(hx::kFactoryId, false)); }));
 }
+
+TEST_F(BusOnEmulator, SerialPortBaudRates) {
+  try {
+    hx::SerialPort bad(emulator_.port_path(), 9600);
+    FAIL() << "9600 is not a HerkuleX rate";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("baud 9600 is not a HerkuleX rate (57600, 115200"),
+              std::string::npos)
+        << e.what();
+  }
+  // 250000 has no B constant: set through termios2; a pty accepts it.
+  hx::SerialPort custom(emulator_.port_path(), 250000);
+  EXPECT_EQ(custom.baud(), 250000);
+  EXPECT_FALSE(custom.notes().empty());  // a pty has no low-latency control
+  try {
+    hx::SerialPort missing("/nonexistent/ttyUSB9", 115200);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/ttyUSB9: cannot open"), std::string::npos);
+  }
+}
