@@ -2,7 +2,6 @@
 // random-bytes fuzz run (no crash, no hang, bounded memory; run under ASan in the asan preset).
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <random>
 
 #include "graspkit/herkulex/stream_parser.hpp"
@@ -101,9 +100,10 @@ TEST(HerkulexParser, BadChecksumNamesTheId) {
 }
 
 // Valid packets separated by random bytes without 0xFF: every packet must come out, intact, in
-// order, and every garbage byte must be counted. Then pure random bytes (0xFF-rich, so headers
-// and sizes are hit often) for about 0.5 s: the parser must never crash, read out of bounds, or
-// hold more than one maximal packet.
+// order, and every garbage byte must be counted. Then 100 000 pure random bytes (0xFF-rich, so
+// headers and sizes are hit often; a fixed count, so the run is the same every time: ~0.1 s,
+// ~0.6 s under ASan): the parser must never crash, read out of bounds, or hold more than one
+// maximal packet.
 TEST(HerkulexParser, SeededFuzz) {
   std::mt19937 rng(20261213);
   std::uniform_int_distribution<int> byte(0, 255), small(0, 12), id(0, 253);
@@ -139,9 +139,8 @@ TEST(HerkulexParser, SeededFuzz) {
   hx::StreamParser q;
   std::uniform_int_distribution<int> weighted(0, 9);
   std::size_t fed = 0, out = 0;
-  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
   std::vector<std::uint8_t> chunk;
-  while (std::chrono::steady_clock::now() < until) {
+  while (fed < 100000) {
     chunk.resize(1 + std::size_t(small(rng)) * 4);
     for (auto& b : chunk) b = weighted(rng) < 3 ? 0xFF : std::uint8_t(byte(rng));
     q.feed(chunk);
@@ -155,5 +154,4 @@ TEST(HerkulexParser, SeededFuzz) {
     }
   }
   EXPECT_EQ(out + q.pending(), fed);  // every byte is accounted for exactly once
-  EXPECT_GT(fed, 100000u);
 }
