@@ -14,3 +14,7 @@ add_dependencies(bench_hand graspkit_fixed graspkit_pinv_polygon graspkit_contac
                  graspkit_ik_analytic graspkit_ik_nlopt)
 add_test(NAME bench.hand.smoke COMMAND bench_hand --benchmark_min_time=0.001
          --benchmark_filter=-BM_PalmSearch)
+
+add_executable(bench_servo bench_servo.cpp)
+target_link_libraries(bench_servo PRIVATE graspkit::herkulex benchmark::benchmark graspkit_warnings)
+add_test(NAME bench.servo_smoke COMMAND bench_servo --benchmark_min_time=0.001)
