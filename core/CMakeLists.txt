@@ -14,6 +14,8 @@ add_library(graspkit_core SHARED
   src/manifest.cpp
   src/param_binding.cpp
   src/pipeline.cpp
+  src/contact_ranking.cpp
+  src/triple_selection.cpp
   src/max_psi_plan.cpp
   src/planar.cpp
   src/plan_report.cpp

@@ -12,7 +12,12 @@ add_library(graspkit_mechanics OBJECT
   src/fingertip_targets.cpp
   src/contact_margin.cpp
   src/max_psi_problem.cpp
-  src/max_psi_exact.cpp)
+  src/max_psi_exact.cpp
+  src/force_closure.cpp
+  src/epsilon_cdd.cpp
+  src/edge_candidates.cpp
+  src/box_model.cpp
+  src/pose_error_contact.cpp)
 # The objects land in libgraspkit, whose API is exported whole; visibility is decided when the
 # objects are compiled, so a hidden preset at the top level must not apply here.
 set_target_properties(graspkit_mechanics PROPERTIES
@@ -22,7 +27,7 @@ set_target_properties(graspkit_mechanics PROPERTIES
 target_compile_features(graspkit_mechanics PUBLIC cxx_std_20)
 target_include_directories(graspkit_mechanics PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-# cddlib is an implementation detail (only cone_cdd.cpp sees its headers), but an OBJECT library
+# cddlib is an implementation detail (only cone_cdd.cpp and epsilon_cdd.cpp see its headers), but an OBJECT library
 # hands its link dependencies to whoever consumes the objects, so it is linked PUBLIC-ly below.
 target_include_directories(graspkit_mechanics PRIVATE ${CDD_INCLUDE_DIR})
 target_link_libraries(graspkit_mechanics PUBLIC Eigen3::Eigen ${CDD_LIBRARY})

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "graspkit/core/contact_ranking.hpp"
 #include "graspkit/core/did_you_mean.hpp"
 #include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/plugin_error.hpp"
@@ -51,9 +52,12 @@ std::shared_ptr<Interface> make_stage(const Config& config, const PluginLoader& 
   if (!node.IsMap()) config.fail(node, path, "expected {plugin: NAME, with: {...}}");
   for (auto it = node.begin(); it != node.end(); ++it) {
     const std::string key = it->first.Scalar();
-    if (key != "plugin" && key != "with") {
+    // The contacts stage also takes `rank:` (contact_ranking.hpp).
+    const bool rank = key == "rank" && std::string(spec.name) == "contacts";
+    if (key != "plugin" && key != "with" && !rank) {
       config.fail(it->first, path + "." + key,
-                  "unknown key" + did_you_mean(key, {"plugin", "with"}) + "; known: plugin, with");
+                  "unknown key" + did_you_mean(key, {"plugin", "with"}) + "; known: plugin, with" +
+                      (std::string(spec.name) == "contacts" ? ", rank" : ""));
     }
   }
   const YAML::Node plugin_node = node["plugin"];
@@ -128,6 +132,25 @@ class StageClock {
   std::chrono::steady_clock::time_point start_;
 };
 
+// The ranking stages of a selector (contact_ranking.hpp), built like any stage; `fixed` takes its
+// contacts verbatim and ranks nothing, so it gets them only when `rank:` is written.
+std::shared_ptr<const RankingStages> make_ranking(const Config& config, const PluginLoader& loader,
+                                                  const YAML::Node& contacts,
+                                                  std::vector<StageInfo>& stages) {
+  const YAML::Node rank = contacts["rank"];
+  if (contacts["plugin"].Scalar() == "fixed" && !rank.IsDefined()) return nullptr;
+  const RankingSpec spec = ranking_spec(config, rank);
+  auto ranking = std::make_shared<RankingStages>();
+  constexpr StageSpec kForces{"contacts.rank.forces", ForceDistributor::kInterfaceName, true};
+  constexpr StageSpec kIndex{"contacts.rank.index", IndexEvaluator::kInterfaceName, true};
+  ranking->forces = make_stage<ForceDistributor>(config, loader, kForces, spec.forces, stages);
+  ranking->forces_stage = stages.back();
+  ranking->index = make_stage<IndexEvaluator>(config, loader, kIndex, spec.index, stages);
+  ranking->index_stage = stages.back();
+  ranking->scalar = spec.scalar;
+  return ranking;
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector3d> fingertip_targets(const FingertipModel& tip, const ContactSet& contacts,
@@ -181,7 +204,10 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
       continue;
     }
     const std::string name = spec.name;
-    if (name == "contacts") contacts_ = make_stage<ContactSelector>(config, loader, spec, node, stages_);
+    if (name == "contacts") {
+      contacts_ = make_stage<ContactSelector>(config, loader, spec, node, stages_);
+      ranking_ = make_ranking(config, loader, node, stages_);
+    }
     if (name == "forces") forces_ = make_stage<ForceDistributor>(config, loader, spec, node, stages_);
     if (name == "index") index_ = make_stage<IndexEvaluator>(config, loader, spec, node, stages_);
     if (name == "ik") ik_ = make_stage<IkSolver>(config, loader, spec, node, stages_);
@@ -218,7 +244,17 @@ PlanResult Pipeline::plan() const {
   };
   {
     StageClock clock(result.timing, "contacts");
-    result.selection = guarded(stage("contacts"), [&] { return contacts_->select(problem_); });
+    std::shared_ptr<ReachabilityStages> reach;
+    if (hand_) {
+      reach = std::make_shared<ReachabilityStages>();
+      reach->hand = hand_;
+      reach->ik = ik_;
+      if (ik_) reach->ik_stage = stage("ik");
+      reach->X_OH = X_OH_;
+    }
+    const SelectionContext context = make_selection_context(problem_, ranking_, reach);
+    result.selection =
+        guarded(stage("contacts"), [&] { return contacts_->select(problem_, context); });
   }
   if (result.selection.status != StageStatus::kOk || result.selection.candidates.empty()) {
     result.reason = "contacts: " + (result.selection.reason.empty() ? std::string("no candidates")

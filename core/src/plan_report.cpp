@@ -18,6 +18,57 @@ json param_json(const ParamValue& value) {
   return std::visit([](const auto& v) { return json(v); }, value);
 }
 
+// The selector's ranked candidates, scores and drop counts.
+json selection_json(const ContactSelection& s) {
+  json candidates = json::array();
+  for (const ContactSet& set : s.candidates) {
+    json points = json::array(), normals = json::array();
+    for (const Contact& c : set.contacts) {
+      points.push_back(vec3(c.p_OC));
+      normals.push_back(vec3(c.n_hat_O));
+    }
+    candidates.push_back({{"score", set.score},
+                          {"scores", set.scores},
+                          {"points", points},
+                          {"normals", normals},
+                          {"labels", set.labels}});
+  }
+  return {{"status", to_string(s.status)}, {"reason", s.reason},
+          {"considered", s.considered},    {"score_name", s.score_name},
+          {"candidates", candidates},      {"dropped", s.dropped}};
+}
+
+std::string selection_table(const ContactSelection& s) {
+  // A single candidate with nothing considered is a `fixed` selection: nothing to rank.
+  if (s.considered == 0 && s.dropped.empty() && s.candidates.size() <= 1) return "";
+  std::string out = fmt::format("\nselection    {} candidates kept of {} considered", s.candidates.size(),
+                                s.considered);
+  if (!s.score_name.empty()) out += fmt::format("; score = {}", s.score_name);
+  out += "\n";
+  for (std::size_t k = 0; k < s.candidates.size(); ++k) {
+    const ContactSet& set = s.candidates[k];
+    out += fmt::format("  {:>3}  {:<12.6g}", k + 1, set.score);
+    for (std::size_t f = 0; f < set.contacts.size(); ++f) {
+      const Eigen::Vector3d& p = set.contacts[f].p_OC;
+      out += fmt::format(" f{} ({:.1f}, {:.1f})", f + 1, p.x() * 1e3, p.y() * 1e3);
+    }
+    out += "\n";
+  }
+  if (!s.candidates.empty() && !s.candidates.front().labels.empty()) {
+    out += "  best:";
+    for (std::size_t f = 0; f < s.candidates.front().labels.size(); ++f) {
+      out += fmt::format(" f{} {};", f + 1, s.candidates.front().labels[f]);
+    }
+    out += "\n";
+  }
+  if (!s.dropped.empty()) {
+    out += "dropped     ";
+    for (const auto& [reason, count] : s.dropped) out += fmt::format(" {} x {};", count, reason);
+    out += "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string plan_json(const PlanResult& r, const std::string& config_name) {
@@ -32,7 +83,9 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
     points.push_back(vec3(c.p_OC));
     normals.push_back(vec3(c.n_hat_O));
   }
-  doc["contacts"] = {{"points", points}, {"normals", normals}};
+  doc["contacts"] = {{"points", points}, {"normals", normals}, {"score", r.contacts.score},
+                     {"scores", r.contacts.scores}, {"labels", r.contacts.labels}};
+  doc["selection"] = selection_json(r.selection);
   json vectors = json::array();
   for (const auto& f : r.forces.force_O_n) vectors.push_back(vec3(f));
   doc["forces"] = {{"status", to_string(r.forces.status)},
@@ -147,6 +200,7 @@ std::string plan_table(const PlanResult& r) {
       }
     }
   }
+  out += selection_table(r.selection);
   out += "\ntiming      ";
   for (const StageTiming& t : r.timing) out += fmt::format(" {} {:.1f} us", t.stage, t.seconds * 1e6);
   out += "\n";

@@ -2,18 +2,44 @@
 // The stage interfaces. Each is an abstract class with one virtual that does the work, a stable
 // name and a major.minor version: a plugin built against version M.m loads into a host of M.n
 // when n >= m (additions bump minor, anything else bumps major).
+#include <functional>
+#include <string>
+#include <vector>
+
 #include "graspkit/export.hpp"
 #include "graspkit/types.hpp"
 
 namespace graspkit {
 
+// What the host offers a selector: the stages that rank and filter candidates live in other
+// plugins (scoring) or need the hand, the IK solver and the palm pose (reachability), which only
+// the host has. Both calls may be made many times and must not be stored beyond select().
+struct SelectionContext {
+  // Score of a candidate (larger better) from the host's ranking stages
+  // (stages.contacts.rank: a ForceDistributor then an IndexEvaluator's scalar); NaN, with the
+  // reason in *why_not (when non-null), when the ranking distributor or index finds it infeasible.
+  // Empty function: the selector uses its own geometric score.
+  std::function<double(const ContactSet&, std::string* why_not)> score;
+  // Reachability of a candidate in the given finger order (contact i for finger i): IK within the
+  // joint limits (a collision check joins later). Empty: everything is reachable (no hand).
+  std::function<bool(const ContactSet&, std::string* why_not)> reachable;
+  // Direction (atan2 in the object's x-y plane, rad) of each finger's base seen from O_obj, for
+  // assigning fingers to contacts; empty without a hand.
+  std::vector<double> finger_bearing_rad;
+  // What `score` returns, for reports, e.g. "psi (pinv_polygon + contact_margin)".
+  std::string score_name;
+};
+
+// 2.0: select() takes the SelectionContext; ContactSelection gained `dropped`, ContactSet gained
+// `scores` (both appended, so 1.x distributors and evaluators still read ContactSet correctly).
 class GRASPKIT_EXPORT ContactSelector {
  public:
   static constexpr const char* kInterfaceName = "graspkit.ContactSelector";
-  static constexpr unsigned kVersionMajor = 1;
+  static constexpr unsigned kVersionMajor = 2;
   static constexpr unsigned kVersionMinor = 0;
   virtual ~ContactSelector();
-  virtual ContactSelection select(const GraspProblem& problem) = 0;
+  virtual ContactSelection select(const GraspProblem& problem,
+                                  const SelectionContext& context) = 0;
 };
 
 class GRASPKIT_EXPORT ForceDistributor {

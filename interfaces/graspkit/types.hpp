@@ -57,14 +57,23 @@ struct Contact {
 };
 
 struct ContactSet {
-  std::vector<Contact> contacts;
-  double score = 0.0;  // selector-specific quality, larger is better
+  std::vector<Contact> contacts;  // contact i is for finger i
+  double score = 0.0;             // selector-specific quality, larger is better
+  // Named scores behind `score` (e.g. "psi", "kept_fraction", "epsilon_l1"), and where each
+  // contact came from (e.g. "edge 2 at 13.0 mm"), for reports. Appended in ContactSelector 2.0.
+  std::map<std::string, double> scores;
+  std::vector<std::string> labels;
 };
 
 struct ContactSelection {
   StageStatus status = StageStatus::kOk;
   std::string reason;
   std::vector<ContactSet> candidates;  // best first
+  // Candidates the selector considered and dropped, counted per reason ("not force closure",
+  // "unreachable", ...). Appended in ContactSelector 2.0.
+  std::map<std::string, std::size_t> dropped;
+  std::size_t considered = 0;  // candidates (e.g. triples) the selector looked at
+  std::string score_name;      // what `score` is, e.g. "psi (pinv_polygon + contact_margin)"
 };
 
 // Forces the fingertips apply to the object. For planar methods the tangential component is

@@ -49,7 +49,7 @@ class FixedContacts final : public ContactSelector {
     }
   }
 
-  ContactSelection select(const GraspProblem& problem) override {
+  ContactSelection select(const GraspProblem& problem, const SelectionContext& /*context*/) override {
     ContactSet set;
     for (const Row& row : rows_) {
       Contact c;

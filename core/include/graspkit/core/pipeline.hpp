@@ -14,6 +14,8 @@
 
 namespace graspkit {
 
+struct RankingStages;  // contact_ranking.hpp
+
 struct StageInfo {
   std::string stage;   // "contacts", "forces", "index"
   std::string plugin;  // class name
@@ -63,6 +65,7 @@ class Pipeline {
   GraspProblem problem_;
   std::vector<StageInfo> stages_;
   std::shared_ptr<ContactSelector> contacts_;
+  std::shared_ptr<const RankingStages> ranking_;  // stages.contacts.rank; null for `fixed`
   std::shared_ptr<ForceDistributor> forces_;
   std::shared_ptr<IndexEvaluator> index_;
   std::shared_ptr<IkSolver> ik_;

@@ -1,0 +1,66 @@
+#pragma once
+// The search shared by the triple-based ContactSelectors (force_closure, box_model): given
+// candidate contacts and the triples to consider, keep the force-closure ones, assign fingers,
+// score them with the host's ranking (SelectionContext::score), then walk them best first
+// through the reachability filter until K are kept. Cheap tests run first: force closure
+// (~0.1 us) on every triple, the score on the survivors, IK only on the best until K are kept.
+//
+// Ties: scores within 1e-9 (relative) of each other are ordered by the triple's smallest
+// distance from a contact to the end of its edge, larger first (the paper's Psi often ties
+// exactly: it depends on the limiting finger's edge only, not on where along it), then by the
+// candidates' indices, so the order is deterministic.
+//
+// Dropped counts (ContactSelection::dropped) per reason: "not force closure", "score: <why>",
+// "unreachable: <why>", "near duplicate of a better candidate", "below the top K" (scored,
+// never needed), "not sampled (max_triples)", "two contacts on one edge". Reasons lose their
+// parenthesised parts and the details after their first ": " (after the second for scores,
+// which begin with the plugin's name) so that candidates failing alike count together.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "graspkit/interfaces.hpp"
+#include "graspkit/mechanics/edge_candidates.hpp"
+
+namespace graspkit {
+
+struct TripleSearchOptions {
+  std::size_t top_k = 10;
+  // A candidate whose every contact is within this of the same finger's contact in a better
+  // kept candidate is a near duplicate (0: keep all). Keeps the top K from being one grasp
+  // shifted by one sample spacing.
+  double min_separation_m = 0.0;
+  int assignments_tried = 2;  // finger orders tried (best angular match first) before unreachable
+  // Skip triples with two contacts on one edge ("two contacts on one edge"): the paper's grasp
+  // has one finger per face, and the paper's planner cannot distribute forces there (two
+  // contacts on one straight edge make the tangent lines concurrent: E of Eq. 5 is singular).
+  bool distinct_edges = true;
+  std::size_t max_triples = 0;  // 0: all; else a seeded random subset of this size
+  std::uint64_t seed = 1;
+};
+
+struct TripleSearchResult {
+  ContactSelection selection;
+  std::vector<std::array<int, 3>> chosen;  // per kept candidate: candidate index per finger
+};
+
+// Every unordered triple of 0..count-1 (i < j < k).
+std::vector<std::array<int, 3>> all_triples(int count);
+
+// The contacts' own geometric score when the host gives none: the paper's Psi (Eq. 11) with
+// every finger at the largest depth dr_max = sqrt(f_max / k_e), an upper bound of Psi for any
+// forces, in m rad.
+double geometric_psi_bound(const GraspProblem& problem,
+                           const std::array<const mechanics::EdgeCandidate*, 3>& contacts);
+
+TripleSearchResult search_triples(const GraspProblem& problem, const SelectionContext& context,
+                                  std::span<const mechanics::EdgeCandidate> candidates,
+                                  std::vector<std::array<int, 3>> triples,
+                                  const TripleSearchOptions& options);
+
+// "edge 2 at 13.0 mm": 1-based edge (from vertex k to k + 1) and the distance from its start.
+std::string candidate_label(const mechanics::EdgeCandidate& c);
+
+}  // namespace graspkit

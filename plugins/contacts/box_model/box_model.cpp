@@ -1,0 +1,127 @@
+// ContactSelector `box_model`: Harada-style selection on the minimum-area bounding rectangle of
+// the cross-section. Candidates are sampled on the real edges (as force_closure does) and each is
+// assigned to the rectangle face whose inward normal it matches; only triples that fit the face
+// patterns are considered, then the same force-closure test, ranking and reachability filter
+// (docs/contacts.md: what is and is not from Harada et al. [5]).
+#include <cmath>
+#include <string>
+
+#include "graspkit/core/triple_selection.hpp"
+#include "graspkit/mechanics/box_model.hpp"
+#include "graspkit/mechanics/edge_candidates.hpp"
+#include "graspkit/plugin.hpp"
+
+namespace graspkit::plugins {
+namespace {
+
+class BoxModelSelector final : public ContactSelector {
+ public:
+  static constexpr ParamDecl kParams[] = {
+      {.name = "patterns", .type = ParamType::kString, .default_yaml = "both",
+       .choices = "both|one_versus_two|opposing_plus_side",
+       .doc = "face patterns: one_versus_two = one contact on a face and two on the opposite "
+              "one; opposing_plus_side = one on each of two opposite faces and one between"},
+      {.name = "normal_tolerance", .type = ParamType::kDouble, .default_yaml = "0.35",
+       .unit = "rad", .min = 0.0, .max = 0.785,
+       .doc = "a candidate is on a box face when its normal is within this of the face's"},
+      {.name = "spacing", .type = ParamType::kDouble, .default_yaml = "0.002", .unit = "m",
+       .min = 1e-4, .max = 1.0, .doc = "distance between candidate contacts along an edge"},
+      {.name = "edge_margin", .type = ParamType::kDouble, .default_yaml = "0.001", .unit = "m",
+       .min = 0.0, .max = 1.0, .doc = "distance kept from both ends of every edge"},
+      {.name = "corner_angle", .type = ParamType::kDouble, .default_yaml = "0.35", .unit = "rad",
+       .min = 0.0, .max = 3.2, .doc = "turning angle above which a vertex is a corner"},
+      {.name = "respect_fingertip", .type = ParamType::kBool, .default_yaml = "true",
+       .doc = "keep the contact disc half-width sqrt(dr_max (2 r - dr_max)) from corners"},
+      {.name = "top_k", .type = ParamType::kInt, .default_yaml = "10", .min = 1, .max = 100000,
+       .doc = "candidates returned, best first"},
+      {.name = "min_separation", .type = ParamType::kDouble, .default_yaml = "0.005", .unit = "m",
+       .min = 0.0, .max = 1.0,
+       .doc = "drop a candidate whose every contact is this close to a better kept one (0: off)"},
+      {.name = "assignments_tried", .type = ParamType::kInt, .default_yaml = "2", .min = 1,
+       .max = 6, .doc = "finger orders tried for reachability, best angular match first"},
+  };
+
+  explicit BoxModelSelector(const Params& params)
+      : respect_fingertip_(params.get_bool("respect_fingertip")),
+        normal_tolerance_(params.get_double("normal_tolerance")) {
+    const std::string patterns = params.get_string("patterns");
+    one_versus_two_ = patterns != "opposing_plus_side";
+    opposing_plus_side_ = patterns != "one_versus_two";
+    sampling_.spacing_m = params.get_double("spacing");
+    sampling_.edge_margin_m = params.get_double("edge_margin");
+    sampling_.corner_angle_rad = params.get_double("corner_angle");
+    options_.top_k = static_cast<std::size_t>(params.get_int("top_k"));
+    options_.min_separation_m = params.get_double("min_separation");
+    options_.assignments_tried = static_cast<int>(params.get_int("assignments_tried"));
+    options_.distinct_edges = false;  // the one_versus_two pattern puts two contacts on a face
+  }
+
+  ContactSelection select(const GraspProblem& problem, const SelectionContext& context) override {
+    ContactSelection empty;
+    if (problem.finger_count != 3) {
+      empty.status = StageStatus::kInfeasible;
+      empty.reason = "box_model chooses three contacts; the problem has " +
+                     std::to_string(problem.finger_count) + " fingers";
+      return empty;
+    }
+    mechanics::EdgeSampling sampling = sampling_;
+    if (respect_fingertip_) {
+      const double dr_max = std::sqrt(problem.f_max_n / problem.fingertip.stiffness_n_per_m2);
+      sampling.corner_clearance_m =
+          mechanics::contact_disc_half_width(problem.fingertip.radius_m, dr_max);
+    }
+    std::string why;
+    const auto& polygon = problem.prism.polygon_O_m;
+    const auto candidates = mechanics::sample_edge_candidates(polygon, sampling, &why);
+    if (candidates.empty()) {
+      empty.status = StageStatus::kInfeasible;
+      empty.reason = "no candidate contacts: " + why;
+      return empty;
+    }
+    const mechanics::BoundingRectangle box = mechanics::min_area_rectangle(polygon);
+    std::vector<int> face(candidates.size());
+    std::size_t off_box = 0;
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      face[i] = mechanics::box_face_of(box, candidates[i].n_hat, normal_tolerance_);
+      off_box += face[i] < 0;
+    }
+    const auto pattern_triples =
+        mechanics::box_pattern_triples(face, one_versus_two_, opposing_plus_side_);
+    std::vector<std::array<int, 3>> triples;
+    for (const auto& t : pattern_triples) triples.push_back(t.candidate);
+    TripleSearchResult result = search_triples(problem, context, candidates, triples, options_);
+    ContactSelection& sel = result.selection;
+    if (off_box > 0) sel.dropped["candidate contacts on no box face"] = off_box;
+    sel.score_name = context.score ? context.score_name : "psi_bound (Eq. 11 at dr_max, geometric)";
+    static constexpr const char* kFace[] = {"+u", "+v", "-u", "-v"};
+    for (std::size_t k = 0; k < sel.candidates.size(); ++k) {
+      ContactSet& set = sel.candidates[k];
+      for (int f = 0; f < 3; ++f) {
+        set.labels[f] += std::string(" (box face ") + kFace[face[result.chosen[k][f]]] + ")";
+      }
+      set.scores["box_u_m"] = 2.0 * box.half_u_m;
+      set.scores["box_v_m"] = 2.0 * box.half_v_m;
+    }
+    if (sel.candidates.empty() && triples.empty()) {
+      sel.reason = "no triple of candidates fits the box patterns (" + std::to_string(off_box) +
+                   " of " + std::to_string(candidates.size()) + " candidates on no box face)";
+    }
+    return std::move(result.selection);
+  }
+
+ private:
+  mechanics::EdgeSampling sampling_;
+  bool respect_fingertip_;
+  double normal_tolerance_;
+  bool one_versus_two_ = true;
+  bool opposing_plus_side_ = true;
+  TripleSearchOptions options_;
+};
+
+}  // namespace
+}  // namespace graspkit::plugins
+
+GRASPKIT_PLUGIN_LIBRARY(GRASPKIT_CLASS(
+    graspkit::plugins::BoxModelSelector, graspkit::ContactSelector, "box_model",
+    "Harada-style: contacts on opposing faces of the minimum-area bounding rectangle, ranked and "
+    "filtered like force_closure"))

@@ -1,0 +1,1 @@
+graspkit_add_plugin(graspkit_monte_carlo_contact SOURCES monte_carlo_contact.cpp LIBRARIES graspkit::core)
