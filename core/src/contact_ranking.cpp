@@ -20,9 +20,9 @@ auto guarded(const StageInfo& stage, F&& call) {
     throw PluginError(PluginError::Kind::kPluginThrew, "plugin '" + stage.plugin + "' (stage " +
                                                            stage.stage + ") threw: " + e.what());
   } catch (...) {
-    throw PluginError(PluginError::Kind::kPluginThrew,
-                      "plugin '" + stage.plugin + "' (stage " + stage.stage +
-                          ") threw a non-standard exception");
+    throw PluginError(
+        PluginError::Kind::kPluginThrew,
+        "plugin '" + stage.plugin + "' (stage " + stage.stage + ") threw a non-standard exception");
   }
 }
 
@@ -39,7 +39,8 @@ RankingSpec ranking_spec(const Config& config, const YAML::Node& rank) {
   if (!rank.IsDefined() || rank.IsNull()) return spec;
   const std::string path = "stages.contacts.rank";
   if (!rank.IsMap()) {
-    config.fail(rank, path, "expected {forces: {plugin, with}, index: {plugin, with}, scalar: NAME}");
+    config.fail(rank, path,
+                "expected {forces: {plugin, with}, index: {plugin, with}, scalar: NAME}");
   }
   const std::vector<std::string> known = {"forces", "index", "scalar"};
   for (auto it = rank.begin(); it != rank.end(); ++it) {
@@ -70,8 +71,8 @@ SelectionContext make_selection_context(const GraspProblem& problem,
     context.score_name = ranking->scalar + " (" + ranking->forces_stage.plugin + " + " +
                          ranking->index_stage.plugin + ")";
     context.score = [problem, ranking](const ContactSet& set, std::string* why_not) {
-      const ForcePlan plan = guarded(ranking->forces_stage,
-                                     [&] { return ranking->forces->distribute(problem, set); });
+      const ForcePlan plan =
+          guarded(ranking->forces_stage, [&] { return ranking->forces->distribute(problem, set); });
       if (plan.status != StageStatus::kOk) {
         say(why_not, ranking->forces_stage.plugin + ": " + plan.reason);
         return kNaN;
@@ -85,7 +86,8 @@ SelectionContext make_selection_context(const GraspProblem& problem,
       const auto it = report.scalars.find(ranking->scalar);
       if (it == report.scalars.end()) {
         std::string names;
-        for (const auto& [name, value] : report.scalars) names += (names.empty() ? "" : ", ") + name;
+        for (const auto& [name, value] : report.scalars)
+          names += (names.empty() ? "" : ", ") + name;
         say(why_not, ranking->index_stage.plugin + " reports no scalar '" + ranking->scalar +
                          "' (it has: " + names + ")");
         return kNaN;
@@ -99,8 +101,8 @@ SelectionContext make_selection_context(const GraspProblem& problem,
   }
   if (ranking && reach && reach->hand && reach->ik) {
     context.reachable = [problem, ranking, reach](const ContactSet& set, std::string* why_not) {
-      const ForcePlan plan = guarded(ranking->forces_stage,
-                                     [&] { return ranking->forces->distribute(problem, set); });
+      const ForcePlan plan =
+          guarded(ranking->forces_stage, [&] { return ranking->forces->distribute(problem, set); });
       if (plan.status != StageStatus::kOk) {
         say(why_not, "no forces for the fingertip targets: " + plan.reason);
         return false;

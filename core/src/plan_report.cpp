@@ -41,8 +41,8 @@ json selection_json(const ContactSelection& s) {
 std::string selection_table(const ContactSelection& s) {
   // A single candidate with nothing considered is a `fixed` selection: nothing to rank.
   if (s.considered == 0 && s.dropped.empty() && s.candidates.size() <= 1) return "";
-  std::string out = fmt::format("\nselection    {} candidates kept of {} considered", s.candidates.size(),
-                                s.considered);
+  std::string out = fmt::format("\nselection    {} candidates kept of {} considered",
+                                s.candidates.size(), s.considered);
   if (!s.score_name.empty()) out += fmt::format("; score = {}", s.score_name);
   out += "\n";
   for (std::size_t k = 0; k < s.candidates.size(); ++k) {
@@ -152,11 +152,13 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
   }
   doc["stages"] = stages;
   const GraspProblem& p = r.problem;
+  json polygon = json::array();  // the cross-section the planar stages used, m
+  for (const Eigen::Vector2d& v : p.prism.polygon_O_m) polygon.push_back({v.x(), v.y()});
   doc["problem"] = {{"fingertip", {{"radius", p.fingertip.radius_m},
                                    {"stiffness", p.fingertip.stiffness_n_per_m2}}},
                     {"grasp", {{"friction", p.friction}, {"f_max", p.f_max_n}, {"phi", p.phi_rad},
                                {"contact_height", p.contact_height_m}}},
-                    {"object", {{"mass", p.object_mass_kg}}}};
+                    {"object", {{"mass", p.object_mass_kg}, {"polygon", polygon}}}};
   return doc.dump(2) + "\n";
 }
 

@@ -44,9 +44,7 @@ std::string reason_key(const std::string& why, int colons) {
   return key.empty() ? std::string("no reason given") : key;
 }
 
-double wrap(double a) {
-  return std::remainder(a, 2.0 * std::numbers::pi);
-}
+double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 // Finger orders sorted by angular mismatch between each contact's bearing from O_obj and its
 // finger's base bearing; without a hand, the identity only.
@@ -186,7 +184,8 @@ TripleSearchResult search_triples(const GraspProblem& problem, const SelectionCo
     const auto& tri = triples[scored[k].triple];
     const auto c = at(tri);
     const std::vector<int> order = assignment_order(c, context.finger_bearing_rad);
-    const int tries = std::min<int>(static_cast<int>(order.size()), std::max(1, options.assignments_tried));
+    const int tries =
+        std::min<int>(static_cast<int>(order.size()), std::max(1, options.assignments_tried));
     bool kept = false;
     std::string unreachable_why;
     for (int a = 0; a < tries && !kept; ++a) {
@@ -204,8 +203,8 @@ TripleSearchResult search_triples(const GraspProblem& problem, const SelectionCo
         for (const ContactSet& better : sel.candidates) {
           bool all_close = true;
           for (int f = 0; f < 3 && all_close; ++f) {
-            all_close = (better.contacts[f].p_OC - set.contacts[f].p_OC).norm() <=
-                        options.min_separation_m;
+            all_close =
+                (better.contacts[f].p_OC - set.contacts[f].p_OC).norm() <= options.min_separation_m;
           }
           duplicate = duplicate || all_close;
         }
@@ -222,8 +221,8 @@ TripleSearchResult search_triples(const GraspProblem& problem, const SelectionCo
       set.score = s;
       set.scores["score"] = s;
       for (int f = 0; f < 3; ++f) set.labels.push_back(candidate_label(*c[kPermutations[perm][f]]));
-      out.chosen.push_back({tri[kPermutations[perm][0]], tri[kPermutations[perm][1]],
-                            tri[kPermutations[perm][2]]});
+      out.chosen.push_back(
+          {tri[kPermutations[perm][0]], tri[kPermutations[perm][1]], tri[kPermutations[perm][2]]});
       sel.candidates.push_back(std::move(set));
       kept = true;
     }
@@ -241,8 +240,8 @@ TripleSearchResult search_triples(const GraspProblem& problem, const SelectionCo
     for (const auto& [reason, n] : sel.dropped) {
       counts += (counts.empty() ? "" : "; ") + reason + ": " + std::to_string(n);
     }
-    sel.reason = "no candidate triple survived (" + std::to_string(sel.considered) +
-                 " considered" + (counts.empty() ? "" : "; " + counts) + ")";
+    sel.reason = "no candidate triple survived (" + std::to_string(sel.considered) + " considered" +
+                 (counts.empty() ? "" : "; " + counts) + ")";
   }
   return out;
 }

@@ -6,3 +6,10 @@ add_dependencies(bench_paper_planner graspkit_fixed graspkit_pinv_polygon graspk
                  graspkit_exact_max_psi)
 # A smoke run so that the benchmarks keep working; the numbers come from scripts/bench.
 add_test(NAME bench.smoke COMMAND bench_paper_planner --benchmark_min_time=0.001)
+
+add_executable(bench_contacts bench_contacts.cpp)
+target_compile_definitions(bench_contacts PRIVATE GRASPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_contacts PRIVATE graspkit::core benchmark::benchmark graspkit_warnings)
+add_dependencies(bench_contacts graspkit_pinv_polygon graspkit_contact_margin)
+add_test(NAME bench.contacts_smoke COMMAND bench_contacts --benchmark_min_time=0.001
+         --benchmark_filter=-BM_RankAllTriples)

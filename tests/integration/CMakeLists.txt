@@ -12,7 +12,7 @@ graspkit_cli_test(help 0 "plan +Plan one grasp" --help)
 graspkit_cli_test(plan_help 0 "--set K=V" plan --help)
 graspkit_cli_test(no_subcommand 1 "A subcommand is required")
 graspkit_cli_test(plan_without_config 1 "CONFIG is required" plan)
-graspkit_cli_test(plugins_list 0 "fixed +graspkit.ContactSelector +1.0 +Contacts given in the config" plugins list)
+graspkit_cli_test(plugins_list 0 "fixed +graspkit.ContactSelector +2.0 +Contacts given in the config" plugins list)
 graspkit_cli_test(plugins_list_json 0 "\"interface\": \"graspkit.ContactSelector\"" plugins list --json)
 graspkit_cli_test(plugins_show 0 "points +matrix +\\(required\\) +m" plugins show fixed)
 graspkit_cli_test(plugins_show_unknown 2 "no plugin named 'fixd' \\(did you mean 'fixed'\\?\\)" plugins show fixd)
@@ -36,3 +36,11 @@ foreach(mode eq15 eq16)
                        PASS_REGULAR_EXPRESSION "all 10 keys match the reference")
 endforeach()
 graspkit_cli_test(plan_default 0 "method +max_psi" plan ${PROJECT_SOURCE_DIR}/configs/default.yaml)
+# Issue 6: contacts chosen by force_closure, on the pentagon and on a mesh object; the table shows
+# the ranked candidates and the drop counts, the JSON the selection object.
+graspkit_cli_test(plan_pentagon_auto 0 "selection +10 candidates kept of 7770 considered; score = psi \\(pinv_polygon \\+ contact_margin\\)"
+                  plan ${PROJECT_SOURCE_DIR}/configs/pentagon_auto.yaml)
+graspkit_cli_test(plan_pentagon_auto_json 0 "\"dropped\": \\{"
+                  plan ${PROJECT_SOURCE_DIR}/configs/pentagon_auto.yaml --json)
+graspkit_cli_test(plan_rounded_box_auto 0 "feasible +yes"
+                  plan ${PROJECT_SOURCE_DIR}/configs/rounded_box_auto.yaml)

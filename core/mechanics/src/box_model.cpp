@@ -9,10 +9,14 @@ namespace graspkit::mechanics {
 Eigen::Vector2d BoundingRectangle::inward_normal(int face) const noexcept {
   const Eigen::Vector2d v_hat(-u_hat.y(), u_hat.x());
   switch (face & 3) {
-    case 0: return -u_hat;
-    case 1: return -v_hat;
-    case 2: return u_hat;
-    default: return v_hat;
+    case 0:
+      return -u_hat;
+    case 1:
+      return -v_hat;
+    case 2:
+      return u_hat;
+    default:
+      return v_hat;
   }
 }
 

@@ -41,11 +41,13 @@ std::vector<EdgeCandidate> sample_edge_candidates(std::span<const Eigen::Vector2
     const double length = (b - a).norm();
     if (!(length > 0.0)) continue;
     const Eigen::Vector2d u = (b - a) / length;
-    const double m0 = sampling.edge_margin_m +
-                      (std::abs(turn_at(e)) > sampling.corner_angle_rad ? sampling.corner_clearance_m : 0.0);
-    const double m1 =
+    const double m0 =
         sampling.edge_margin_m +
-        (std::abs(turn_at((e + 1) % n)) > sampling.corner_angle_rad ? sampling.corner_clearance_m : 0.0);
+        (std::abs(turn_at(e)) > sampling.corner_angle_rad ? sampling.corner_clearance_m : 0.0);
+    const double m1 =
+        sampling.edge_margin_m + (std::abs(turn_at((e + 1) % n)) > sampling.corner_angle_rad
+                                      ? sampling.corner_clearance_m
+                                      : 0.0);
     const double usable = length - m0 - m1;
     if (usable < 0.0) continue;
     const int count = static_cast<int>(std::floor(usable / sampling.spacing_m + 1e-9)) + 1;

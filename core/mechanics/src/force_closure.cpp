@@ -1,7 +1,7 @@
 #include "graspkit/mechanics/force_closure.hpp"
 
-#include <algorithm>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "graspkit/mechanics/equilibrium.hpp"

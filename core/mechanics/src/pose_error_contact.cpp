@@ -18,7 +18,7 @@ struct SplitMix64 {
     return z ^ (z >> 31);
   }
   double uniform() noexcept { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double symmetric() noexcept { return 2.0 * uniform() - 1.0; }                       // [-1, 1)
+  double symmetric() noexcept { return 2.0 * uniform() - 1.0; }                        // [-1, 1)
   // Standard normal by Marsaglia's polar method (no trigonometry).
   double normal() noexcept {
     for (;;) {
@@ -96,8 +96,9 @@ double ConvexOutline::squared_distance(const Eigen::Vector2d& y) const noexcept 
   return best < 0.0 ? 0.0 : best;
 }
 
-std::uint32_t fingers_in_contact(const ConvexOutline& outline, std::span<const Eigen::Vector2d> p_OR,
-                                 double radius_m, const PoseError& error) noexcept {
+std::uint32_t fingers_in_contact(const ConvexOutline& outline,
+                                 std::span<const Eigen::Vector2d> p_OR, double radius_m,
+                                 const PoseError& error) noexcept {
   const double c = std::cos(error.theta_rad), s = std::sin(error.theta_rad);
   const double r2 = radius_m * radius_m;
   std::uint32_t mask = 0;

@@ -49,7 +49,9 @@ class FixedContacts final : public ContactSelector {
     }
   }
 
-  ContactSelection select(const GraspProblem& problem, const SelectionContext& /*context*/) override {
+  // Contacts as written: nothing to rank or filter, so the context is not used.
+  ContactSelection select(const GraspProblem& problem,
+                          const SelectionContext& /*context*/) override {
     ContactSet set;
     for (const Row& row : rows_) {
       Contact c;

@@ -15,11 +15,19 @@ namespace {
 class FerrariCanny final : public IndexEvaluator {
  public:
   static constexpr ParamDecl kParams[] = {
-      {.name = "cone_edges", .type = ParamType::kInt, .default_yaml = "2", .min = 2, .max = 32,
+      {.name = "cone_edges",
+       .type = ParamType::kInt,
+       .default_yaml = "2",
+       .min = 2,
+       .max = 32,
        .doc = "unit force directions per friction cone, evenly spaced in angle over the cone (2: "
               "its two edges; more approach the |f| <= 1 arc)"},
-      {.name = "torque_scale", .type = ParamType::kDouble, .default_yaml = "0", .unit = "m",
-       .min = 0.0, .max = 100.0,
+      {.name = "torque_scale",
+       .type = ParamType::kDouble,
+       .default_yaml = "0",
+       .unit = "m",
+       .min = 0.0,
+       .max = 100.0,
        .doc = "rho of tau / rho; 0: the largest distance from O_obj to a cross-section vertex "
               "(or to a contact when there is no cross-section)"},
   };

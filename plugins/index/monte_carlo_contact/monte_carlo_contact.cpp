@@ -15,19 +15,42 @@ namespace {
 class MonteCarloContact final : public IndexEvaluator {
  public:
   static constexpr ParamDecl kParams[] = {
-      {.name = "samples", .type = ParamType::kInt, .default_yaml = "20000", .min = 1,
-       .max = 1000000000, .doc = "pose errors sampled"},
-      {.name = "max_translation", .type = ParamType::kDouble, .default_yaml = "0.002", .unit = "m",
-       .min = 0.0, .max = 1.0, .doc = "radius of the disc the translation error is drawn from"},
-      {.name = "phi", .type = ParamType::kDouble, .default_yaml = "-1", .unit = "rad", .min = -1.0,
-       .max = 3.14159, .doc = "rotation errors in [-phi, phi]; negative: grasp.phi"},
-      {.name = "distribution", .type = ParamType::kString, .default_yaml = "uniform",
+      {.name = "samples",
+       .type = ParamType::kInt,
+       .default_yaml = "20000",
+       .min = 1,
+       .max = 1000000000,
+       .doc = "pose errors sampled"},
+      {.name = "max_translation",
+       .type = ParamType::kDouble,
+       .default_yaml = "0.002",
+       .unit = "m",
+       .min = 0.0,
+       .max = 1.0,
+       .doc = "radius of the disc the translation error is drawn from"},
+      {.name = "phi",
+       .type = ParamType::kDouble,
+       .default_yaml = "-1",
+       .unit = "rad",
+       .min = -1.0,
+       .max = 3.14159,
+       .doc = "rotation errors in [-phi, phi]; negative: grasp.phi"},
+      {.name = "distribution",
+       .type = ParamType::kString,
+       .default_yaml = "uniform",
        .choices = "uniform|gaussian",
        .doc = "uniform in the disc and the interval, or Gaussian (sigma = sigma_fraction x the "
               "bound, per coordinate) truncated to them"},
-      {.name = "sigma_fraction", .type = ParamType::kDouble, .default_yaml = "0.5", .min = 1e-3,
-       .max = 10.0, .doc = "Gaussian sigma as a fraction of max_translation and of phi"},
-      {.name = "seed", .type = ParamType::kInt, .default_yaml = "1", .min = 0,
+      {.name = "sigma_fraction",
+       .type = ParamType::kDouble,
+       .default_yaml = "0.5",
+       .min = 1e-3,
+       .max = 10.0,
+       .doc = "Gaussian sigma as a fraction of max_translation and of phi"},
+      {.name = "seed",
+       .type = ParamType::kInt,
+       .default_yaml = "1",
+       .min = 0,
        .doc = "seed of the sample sequence (same samples for the same seed everywhere)"},
   };
 
@@ -63,9 +86,8 @@ class MonteCarloContact final : public IndexEvaluator {
     }
     std::array<double, mechanics::kContactCount> n{};
     for (int i = 0; i < mechanics::kContactCount; ++i) n[i] = forces.normal_n[i];
-    const mechanics::FingertipTargets targets =
-        mechanics::fingertip_targets(planar.contacts, n, problem.fingertip.radius_m,
-                                     problem.fingertip.stiffness_n_per_m2);
+    const mechanics::FingertipTargets targets = mechanics::fingertip_targets(
+        planar.contacts, n, problem.fingertip.radius_m, problem.fingertip.stiffness_n_per_m2);
     if (!targets.ok) {
       report.status = StageStatus::kInfeasible;
       report.reason = "monte_carlo_contact: " + targets.reason;

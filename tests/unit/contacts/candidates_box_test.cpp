@@ -77,8 +77,8 @@ TEST(BoxModel, MinimumAreaRectangleOfARotatedRectangle) {
   // The cut edge's normal (45 deg off both sides) is on no face at a 20-degree tolerance.
   const V cut_n = (R * V(-1, -1)).normalized();
   EXPECT_EQ(box_face_of(box, cut_n, 0.35), -1);
-  EXPECT_EQ(box_face_of(box, R * V(0, -1), 0.35), 1);   // the +v side pushes towards -v
-  EXPECT_EQ(box_face_of(box, R * V(1, 0), 0.35), 2);    // the -u side
+  EXPECT_EQ(box_face_of(box, R * V(0, -1), 0.35), 1);  // the +v side pushes towards -v
+  EXPECT_EQ(box_face_of(box, R * V(1, 0), 0.35), 2);   // the -u side
 }
 
 // Candidates 0, 1 on face 0, 2, 3 on face 2, 4 on face 1, 5 on no face. one_versus_two: {0,2,3},

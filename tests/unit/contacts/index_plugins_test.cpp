@@ -21,13 +21,15 @@ PlanResult plan(const std::vector<std::string>& overrides) {
 // the fraction is 1 with zero standard error; with 6 mm (beyond every dr_i, about 3.4 mm) and
 // 0.25 rad some samples lose contact.
 TEST(MonteCarloContactPlugin, PaperTargets) {
-  const PlanResult none = plan({"stages.index={plugin: monte_carlo_contact, with: {samples: 1000, "
-                                "max_translation: 0, phi: 0}}"});
+  const PlanResult none =
+      plan({"stages.index={plugin: monte_carlo_contact, with: {samples: 1000, "
+            "max_translation: 0, phi: 0}}"});
   ASSERT_TRUE(none.feasible) << none.reason;
   EXPECT_EQ(none.index->scalars.at("kept_fraction"), 1.0);
   EXPECT_EQ(none.index->scalars.at("kept_stderr"), 0.0);
-  const PlanResult r = plan({"stages.index={plugin: monte_carlo_contact, with: {samples: 4000, "
-                             "max_translation: 0.006}}"});
+  const PlanResult r =
+      plan({"stages.index={plugin: monte_carlo_contact, with: {samples: 4000, "
+            "max_translation: 0.006}}"});
   ASSERT_TRUE(r.feasible) << r.reason;
   const double p = r.index->scalars.at("kept_fraction");
   EXPECT_GT(p, 0.0);

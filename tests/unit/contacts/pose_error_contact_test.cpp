@@ -91,14 +91,17 @@ TEST(PoseErrorContact, NeverKeptWhenTheIndependentGeometrySaysLost) {
 std::array<V, 3> paper_targets(double n_N) {
   const PlanarContacts c = test::paper_contacts();
   std::array<V, 3> t;
-  for (int i = 0; i < 3; ++i) t[i] = fingertip_target(c.p_OC[i], c.n_hat[i], kR, std::sqrt(n_N / 4.2e5));
+  for (int i = 0; i < 3; ++i)
+    t[i] = fingertip_target(c.p_OC[i], c.n_hat[i], kR, std::sqrt(n_N / 4.2e5));
   return t;
 }
 
 // The paper's pentagon (configs/paper_pentagon.yaml).
-const std::vector<V> kPentagon = {{-0.0137, 0.0193}, {-0.0137, -0.0257},
+const std::vector<V> kPentagon = {{-0.0137, 0.0193},
+                                  {-0.0137, -0.0257},
                                   {0.00227415046091570, -0.0266091298323270},
-                                  {0.0293108655353287, -0.00267676388528312}, {0.0283, 0.0193}};
+                                  {0.0293108655353287, -0.00267676388528312},
+                                  {0.0283, 0.0193}};
 
 // The estimate converges: its reported standard error is sqrt(p (1 - p) / N), shrinks as
 // 1/sqrt(N), and independent seeds agree within it.
@@ -145,7 +148,8 @@ TEST(MonteCarloContact, RotationOnlyLimitAgreesWithEq10) {
   for (int k = 0; k < grid; ++k) {
     const double theta = -phi + 2 * phi * k / (grid - 1);
     bool all = true;
-    for (int i = 0; i < 3; ++i) all = all && depth_margin_at(c.p_OC[i], c.n_hat[i], kR, dr, theta) > 0;
+    for (int i = 0; i < 3; ++i)
+      all = all && depth_margin_at(c.p_OC[i], c.n_hat[i], kR, dr, theta) > 0;
     inside += all;
   }
   const double expected = static_cast<double>(inside) / grid;

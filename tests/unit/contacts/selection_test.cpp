@@ -69,7 +69,8 @@ TEST(ForceClosureSelector, PentagonFindsAtLeastThePrintedPsiAndRanksThemInTheTop
   EXPECT_LT(nearest, 0.004);
   const auto& best = s.candidates.front();
   std::cout << "best triple (mm):";
-  for (const auto& c : best.contacts) std::cout << " (" << c.p_OC.x() * 1e3 << ", " << c.p_OC.y() * 1e3 << ")";
+  for (const auto& c : best.contacts)
+    std::cout << " (" << c.p_OC.x() * 1e3 << ", " << c.p_OC.y() * 1e3 << ")";
   std::cout << " Psi " << best.score << " m rad; printed Psi " << psi_printed
             << "; nearest to the printed: rank " << rank << ", " << nearest * 1e3 << " mm\n";
   // Every kept candidate has force closure and counts add up.
@@ -79,7 +80,8 @@ TEST(ForceClosureSelector, PentagonFindsAtLeastThePrintedPsiAndRanksThemInTheTop
   EXPECT_GT(s.dropped.at("not force closure"), 0u);
   for (const auto& set : s.candidates) {
     std::vector<Eigen::Vector2d> p, n;
-    for (const auto& c : set.contacts) p.push_back(c.p_OC.head<2>()), n.push_back(c.n_hat_O.head<2>());
+    for (const auto& c : set.contacts)
+      p.push_back(c.p_OC.head<2>()), n.push_back(c.n_hat_O.head<2>());
     EXPECT_TRUE(mechanics::force_closure(p, n, 0.5));
   }
   ASSERT_TRUE(r.ik.has_value());
@@ -92,7 +94,8 @@ TEST(ForceClosureSelector, DeterministicAndWithoutAHandNothingIsUnreachable) {
   ASSERT_EQ(a.selection.candidates.size(), b.selection.candidates.size());
   for (std::size_t k = 0; k < a.selection.candidates.size(); ++k) {
     for (int f = 0; f < 3; ++f) {
-      EXPECT_EQ(a.selection.candidates[k].contacts[f].p_OC, b.selection.candidates[k].contacts[f].p_OC);
+      EXPECT_EQ(a.selection.candidates[k].contacts[f].p_OC,
+                b.selection.candidates[k].contacts[f].p_OC);
     }
   }
   EXPECT_EQ(a.selection.dropped, b.selection.dropped);
@@ -112,17 +115,17 @@ TEST(ForceClosureSelector, NoFrictionMeansNoGraspWithCounts) {
 // Any IndexEvaluator scalar is a score: ferrari_canny's epsilon and monte_carlo_contact's kept
 // fraction rank the same candidates differently, and the plan reports the score's name.
 TEST(ForceClosureSelector, OtherScores) {
-  const PlanResult eps = plan("pentagon_auto.yaml",
-                              {"stages.contacts.rank.index={plugin: ferrari_canny}",
-                               "stages.contacts.rank.scalar=epsilon_l1"});
+  const PlanResult eps =
+      plan("pentagon_auto.yaml", {"stages.contacts.rank.index={plugin: ferrari_canny}",
+                                  "stages.contacts.rank.scalar=epsilon_l1"});
   ASSERT_TRUE(eps.feasible) << eps.reason;
   EXPECT_EQ(eps.selection.score_name, "epsilon_l1 (pinv_polygon + ferrari_canny)");
   EXPECT_GT(eps.selection.candidates.front().score, 0.0);
-  const PlanResult mc = plan("pentagon_auto.yaml",
-                             {"stages.contacts.rank.index={plugin: monte_carlo_contact, with: "
-                              "{samples: 200, max_translation: 0.003}}",
-                              "stages.contacts.rank.scalar=kept_fraction",
-                              "stages.contacts.with.spacing=0.006"});
+  const PlanResult mc =
+      plan("pentagon_auto.yaml",
+           {"stages.contacts.rank.index={plugin: monte_carlo_contact, with: "
+            "{samples: 200, max_translation: 0.003}}",
+            "stages.contacts.rank.scalar=kept_fraction", "stages.contacts.with.spacing=0.006"});
   ASSERT_TRUE(mc.feasible) << mc.reason;
   EXPECT_GT(mc.selection.candidates.front().score, 0.0);
   EXPECT_LE(mc.selection.candidates.front().score, 1.0);
@@ -141,8 +144,10 @@ TEST(ForceClosureSelector, UnknownScalarDropsEveryCandidateWithTheReason) {
 TEST(ForceClosureSelector, RankConfigErrorsNameTheKey) {
   EXPECT_THAT(config_error("pentagon_auto.yaml", {"stages.contacts.rank.force={plugin: x}"}),
               HasSubstr("stages.contacts.rank.force: unknown key (did you mean 'forces'?)"));
-  EXPECT_THAT(config_error("pentagon_auto.yaml", {"stages.contacts.rank.index.plugin=pinv_polygon"}),
-              HasSubstr("stages.contacts.rank.index.plugin: 'pinv_polygon' is a graspkit.ForceDistributor"));
+  EXPECT_THAT(
+      config_error("pentagon_auto.yaml", {"stages.contacts.rank.index.plugin=pinv_polygon"}),
+      HasSubstr(
+          "stages.contacts.rank.index.plugin: 'pinv_polygon' is a graspkit.ForceDistributor"));
   EXPECT_THAT(config_error("pentagon_auto.yaml", {"stages.contacts.rank.index.with.samples=-3"}),
               HasSubstr("stages.contacts.rank.index.with.samples"));
   EXPECT_THAT(config_error("paper_pentagon.yaml", {"stages.forces.rank={}"}),

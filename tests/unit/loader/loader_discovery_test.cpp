@@ -78,7 +78,7 @@ TEST(LoaderDiscovery, MalformedManifestIsSkippedWithAWarningWhileOthersLoad) {
     p.set("gain", 2.0);
     return p;
   }());
-  EXPECT_EQ(forces->distribute({}, ContactSet{{Contact{}}, 0.0}).normal_n.at(0), 2.0);
+  EXPECT_EQ(forces->distribute({}, ContactSet{{Contact{}}, 0.0, {}, {}}).normal_n.at(0), 2.0);
 }
 
 TEST(LoaderDiscovery, FirstFolderWinsAndTheShadowedDuplicateIsAWarning) {

@@ -123,7 +123,7 @@ TEST(LoaderLoad, NewerMajorOrMinorInterfaceVersionIsRefused) {
               HasSubstr("implements graspkit.ForceDistributor 2.0, this graspkit provides 1.0"));
   EXPECT_THAT(error_of(Kind::kInterfaceMismatch,
                        [&] { loader.create<ContactSelector>("newer_minor", {}); }),
-              HasSubstr("implements graspkit.ContactSelector 1.7, this graspkit provides 1.0"));
+              HasSubstr("implements graspkit.ContactSelector 2.7, this graspkit provides 2.0"));
 }
 
 TEST(LoaderLoad, MissingLibraryFile) {

@@ -23,15 +23,16 @@ struct BoundingRectangle {
 
 // One side of the minimum-area rectangle lies along an edge of the convex polygon (Freeman and
 // Shapira 1975), so every edge direction is tried: O(n^2), n is small. Empty polygon: zero box.
-[[nodiscard]] BoundingRectangle min_area_rectangle(std::span<const Eigen::Vector2d> polygon_O) noexcept;
+[[nodiscard]] BoundingRectangle min_area_rectangle(
+    std::span<const Eigen::Vector2d> polygon_O) noexcept;
 
 // The face whose inward normal is within normal_tolerance_rad of the candidate's normal, or -1.
 [[nodiscard]] int box_face_of(const BoundingRectangle& box, const Eigen::Vector2d& n_hat,
                               double normal_tolerance_rad) noexcept;
 
 enum class BoxPattern : int {
-  kOneVersusTwo = 0,   // one contact on a face, two on the opposite face
-  kOpposingPlusSide,   // one on each of two opposite faces, one on a face between them
+  kOneVersusTwo = 0,  // one contact on a face, two on the opposite face
+  kOpposingPlusSide,  // one on each of two opposite faces, one on a face between them
 };
 
 struct BoxTriple {

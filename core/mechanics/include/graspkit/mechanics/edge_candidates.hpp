@@ -16,7 +16,7 @@
 namespace graspkit::mechanics {
 
 struct EdgeCandidate {
-  Eigen::Vector2d p_OC = Eigen::Vector2d::Zero();   // m, object frame
+  Eigen::Vector2d p_OC = Eigen::Vector2d::Zero();    // m, object frame
   Eigen::Vector2d n_hat = Eigen::Vector2d::UnitX();  // unit, into the object
   int edge = 0;                                      // 0-based: from vertex edge to edge + 1
   double s_m = 0.0;                                  // distance from the edge's first vertex
@@ -30,7 +30,7 @@ struct EdgeCandidate {
 struct EdgeSampling {
   double spacing_m = 0.002;
   double edge_margin_m = 0.001;
-  double corner_angle_rad = 0.35;  // ~20 deg
+  double corner_angle_rad = 0.35;   // ~20 deg
   double corner_clearance_m = 0.0;  // a, see above (contact_disc_half_width)
 };
 

@@ -21,12 +21,12 @@ namespace graspkit::mechanics {
 
 struct EpsilonParams {
   double friction_coefficient = 0.5;
-  int cone_edges = 2;        // per contact, >= 2
+  int cone_edges = 2;         // per contact, >= 2
   double torque_scale_m = 0;  // rho, > 0
 };
 
 struct EpsilonResult {
-  bool ok = false;       // false: bad input or cddlib failed (reason says which)
+  bool ok = false;  // false: bad input or cddlib failed (reason says which)
   std::string reason;
   double epsilon = 0.0;  // N (of unit total normal force), 0 without force closure
   int facets = 0;

@@ -29,8 +29,8 @@ class ConvexOutline {
   [[nodiscard]] std::size_t size() const noexcept { return a_.size(); }
 
  private:
-  std::vector<Eigen::Vector2d> a_;       // edge start
-  std::vector<Eigen::Vector2d> u_;       // unit direction
+  std::vector<Eigen::Vector2d> a_;  // edge start
+  std::vector<Eigen::Vector2d> u_;  // unit direction
   std::vector<double> length_;
 };
 
@@ -60,7 +60,7 @@ struct MonteCarloParams {
 
 struct MonteCarloResult {
   std::uint64_t samples = 0;
-  std::uint64_t kept = 0;                          // every finger in contact
+  std::uint64_t kept = 0;  // every finger in contact
   std::array<std::uint64_t, kContactCount> kept_finger{};
   [[nodiscard]] double fraction() const noexcept {
     return samples ? static_cast<double>(kept) / static_cast<double>(samples) : 0.0;
@@ -70,8 +70,8 @@ struct MonteCarloResult {
 };
 
 // Deterministic for a seed (its own counter-based generator, the same on every platform).
-[[nodiscard]] MonteCarloResult monte_carlo_contact(const ConvexOutline& outline,
-                                                   const std::array<Eigen::Vector2d, kContactCount>& p_OR,
-                                                   double radius_m, const MonteCarloParams& params) noexcept;
+[[nodiscard]] MonteCarloResult monte_carlo_contact(
+    const ConvexOutline& outline, const std::array<Eigen::Vector2d, kContactCount>& p_OR,
+    double radius_m, const MonteCarloParams& params) noexcept;
 
 }  // namespace graspkit::mechanics

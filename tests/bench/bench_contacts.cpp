@@ -1,0 +1,179 @@
+// Contact selection and the extra indices (issue 6): the force-closure test per triple, ranking
+// all triples of 3 x 40 candidates through the host's ranking (pinv_polygon + contact_margin
+// plugins, as `graspkit plan` scores them), monte_carlo_contact samples, ferrari_canny per grasp.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <random>
+
+#include "../support/paper_example.hpp"
+#include "../support/random_grasps.hpp"
+#include "graspkit/core/contact_ranking.hpp"
+#include "graspkit/core/param_binding.hpp"
+#include "graspkit/core/triple_selection.hpp"
+#include "graspkit/mechanics/epsilon_quality.hpp"
+#include "graspkit/mechanics/fingertip_targets.hpp"
+#include "graspkit/mechanics/force_closure.hpp"
+#include "graspkit/mechanics/pose_error_contact.hpp"
+
+namespace gm = graspkit::mechanics;
+
+namespace {
+
+// The paper's pentagon (configs/paper_pentagon.yaml).
+const std::vector<Eigen::Vector2d> kPentagon = {{-0.0137, 0.0193},
+                                                {-0.0137, -0.0257},
+                                                {0.00227415046091570, -0.0266091298323270},
+                                                {0.0293108655353287, -0.00267676388528312},
+                                                {0.0283, 0.0193}};
+
+// 1024 seeded triples, half random grasps on polygons, half arbitrary contacts (both outcomes).
+const std::vector<gm::PlanarContacts>& triples() {
+  static const auto set = [] {
+    std::mt19937 rng(6);
+    std::vector<gm::PlanarContacts> v;
+    for (int k = 0; k < 1024; ++k) {
+      v.push_back(k % 2 ? graspkit::test::random_contact_triple(rng)
+                        : graspkit::test::random_grasp(rng));
+    }
+    return v;
+  }();
+  return set;
+}
+
+void BM_ForceClosure_PerTriple(benchmark::State& state) {
+  const auto& set = triples();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(gm::force_closure(set[i], 0.5));
+    i = (i + 1) % set.size();
+  }
+}
+BENCHMARK(BM_ForceClosure_PerTriple);
+
+void BM_FerrariCanny_PerGrasp(benchmark::State& state) {
+  const auto& set = triples();
+  gm::EpsilonParams params{0.5, static_cast<int>(state.range(0)), 0.03};
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(gm::epsilon_l1(set[i].p_OC, set[i].n_hat, params));
+    i = (i + 1) % set.size();
+  }
+}
+BENCHMARK(BM_FerrariCanny_PerGrasp)->ArgName("edges")->Arg(2)->Arg(8);
+
+// Samples per second: items_per_second in the output.
+void BM_MonteCarloContact_Samples(benchmark::State& state) {
+  const gm::ConvexOutline outline(kPentagon);
+  const gm::PlanarContacts c = graspkit::test::paper_contacts();
+  std::array<Eigen::Vector2d, 3> targets;
+  for (int i = 0; i < 3; ++i)
+    targets[i] = gm::fingertip_target(c.p_OC[i], c.n_hat[i], 0.012, 0.003);
+  gm::MonteCarloParams p;
+  p.max_translation_m = 0.004;
+  p.samples = 100000;
+  p.distribution =
+      state.range(0) ? gm::PoseDistribution::kGaussian : gm::PoseDistribution::kUniform;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(gm::monte_carlo_contact(outline, targets, 0.012, p));
+    ++p.seed;
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.samples));
+}
+BENCHMARK(BM_MonteCarloContact_Samples)
+    ->ArgName("gaussian")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+
+// 40 candidates on each of the three edges of the printed grasp (AB, CD, EA), one per finger:
+// 40^3 = 64000 triples, force closure first, then every survivor scored through the plugins.
+struct RankingCase {
+  graspkit::GraspProblem problem;
+  std::vector<gm::EdgeCandidate> candidates;
+  std::vector<std::array<int, 3>> triples;
+};
+
+RankingCase ranking_case() {
+  RankingCase rc;
+  rc.problem.prism.polygon_O_m = kPentagon;
+  rc.problem.contact_height_m = 0.028;
+  gm::EdgeSampling s;
+  s.edge_margin_m = 0.0005;
+  s.corner_clearance_m = 0.0;
+  const int edges[3] = {0, 2, 4};
+  for (int e : edges) {
+    const Eigen::Vector2d a = kPentagon[e], b = kPentagon[(e + 1) % 5];
+    const double length = (b - a).norm();
+    for (int k = 0; k < 40; ++k) {
+      gm::EdgeCandidate c;
+      c.edge = e;
+      c.edge_length_m = length;
+      c.s_m = length * (k + 0.5) / 40;
+      c.p_OC = a + c.s_m * (b - a) / length;
+      const Eigen::Vector2d u = (b - a) / length;
+      c.n_hat = {-u.y(), u.x()};
+      rc.candidates.push_back(c);
+    }
+  }
+  for (int i = 0; i < 40; ++i)
+    for (int j = 40; j < 80; ++j)
+      for (int k = 80; k < 120; ++k) rc.triples.push_back({i, j, k});
+  return rc;
+}
+
+void register_ranking(const graspkit::PluginLoader& loader) {
+  auto ranking = std::make_shared<graspkit::RankingStages>();
+  try {
+    auto make = [&](const char* name, std::map<std::string, graspkit::ParamValue> set) {
+      const graspkit::ClassInfo info = loader.load_class(name);
+      graspkit::Params params;
+      for (const auto& p : info.params) params.set(p.name, graspkit::parse_default(p));
+      for (const auto& [k, v] : set) params.set(k, v);
+      return params;
+    };
+    ranking->forces =
+        loader.create<graspkit::ForceDistributor>("pinv_polygon", make("pinv_polygon", {}));
+    ranking->forces_stage.plugin = "pinv_polygon";
+    ranking->index = loader.create<graspkit::IndexEvaluator>(
+        "contact_margin", make("contact_margin", {{"samples", std::int64_t{0}}}));
+    ranking->index_stage.plugin = "contact_margin";
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "skipping the ranking benchmark: %s\n", e.what());
+    return;
+  }
+  benchmark::RegisterBenchmark("BM_RankAllTriples/3x40/pinv_polygon+contact_margin",
+                               [ranking](benchmark::State& state) {
+                                 const RankingCase rc = ranking_case();
+                                 const graspkit::SelectionContext context =
+                                     graspkit::make_selection_context(rc.problem, ranking, nullptr);
+                                 graspkit::TripleSearchOptions options;
+                                 for (auto _ : state) {
+                                   benchmark::DoNotOptimize(graspkit::search_triples(
+                                       rc.problem, context, rc.candidates, rc.triples, options));
+                                 }
+                               })
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_RankAllTriples/3x40/geometric", [](benchmark::State& state) {
+    const RankingCase rc = ranking_case();
+    const graspkit::SelectionContext context;  // no host score: the selector's Psi bound
+    graspkit::TripleSearchOptions options;
+    for (auto _ : state) {
+      benchmark::DoNotOptimize(
+          graspkit::search_triples(rc.problem, context, rc.candidates, rc.triples, options));
+    }
+  })->Unit(benchmark::kMillisecond);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  graspkit::LoaderOptions options;
+  options.use_environment = false;
+  const graspkit::PluginLoader loader(options);
+  register_ranking(loader);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
