@@ -3,7 +3,9 @@
 // plugins, as `graspkit plan` scores them), monte_carlo_contact samples, ferrari_canny per grasp.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include "../support/paper_example.hpp"
@@ -11,9 +13,11 @@
 #include "graspkit/core/contact_ranking.hpp"
 #include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/triple_selection.hpp"
+#include "graspkit/mechanics/contact_margin.hpp"
 #include "graspkit/mechanics/epsilon_quality.hpp"
 #include "graspkit/mechanics/fingertip_targets.hpp"
 #include "graspkit/mechanics/force_closure.hpp"
+#include "graspkit/mechanics/pinv_polygon.hpp"
 #include "graspkit/mechanics/pose_error_contact.hpp"
 
 namespace gm = graspkit::mechanics;
@@ -147,6 +151,36 @@ void register_ranking(const graspkit::PluginLoader& loader) {
                                  const RankingCase rc = ranking_case();
                                  const graspkit::SelectionContext context =
                                      graspkit::make_selection_context(rc.problem, ranking, nullptr);
+                                 graspkit::TripleSearchOptions options;
+                                 for (auto _ : state) {
+                                   benchmark::DoNotOptimize(graspkit::search_triples(
+                                       rc.problem, context, rc.candidates, rc.triples, options));
+                                 }
+                               })
+      ->Unit(benchmark::kMillisecond);
+  // The same ranking with the mechanics called directly (no plugin value types): how much of the
+  // time above is the interface.
+  benchmark::RegisterBenchmark("BM_RankAllTriples/3x40/mechanics_direct",
+                               [](benchmark::State& state) {
+                                 const RankingCase rc = ranking_case();
+                                 graspkit::SelectionContext context;
+                                 context.score = [](const graspkit::ContactSet& set, std::string*) {
+                                   gm::PlanarContacts c;
+                                   for (int i = 0; i < 3; ++i) {
+                                     c.p_OC[i] = set.contacts[i].p_OC.head<2>();
+                                     c.n_hat[i] = set.contacts[i].n_hat_O.head<2>();
+                                   }
+                                   gm::PinvPolygonParams p;
+                                   p.maximize_psi = true;
+                                   p.fallback = gm::Eq14Fallback::kBalance;
+                                   const gm::PinvPolygonPlan plan = gm::plan_pinv_polygon(c, p);
+                                   if (!plan.feasible)
+                                     return std::numeric_limits<double>::quiet_NaN();
+                                   std::array<double, 3> depth{};
+                                   for (int i = 0; i < 3; ++i)
+                                     depth[i] = std::sqrt(plan.n_N[i] / 4.2e5);
+                                   return gm::contact_margins(c, depth, 0.012, 0.25).psi_m_rad;
+                                 };
                                  graspkit::TripleSearchOptions options;
                                  for (auto _ : state) {
                                    benchmark::DoNotOptimize(graspkit::search_triples(
