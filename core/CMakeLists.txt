@@ -16,6 +16,8 @@ add_library(graspkit_core SHARED
   src/palm_placement.cpp
   src/param_binding.cpp
   src/pipeline.cpp
+  src/contact_ranking.cpp
+  src/triple_selection.cpp
   src/max_psi_plan.cpp
   src/planar.cpp
   src/plan_report.cpp

@@ -18,3 +18,10 @@ add_test(NAME bench.hand.smoke COMMAND bench_hand --benchmark_min_time=0.001
 add_executable(bench_servo bench_servo.cpp)
 target_link_libraries(bench_servo PRIVATE graspkit::herkulex benchmark::benchmark graspkit_warnings)
 add_test(NAME bench.servo_smoke COMMAND bench_servo --benchmark_min_time=0.001)
+
+add_executable(bench_contacts bench_contacts.cpp)
+target_compile_definitions(bench_contacts PRIVATE GRASPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_contacts PRIVATE graspkit::core benchmark::benchmark graspkit_warnings)
+add_dependencies(bench_contacts graspkit_pinv_polygon graspkit_contact_margin)
+add_test(NAME bench.contacts_smoke COMMAND bench_contacts --benchmark_min_time=0.001
+         --benchmark_filter=-BM_RankAllTriples)
