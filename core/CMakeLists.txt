@@ -5,11 +5,14 @@ configure_file(include/graspkit/core/version.hpp.in
 add_subdirectory(mechanics)
 add_subdirectory(geometry)
 add_subdirectory(kinematics)
+add_subdirectory(simulation)
 
 add_library(graspkit_core SHARED
   src/atomic_file.cpp
   src/config.cpp
   src/did_you_mean.cpp
+  src/execution.cpp
+  src/execution_report.cpp
   src/library_registry.cpp
   src/manifest.cpp
   src/param_binding.cpp
@@ -22,7 +25,8 @@ add_library(graspkit_core SHARED
   src/problem_config.cpp
   $<TARGET_OBJECTS:graspkit_mechanics>
   $<TARGET_OBJECTS:graspkit_geometry>
-  $<TARGET_OBJECTS:graspkit_kinematics>)
+  $<TARGET_OBJECTS:graspkit_kinematics>
+  $<TARGET_OBJECTS:graspkit_simulation>)
 add_library(graspkit::core ALIAS graspkit_core)
 set_target_properties(graspkit_core PROPERTIES
   OUTPUT_NAME graspkit
@@ -39,6 +43,7 @@ target_include_directories(graspkit_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/mechanics/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/geometry/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/kinematics/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/simulation/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(graspkit_core
   PUBLIC graspkit::interfaces yaml-cpp

@@ -2,6 +2,7 @@ add_executable(graspkit_app
   main.cpp
   exit_codes.cpp
   plan_command.cpp
+  run_command.cpp
   plugins_command.cpp)
 set_target_properties(graspkit_app PROPERTIES OUTPUT_NAME graspkit EXPORT_NAME graspkit
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -9,6 +9,7 @@ enum ExitCode : int {
   kUsageOrConfigError = 1,
   kPluginError = 2,
   kRuntimeError = 3,
+  kInterrupted = 130,  // Ctrl-C during `run`: stopped cleanly, actuator deactivated
 };
 
 // Runs `body`, turning every exception into one line on stderr and the matching exit code.

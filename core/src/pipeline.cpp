@@ -18,12 +18,13 @@ struct StageSpec {
   bool required;
 };
 
-// Stages in the order they run; actuation joins with its issue.
+// Stages in the order they run; the actuator is only built here (validated), execution.cpp runs it.
 constexpr StageSpec kStages[] = {
     {"contacts", ContactSelector::kInterfaceName, true},
     {"forces", ForceDistributor::kInterfaceName, true},
     {"index", IndexEvaluator::kInterfaceName, false},
     {"ik", IkSolver::kInterfaceName, false},
+    {"actuator", Actuator::kInterfaceName, false},
 };
 
 constexpr ParamDecl kHandKeys[] = {
@@ -145,7 +146,8 @@ std::vector<Eigen::Vector3d> fingertip_targets(const FingertipModel& tip, const 
 }
 
 const std::vector<std::string>& Pipeline::stage_names() {
-  static const std::vector<std::string> names = {"contacts", "forces", "index", "ik"};
+  static const std::vector<std::string> names = {"contacts", "forces", "index", "ik",
+                                                     "actuator"};
   return names;
 }
 
@@ -168,7 +170,7 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
     if (std::find(names.begin(), names.end(), key) == names.end()) {
       config.fail(it->first, "stages." + key,
                   "unknown stage" + did_you_mean(key, names) +
-                      "; known: contacts, forces, index, ik");
+                      "; known: contacts, forces, index, ik, actuator");
     }
   }
   for (const StageSpec& spec : kStages) {
@@ -185,6 +187,7 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
     if (name == "forces") forces_ = make_stage<ForceDistributor>(config, loader, spec, node, stages_);
     if (name == "index") index_ = make_stage<IndexEvaluator>(config, loader, spec, node, stages_);
     if (name == "ik") ik_ = make_stage<IkSolver>(config, loader, spec, node, stages_);
+    if (name == "actuator") actuator_ = make_stage<Actuator>(config, loader, spec, node, stages_);
   }
   const YAML::Node hand = config.root()["hand"];
   const bool has_hand = hand.IsDefined() && !hand.IsNull();
@@ -193,9 +196,9 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
   }
   if (has_hand) {
     const Params params = bind_params(param_infos(kHandKeys), hand, config, "hand");
+    hand_file_ = config.resolve_path(params.get_string("model"));
     try {
-      hand_ = std::make_shared<const HandModel>(
-          kinematics::load_hand(config.resolve_path(params.get_string("model"))).hand);
+      hand_ = std::make_shared<const HandModel>(kinematics::load_hand(hand_file_).hand);
     } catch (const kinematics::HandLoadError& e) {
       config.fail(hand["model"], "hand.model", e.what());
     }
@@ -246,6 +249,8 @@ PlanResult Pipeline::plan() const {
   }
   if (hand_) {
     result.hand_name = hand_->name;
+    result.hand = hand_;
+    result.hand_file = hand_file_;
     result.X_OH = X_OH_;
     result.palm_rpy = palm_rpy_;
     for (const FingerModel& f : hand_->fingers) result.joints_per_finger.push_back(f.joints.size());

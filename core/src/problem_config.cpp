@@ -63,7 +63,7 @@ constexpr ParamDecl kMeshKeys[] = {
 };
 
 const std::vector<std::string> kTopLevelKeys = {"plugin_paths", "fingertip", "grasp", "object",
-                                                "hand", "stages"};
+                                                "hand", "stages", "execution"};
 
 YAML::Node section(const YAML::Node& parent, const char* key) {
   return parent.IsMap() ? parent[key] : YAML::Node();
@@ -171,7 +171,7 @@ GraspProblem problem_from_config(const Config& config) {
     if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) == kTopLevelKeys.end()) {
       config.fail(it->first, key,
                   "unknown section" + did_you_mean(key, kTopLevelKeys) +
-                      "; known: plugin_paths, fingertip, grasp, object, hand, stages");
+                      "; known: plugin_paths, fingertip, grasp, object, hand, stages, execution");
     }
   }
   GraspProblem problem;

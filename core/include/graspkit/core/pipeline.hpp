@@ -39,6 +39,8 @@ struct PlanResult {
   std::optional<IndexReport> index;
   // With a hand: the palm pose in O and the IK stage's result (joint targets per finger).
   std::string hand_name;
+  std::shared_ptr<const HandModel> hand;  // for execution (ActuatorSetup)
+  std::filesystem::path hand_file;        // the hand YAML (hand.model), absolute
   Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
   Eigen::Vector3d palm_rpy = Eigen::Vector3d::Zero();  // as configured: X_OH's rotation
   std::optional<IkResult> ik;
@@ -58,6 +60,8 @@ class Pipeline {
   Pipeline(const Config& config, const PluginLoader& loader);
   PlanResult plan() const;
   const GraspProblem& problem() const { return problem_; }
+  // The optional `actuator` stage (null without one): built and validated, never run by plan().
+  const std::shared_ptr<Actuator>& actuator() const { return actuator_; }
 
  private:
   GraspProblem problem_;
@@ -67,6 +71,8 @@ class Pipeline {
   std::shared_ptr<IndexEvaluator> index_;
   std::shared_ptr<IkSolver> ik_;
   std::shared_ptr<const HandModel> hand_;
+  std::filesystem::path hand_file_;
+  std::shared_ptr<Actuator> actuator_;
   Eigen::Isometry3d X_OH_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d palm_rpy_ = Eigen::Vector3d::Zero();
 };

@@ -1,0 +1,111 @@
+// graspkit run: plan + IK + execute on the configured actuator (default: the simulator).
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "graspkit/core/atomic_file.hpp"
+#include "graspkit/core/config.hpp"
+#include "graspkit/core/execution.hpp"
+#include "graspkit/core/execution_report.hpp"
+#include "graspkit/core/pipeline.hpp"
+#include "graspkit/core/plan_report.hpp"
+
+namespace graspkit::cli {
+namespace {
+
+// Set by SIGINT; execute_plan polls it between waits and deactivates the actuator.
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+extern "C" void on_sigint(int) { g_stop.store(true); }
+
+// Restores the previous SIGINT handler on every way out.
+class SigintScope {
+ public:
+  SigintScope() : previous_(std::signal(SIGINT, on_sigint)) { g_stop.store(false); }
+  ~SigintScope() { std::signal(SIGINT, previous_); }
+  SigintScope(const SigintScope&) = delete;
+  SigintScope& operator=(const SigintScope&) = delete;
+
+ private:
+  void (*previous_)(int);
+};
+
+std::string utc_stamp() {
+  const auto now = std::chrono::floor<std::chrono::seconds>(std::chrono::system_clock::now());
+  return fmt::format("{:%Y%m%dT%H%M%SZ}", now);
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  struct Options {
+    std::string config;
+    std::vector<std::string> overrides;
+    bool json = false;
+    std::string output;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* run = app.add_subcommand("run", "Plan one grasp and execute it on an actuator");
+  run->add_option("CONFIG", options->config, "pipeline config (YAML)")->required();
+  run->add_option("--set", options->overrides,
+                  "override a config key: KEY.PATH=VALUE (VALUE is YAML), repeatable")
+      ->type_name("K=V");
+  run->add_flag("--json", options->json,
+                "print one JSON document: the plan plus an `execution` object");
+  run->add_option("--output", options->output,
+                  "folder for the files (default results/run-<config>-<UTC time>/)")
+      ->type_name("DIR");
+  run->footer("Without stages.actuator in the config the actuator is `sim`. An infeasible plan "
+              "or a failed execution is a result: exit 0 with the reason; Ctrl-C stops cleanly "
+              "(actuator deactivated), exit 130.");
+  run->callback([options, &exit_code] {
+    exit_code = run_guarded([&] {
+      Config config = Config::load_file(options->config, options->overrides);
+      const YAML::Node stages = config.root()["stages"];
+      if (!stages.IsMap() || !stages["actuator"].IsDefined() || stages["actuator"].IsNull()) {
+        std::vector<std::string> with_sim = options->overrides;
+        with_sim.push_back("stages.actuator.plugin=sim");
+        config = Config::load_file(options->config, with_sim);
+      }
+      const ExecutionOptions execution = execution_options(config);
+      const PluginLoader loader(loader_options(config));
+      const Pipeline pipeline(config, loader);
+      const PlanResult plan = pipeline.plan();
+      std::string plugin;
+      for (const StageInfo& s : plan.stages) {
+        if (s.stage == "actuator") plugin = s.plugin;
+      }
+      const std::string stem = std::filesystem::path(options->config).stem().string();
+      const std::filesystem::path dir =
+          options->output.empty()
+              ? std::filesystem::path("results") / ("run-" + stem + "-" + utc_stamp())
+              : std::filesystem::path(options->output);
+      std::filesystem::create_directories(dir);
+      ExecutionResult result;
+      {
+        SigintScope sigint;
+        result = execute_plan(plan, *pipeline.actuator(), plugin, execution, dir, stem, &g_stop);
+      }
+      std::string joints_csv;
+      if (result.executed) {
+        joints_csv = (dir / (stem + "-joints.csv")).string();
+        write_file_atomically(joints_csv, joint_samples_csv(result));
+      }
+      const std::string doc = run_json(plan, config.name(), result, plugin, dir.string(), joints_csv);
+      write_file_atomically(dir / (stem + "-run.json"), doc);
+      const std::string text =
+          options->json ? doc : plan_table(plan) + execution_table(result, plugin, dir.string());
+      std::fwrite(text.data(), 1, text.size(), stdout);
+      return result.interrupted ? kInterrupted : kOk;
+    });
+  });
+}
+
+}  // namespace graspkit::cli

@@ -1,0 +1,20 @@
+#pragma once
+// Output of `graspkit run`: the plan (plan_report.hpp) plus the execution.
+#include <string>
+
+#include "graspkit/core/execution.hpp"
+
+namespace graspkit {
+
+// The plan JSON (plan_json) with one more key, `execution`: executed, status, reason, plugin,
+// interrupted, timed_out, faults, max_final_joint_error_rad, output_dir, joints_csv, then the
+// actuator's report fields in its order. converged, held, final_position_error_m,
+// final_rotation_error_rad, max_slip_m and csv are always present (null when the actuator did
+// not report them, e.g. when nothing was executed). See docs/cli.md.
+std::string run_json(const PlanResult& plan, const std::string& config_name,
+                     const ExecutionResult& execution, const std::string& plugin,
+                     const std::string& output_dir, const std::string& joints_csv);
+std::string execution_table(const ExecutionResult& execution, const std::string& plugin,
+                            const std::string& output_dir);
+
+}  // namespace graspkit

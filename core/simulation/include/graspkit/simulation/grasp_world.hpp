@@ -1,0 +1,88 @@
+#pragma once
+// The simulated world: the hand (fixed palm pose, optionally raised along +z of W), its joint
+// servos, the fingertip spheres at the fingers' forward kinematics, the object as a free rigid
+// body, gravity along -z of W and an optional support plane z = height under the object.
+//
+// One step (dt): servos advance to t + dt; fingertip centres from forward kinematics (their
+// velocity is the finite difference of the last two steps); contact forces from the current
+// object state; then one semi-implicit Euler step of the object. With the default contact
+// parameters the stiffest mode (stick springs, ~3e3 rad/s) gives omega dt ~ 0.6 at dt = 2e-4 s,
+// inside the method's stability limit omega dt < 2.
+#include <memory>
+#include <vector>
+
+#include "graspkit/hand.hpp"
+#include "graspkit/simulation/rigid_body.hpp"
+#include "graspkit/simulation/servo.hpp"
+#include "graspkit/simulation/soft_contact.hpp"
+
+namespace graspkit::simulation {
+
+struct ObjectModel {
+  PrismShape prism;
+  MeshShape mesh;  // when it has triangles, contacts use it instead of the prism
+  MassProperties mass;
+};
+
+struct SupportParams {
+  bool enabled = false;
+  double height_m = 0.0;      // z of the plane in W
+  double stiffness = 1e4;     // N/m per support point (the object's lowest vertices)
+  double damping = 20.0;      // N s/m per support point
+  double friction = 0.5;
+  double slip_speed = 1e-3;   // m/s: below it friction is viscous (regularised: it creeps)
+};
+
+struct WorldParams {
+  Eigen::Vector3d gravity_W{0.0, 0.0, -9.81};
+  SoftContactParams contact;
+  ServoParams servo;
+  SupportParams support;
+};
+
+class GraspWorld {
+ public:
+  GraspWorld(std::shared_ptr<const HandModel> hand, ObjectModel object, WorldParams params,
+             const Eigen::Isometry3d& X_WH, std::vector<double> q0, const Eigen::Isometry3d& X_WO);
+
+  void command(const std::vector<double>& q_goal, double duration_s);
+  void set_hand_lift(double z_m) { lift_m_ = z_m; }  // takes effect at the next step
+  void step(double dt);
+
+  double time() const { return t_; }
+  const BodyState& body() const { return body_; }
+  Eigen::Isometry3d X_WO() const { return object_pose(body_, object_.mass); }
+  const ObjectModel& object() const { return object_; }
+  const WorldParams& params() const { return params_; }
+  const ServoBank& servos() const { return servos_; }
+  const std::vector<ContactForce>& contacts() const { return forces_; }
+  const std::vector<ContactMemory>& contact_memory() const { return memory_; }
+  const std::vector<Eigen::Vector3d>& fingertips_W() const { return tips_W_; }
+  double hand_lift() const { return lift_m_; }
+  // Kinetic + gravitational + elastic (fingertips, k_e dr^3 / 3) energy: conserved when the
+  // damping and friction are zero and the fingers still.
+  double energy() const;
+  // Largest |joint torque| / stall torque the current contact forces demand (J^T f).
+  double torque_ratio() const;
+
+ private:
+  void update_fingertips(double dt);
+  void contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau);
+  void support_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau) const;
+
+  std::shared_ptr<const HandModel> hand_;
+  ObjectModel object_;
+  WorldParams params_;
+  Eigen::Isometry3d X_WH0_;
+  ServoBank servos_;
+  BodyState body_;
+  std::vector<Eigen::Vector3d> support_points_O_;
+  std::vector<Eigen::Vector3d> tips_W_, tips_v_W_;
+  std::vector<ContactForce> forces_;
+  std::vector<ContactMemory> memory_;
+  double t_ = 0.0;
+  double lift_m_ = 0.0;
+  bool tips_valid_ = false;
+};
+
+}  // namespace graspkit::simulation

@@ -1,0 +1,62 @@
+#pragma once
+// The fingertip contact law (paper Eq. 1, Arimoto et al.) with stick-slip Coulomb friction.
+//
+// Normal: f_n = k_e dr^2 + xi d(dr)/dt, xi = c_xi pi dr (2r - dr) (the contact disc's area, the
+// paper's choice in Sec. 6.2, c_xi = 1 in N s/m^3), clamped at 0 (a fingertip cannot pull).
+// Note how small that damping is: xi ~ 2.2e-4 N s/m at dr = 3.4 mm, a damping ratio ~1e-5 of
+// the normal mode; what settles the object is the friction model below.
+//
+// Tangential (stick-slip, a spring-damper to an anchor): when a contact starts, the contact point
+// is anchored on the object's surface. While sticking, the fingertip drags the object with
+// F_t = k_t s + c_t v_t, s = the contact point's tangential offset from the anchor, v_t the
+// tangential slip velocity (fingertip minus object at the contact). When |F_t| would exceed
+// mu f_n it slides: F_t is capped at mu f_n and the anchor is moved so that k_t |s| = mu f_n; the
+// distance the anchor moves is the slip. A sticking contact holds a static load without creep
+// (s is constant), unlike a velocity-regularised friction law.
+#include <Eigen/Geometry>
+
+#include "graspkit/simulation/contact_geometry.hpp"
+
+namespace graspkit::simulation {
+
+struct SoftContactParams {
+  double radius_m = 0.012;
+  double k_e = 4.2e5;           // N/m^2
+  double c_xi = 1.0;            // scale of xi = c_xi pi dr (2r - dr)
+  double friction = 0.5;        // mu_0
+  double stick_stiffness = 2e5;  // k_t, N/m: stiff, so that sticking is nearly rigid
+  double stick_damping = 20.0;   // c_t, N s/m
+};
+
+enum class ContactMode { kNone = 0, kStick = 1, kSlip = 2 };
+
+struct ContactMemory {
+  bool active = false;
+  Eigen::Vector3d anchor_O = Eigen::Vector3d::Zero();  // on the object surface, in O
+  double slip_m = 0.0;                                 // total slip so far
+};
+
+struct ContactForce {
+  ContactMode mode = ContactMode::kNone;
+  double normal_n = 0.0;                               // f_n >= 0
+  Eigen::Vector3d tangential_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d force_on_object_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_WC = Eigen::Vector3d::Zero();      // where it acts
+  Eigen::Vector3d n_out_W = Eigen::Vector3d::UnitX();
+  double depth_m = 0.0;
+};
+
+// `geometry` in O; X_WO the object's pose; v_rel_W = fingertip velocity minus the object's
+// velocity at the contact point. Updates `memory` (anchor, slip).
+[[nodiscard]] ContactForce soft_contact_force(const SoftContactParams& p,
+                                              const SurfaceContact& geometry,
+                                              const Eigen::Isometry3d& X_WO,
+                                              const Eigen::Vector3d& v_rel_W,
+                                              ContactMemory& memory);
+
+// The elastic energy stored at depth dr: integral of k_e x^2 dx = k_e dr^3 / 3.
+[[nodiscard]] inline double elastic_energy(const SoftContactParams& p, double dr) {
+  return dr > 0 ? p.k_e * dr * dr * dr / 3.0 : 0.0;
+}
+
+}  // namespace graspkit::simulation

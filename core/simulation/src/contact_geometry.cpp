@@ -1,0 +1,122 @@
+#include "graspkit/simulation/contact_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace graspkit::simulation {
+namespace {
+
+// Nearest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
+Eigen::Vector3d nearest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                    const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+SurfaceContact from_distance(double signed_distance, const Eigen::Vector3d& p_OC,
+                             const Eigen::Vector3d& n_out, double r) {
+  SurfaceContact c;
+  c.depth_m = r - signed_distance;
+  c.touching = c.depth_m > 0.0;
+  c.p_OC = p_OC;
+  c.n_out_O = n_out;
+  return c;
+}
+
+}  // namespace
+
+SurfaceContact sphere_prism(const PrismShape& prism, const Eigen::Vector3d& p_OS, double r) {
+  const auto& v = prism.polygon_O_m;
+  const Eigen::Vector2d p2 = p_OS.head<2>();
+  const double h = prism.height_m;
+  bool inside2 = true;
+  double best_out = std::numeric_limits<double>::infinity();  // squared distance outside
+  Eigen::Vector2d q2 = p2;
+  double depth2 = std::numeric_limits<double>::infinity();  // distance to the nearest edge inside
+  Eigen::Vector2d n2_inside = Eigen::Vector2d::UnitX();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Eigen::Vector2d a = v[i], e = v[(i + 1) % v.size()] - v[i];
+    const Eigen::Vector2d n_out(e.y(), -e.x());  // outward for counter-clockwise
+    const double len = e.norm();
+    const double side = n_out.dot(p2 - a) / len;  // > 0 outside this edge's line
+    if (side > 0) inside2 = false;
+    if (-side < depth2) {
+      depth2 = -side;
+      n2_inside = n_out / len;
+    }
+    const double s = std::clamp(e.dot(p2 - a) / (len * len), 0.0, 1.0);
+    const Eigen::Vector2d q = a + s * e;
+    const double d2 = (p2 - q).squaredNorm();
+    if (d2 < best_out) {
+      best_out = d2;
+      q2 = q;
+    }
+  }
+  if (inside2) q2 = p2;
+  const double qz = std::clamp(p_OS.z(), 0.0, h);
+  const bool insidez = p_OS.z() > 0.0 && p_OS.z() < h;
+  if (!(inside2 && insidez)) {
+    const Eigen::Vector3d q(q2.x(), q2.y(), qz);
+    const Eigen::Vector3d d = p_OS - q;
+    const double dist = d.norm();
+    // dist == 0 only on the surface itself: any supporting normal will do; take the edge's.
+    const Eigen::Vector3d n =
+        dist > 0 ? Eigen::Vector3d(d / dist) : Eigen::Vector3d(n2_inside.x(), n2_inside.y(), 0);
+    return from_distance(dist, q, n, r);
+  }
+  // Centre inside: the nearest face, its outward normal, a negative distance.
+  double depth = depth2;
+  Eigen::Vector3d n(n2_inside.x(), n2_inside.y(), 0);
+  if (p_OS.z() < depth) {
+    depth = p_OS.z();
+    n = -Eigen::Vector3d::UnitZ();
+  }
+  if (h - p_OS.z() < depth) {
+    depth = h - p_OS.z();
+    n = Eigen::Vector3d::UnitZ();
+  }
+  return from_distance(-depth, p_OS + depth * n, n, r);
+}
+
+SurfaceContact sphere_mesh(const MeshShape& mesh, const Eigen::Vector3d& p_OS, double r) {
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d q_best = Eigen::Vector3d::Zero(), face_n = Eigen::Vector3d::UnitZ();
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d& a = mesh.vertices_O_m[t[0]];
+    const Eigen::Vector3d& b = mesh.vertices_O_m[t[1]];
+    const Eigen::Vector3d& c = mesh.vertices_O_m[t[2]];
+    const Eigen::Vector3d q = nearest_on_triangle(p_OS, a, b, c);
+    const double d2 = (p_OS - q).squaredNorm();
+    if (d2 < best) {
+      best = d2;
+      q_best = q;
+      face_n = (b - a).cross(c - a).normalized();
+    }
+  }
+  if (!std::isfinite(best)) return {};
+  const Eigen::Vector3d d = p_OS - q_best;
+  const double dist = std::sqrt(best);
+  const bool inside = d.dot(face_n) < 0;
+  const Eigen::Vector3d n = dist > 1e-15 ? Eigen::Vector3d((inside ? -d : d) / dist) : face_n;
+  return from_distance(inside ? -dist : dist, q_best, n, r);
+}
+
+}  // namespace graspkit::simulation

@@ -1,0 +1,145 @@
+#include "graspkit/simulation/grasp_world.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "graspkit/kinematics/forward.hpp"
+
+namespace graspkit::simulation {
+namespace {
+
+std::vector<Eigen::Vector3d> lowest_points(const ObjectModel& object) {
+  std::vector<Eigen::Vector3d> out;
+  if (!object.mesh.triangles.empty()) {
+    double z_min = 1e300;
+    for (const auto& v : object.mesh.vertices_O_m) z_min = std::min(z_min, v.z());
+    // The base: vertices within 1 mm of the lowest (a flat-bottomed object stands on them).
+    for (const auto& v : object.mesh.vertices_O_m) {
+      if (v.z() < z_min + 1e-3) out.push_back(v);
+    }
+    return out;
+  }
+  for (const auto& v : object.prism.polygon_O_m) out.emplace_back(v.x(), v.y(), 0.0);
+  return out;
+}
+
+}  // namespace
+
+GraspWorld::GraspWorld(std::shared_ptr<const HandModel> hand, ObjectModel object,
+                       WorldParams params, const Eigen::Isometry3d& X_WH, std::vector<double> q0,
+                       const Eigen::Isometry3d& X_WO)
+    : hand_(std::move(hand)),
+      object_(std::move(object)),
+      params_(params),
+      X_WH0_(X_WH),
+      servos_(params.servo, std::move(q0)),
+      body_(state_at(X_WO, object_.mass)) {
+  if (!hand_) throw std::invalid_argument("simulation: no hand model");
+  if (servos_.q().size() != kinematics::joint_count(*hand_)) {
+    throw std::invalid_argument("simulation: " + std::to_string(servos_.q().size()) +
+                                " joint values for a hand with " +
+                                std::to_string(kinematics::joint_count(*hand_)) + " joints");
+  }
+  const std::size_t n = hand_->fingers.size();
+  tips_W_.assign(n, Eigen::Vector3d::Zero());
+  tips_v_W_.assign(n, Eigen::Vector3d::Zero());
+  forces_.assign(n, {});
+  memory_.assign(n, {});
+  support_points_O_ = lowest_points(object_);
+  update_fingertips(0.0);
+}
+
+void GraspWorld::command(const std::vector<double>& q_goal, double duration_s) {
+  servos_.command(q_goal, duration_s, t_);
+}
+
+void GraspWorld::update_fingertips(double dt) {
+  Eigen::Isometry3d X_WH = X_WH0_;
+  X_WH.translation().z() += lift_m_;
+  const std::vector<double>& q = servos_.q();
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < hand_->fingers.size(); ++i) {
+    const FingerModel& f = hand_->fingers[i];
+    const Eigen::Vector3d p = X_WH * kinematics::fingertip_position(
+                                         f, std::span<const double>(q.data() + k, f.joints.size()));
+    k += f.joints.size();
+    tips_v_W_[i] = tips_valid_ && dt > 0 ? Eigen::Vector3d((p - tips_W_[i]) / dt)
+                                         : Eigen::Vector3d::Zero();
+    tips_W_[i] = p;
+  }
+  tips_valid_ = true;
+}
+
+void GraspWorld::contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau) {
+  const Eigen::Isometry3d X_WO = this->X_WO();
+  const Eigen::Isometry3d X_OW = X_WO.inverse();
+  const SoftContactParams& cp = params_.contact;
+  for (std::size_t i = 0; i < tips_W_.size(); ++i) {
+    const Eigen::Vector3d p_OS = X_OW * tips_W_[i];
+    const SurfaceContact g = object_.mesh.triangles.empty()
+                                 ? sphere_prism(object_.prism, p_OS, cp.radius_m)
+                                 : sphere_mesh(object_.mesh, p_OS, cp.radius_m);
+    const Eigen::Vector3d v_obj = point_velocity(body_, X_WO * g.p_OC);
+    forces_[i] = soft_contact_force(cp, g, X_WO, tips_v_W_[i] - v_obj, memory_[i]);
+    F += forces_[i].force_on_object_W;
+    tau += (forces_[i].p_WC - body_.p_WBcm).cross(forces_[i].force_on_object_W);
+  }
+}
+
+void GraspWorld::support_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau) const {
+  const SupportParams& s = params_.support;
+  if (!s.enabled) return;
+  const Eigen::Isometry3d X_WO = this->X_WO();
+  for (const Eigen::Vector3d& p_O : support_points_O_) {
+    const Eigen::Vector3d p = X_WO * p_O;
+    const double pen = s.height_m - p.z();
+    if (pen <= 0) continue;
+    const Eigen::Vector3d v = point_velocity(body_, p);
+    const double fn = std::max(0.0, s.stiffness * pen - s.damping * v.z());
+    const Eigen::Vector3d vt(v.x(), v.y(), 0.0);
+    const Eigen::Vector3d ft = -s.friction * fn * vt / std::max(vt.norm(), s.slip_speed);
+    const Eigen::Vector3d f = ft + Eigen::Vector3d(0, 0, fn);
+    F += f;
+    tau += (p - body_.p_WBcm).cross(f);
+  }
+}
+
+void GraspWorld::step(double dt) {
+  servos_.step(t_, dt);
+  update_fingertips(dt);
+  Eigen::Vector3d F = object_.mass.mass_kg * params_.gravity_W;
+  Eigen::Vector3d tau = Eigen::Vector3d::Zero();
+  contact_forces(F, tau);
+  support_forces(F, tau);
+  step_semi_implicit(body_, object_.mass, F, tau, dt);
+  t_ += dt;
+}
+
+double GraspWorld::energy() const {
+  double e = kinetic_energy(body_, object_.mass) -
+             object_.mass.mass_kg * params_.gravity_W.dot(body_.p_WBcm);
+  for (const ContactForce& c : forces_) e += elastic_energy(params_.contact, c.depth_m);
+  return e;
+}
+
+double GraspWorld::torque_ratio() const {
+  double worst = 0.0;
+  Eigen::Isometry3d X_WH = X_WH0_;
+  X_WH.translation().z() += lift_m_;
+  const std::vector<double>& q = servos_.q();
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < hand_->fingers.size(); ++i) {
+    const FingerModel& f = hand_->fingers[i];
+    const auto qi = std::span<const double>(q.data() + k, f.joints.size());
+    k += f.joints.size();
+    if (forces_[i].mode == ContactMode::kNone) continue;
+    const Eigen::Matrix3Xd J = kinematics::position_jacobian(f, qi);
+    // The object pushes back on the fingertip with -F; expressed in H for H's Jacobian.
+    const Eigen::Vector3d f_H = X_WH.linear().transpose() * -forces_[i].force_on_object_W;
+    const Eigen::VectorXd torque = J.transpose() * f_H;
+    worst = std::max(worst, torque.cwiseAbs().maxCoeff() / params_.servo.stall_torque_nm);
+  }
+  return worst;
+}
+
+}  // namespace graspkit::simulation
