@@ -69,7 +69,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
     exit_code = run_guarded([&] {
       Config config = Config::load_file(options->config, options->overrides);
       const YAML::Node stages = config.root()["stages"];
-      if (!stages.IsMap() || !stages["actuator"].IsDefined() || stages["actuator"].IsNull()) {
+      // No actuator named (no stage, or only --set stages.actuator.with.*): the simulator.
+      const YAML::Node actuator = stages.IsMap() ? stages["actuator"] : YAML::Node();
+      if (!actuator.IsDefined() || actuator.IsNull() ||
+          (actuator.IsMap() && !actuator["plugin"].IsDefined())) {
         std::vector<std::string> with_sim = options->overrides;
         with_sim.push_back("stages.actuator.plugin=sim");
         config = Config::load_file(options->config, with_sim);

@@ -11,7 +11,8 @@ add_library(graspkit_simulation OBJECT
   src/soft_contact.cpp
   src/grasp_world.cpp
   src/grasp_simulation.cpp
-  src/sim_record.cpp)
+  src/sim_record.cpp
+  src/sim_setup.cpp)
 # The objects land in libgraspkit, whose API is exported whole; visibility is decided when the
 # objects are compiled, so a hidden preset at the top level must not apply here.
 set_target_properties(graspkit_simulation PROPERTIES

@@ -112,7 +112,14 @@ void GraspWorld::step(double dt) {
   contact_forces(F, tau);
   support_forces(F, tau);
   step_semi_implicit(body_, object_.mass, F, tau, dt);
-  t_ += dt;
+  // Time from the step count: a running sum of dt drifts by ulps per step.
+  ++steps_;
+  t_ = dt == dt_ ? t0_ + steps_ * dt : t_ + dt;
+  if (dt != dt_) {
+    dt_ = dt;
+    t0_ = t_;
+    steps_ = 0;
+  }
 }
 
 double GraspWorld::energy() const {

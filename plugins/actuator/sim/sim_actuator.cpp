@@ -10,7 +10,7 @@
 
 #include "graspkit/core/atomic_file.hpp"
 #include "graspkit/plugin.hpp"
-#include "graspkit/simulation/grasp_simulation.hpp"
+#include "graspkit/simulation/sim_setup.hpp"
 
 namespace graspkit::plugins {
 namespace {
@@ -95,79 +95,43 @@ class SimActuator final : public Actuator {
        .doc = "write <run>-sim.csv into the output folder"},
   };
 
-  explicit SimActuator(const Params& p)
-      : offset_(three(p, "initial_offset")),
-        rotation_(three(p, "initial_rotation")),
-        gravity_(three(p, "gravity")),
-        approach_(p.get_string("start") == "approach"),
-        approach_open_(p.get_double("approach_open")),
-        object_mass_(p.get_double("object_mass")),
-        friction_(p.get_double("friction")),
-        write_csv_(p.get_bool("write_csv")) {
-    scenario_.dt_s = p.get_double("step");
-    scenario_.record_period_s = p.get_double("record_period");
-    scenario_.hold_s = p.get_double("hold_time");
-    scenario_.lift_height_m = p.get_double("lift_height");
-    scenario_.lift_speed_m_s = p.get_double("lift_speed");
-    scenario_.lift_hold_s = p.get_double("lift_hold");
-    scenario_.converged_speed_m_s = p.get_double("converged_speed");
-    scenario_.converged_angular_speed_rad_s = p.get_double("converged_angular_speed");
-    scenario_.settle_window_s = p.get_double("settle_window");
-    scenario_.held_tolerance_m = p.get_double("held_tolerance");
-    scenario_.lost_distance_m = p.get_double("lost_distance");
-    if (scenario_.record_period_s < scenario_.dt_s) {
-      throw ParamError("record_period", "must not be shorter than step");
-    }
-    world_.contact.c_xi = p.get_double("c_xi");
-    world_.contact.stick_stiffness = p.get_double("stick_stiffness");
-    world_.contact.stick_damping = p.get_double("stick_damping");
-    world_.support.enabled = p.get_bool("support");
-    world_.support.stiffness = p.get_double("support_stiffness");
-    world_.support.damping = p.get_double("support_damping");
-    world_.servo.time_constant_s = p.get_double("servo_time_constant");
-    world_.servo.max_speed_rad_s = p.get_double("servo_max_speed");
-    world_.servo.stall_torque_nm = p.get_double("servo_stall_torque");
+  explicit SimActuator(const Params& p) {
+    simulation::ScenarioParams& sc = o_.scenario;
+    simulation::WorldParams& w = o_.world;
+    o_.initial_offset_m = three(p, "initial_offset");
+    o_.initial_rpy_rad = three(p, "initial_rotation");
+    w.gravity_W = three(p, "gravity");
+    o_.approach = p.get_string("start") == "approach";
+    o_.approach_open_rad = p.get_double("approach_open");
+    o_.object_mass_kg = p.get_double("object_mass");
+    o_.friction = p.get_double("friction");
+    write_csv_ = p.get_bool("write_csv");
+    sc.dt_s = p.get_double("step");
+    sc.record_period_s = p.get_double("record_period");
+    sc.hold_s = p.get_double("hold_time");
+    sc.lift_height_m = p.get_double("lift_height");
+    sc.lift_speed_m_s = p.get_double("lift_speed");
+    sc.lift_hold_s = p.get_double("lift_hold");
+    sc.converged_speed_m_s = p.get_double("converged_speed");
+    sc.converged_angular_speed_rad_s = p.get_double("converged_angular_speed");
+    sc.settle_window_s = p.get_double("settle_window");
+    sc.held_tolerance_m = p.get_double("held_tolerance");
+    sc.lost_distance_m = p.get_double("lost_distance");
+    if (sc.record_period_s < sc.dt_s) throw ParamError("record_period", "must not be shorter than step");
+    w.contact.c_xi = p.get_double("c_xi");
+    w.contact.stick_stiffness = p.get_double("stick_stiffness");
+    w.contact.stick_damping = p.get_double("stick_damping");
+    w.support.enabled = p.get_bool("support");
+    w.support.stiffness = p.get_double("support_stiffness");
+    w.support.damping = p.get_double("support_damping");
+    w.servo.time_constant_s = p.get_double("servo_time_constant");
+    w.servo.max_speed_rad_s = p.get_double("servo_max_speed");
+    w.servo.stall_torque_nm = p.get_double("servo_stall_torque");
   }
 
  protected:
   void on_configure(const ActuatorSetup& setup) override {
-    if (!setup.hand) throw std::invalid_argument("sim: the setup has no hand");
-    simulation::ObjectModel object;
-    object.prism = setup.problem.prism;
-    object.mesh = setup.problem.mesh;
-    const double mass = object_mass_ > 0 ? object_mass_ : setup.problem.object_mass_kg;
-    if (!(mass > 0)) {
-      throw std::invalid_argument(
-          "sim: the object has no mass: set object.mass or stages.actuator.with.object_mass");
-    }
-    object.mass = object.mesh.triangles.empty()
-                      ? simulation::prism_mass_properties(object.prism, mass)
-                      : simulation::mesh_mass_properties(object.mesh, mass);
-    simulation::WorldParams world = world_;
-    world.gravity_W = gravity_;
-    world.contact.radius_m = setup.problem.fingertip.radius_m;
-    world.contact.k_e = setup.problem.fingertip.stiffness_n_per_m2;
-    world.contact.friction = friction_ >= 0 ? friction_ : setup.problem.friction;
-    world.support.friction = world.contact.friction;
-    std::vector<double> q0 = setup.q_target_rad;
-    if (approach_) {
-      std::size_t k = 0;
-      for (const FingerModel& f : setup.hand->fingers) {
-        for (std::size_t j = 0; j < f.joints.size(); ++j, ++k) {
-          if (j > 0 && k < q0.size()) {
-            q0[k] = std::max(f.joints[j].lower_rad, q0[k] - approach_open_);
-          }
-        }
-      }
-    }
-    // W is the object frame the plan assumed; the object starts off it by the pose error.
-    const Eigen::Isometry3d X_WO =
-        Eigen::Translation3d(offset_) * Eigen::AngleAxisd(rotation_.z(), Eigen::Vector3d::UnitZ()) *
-        Eigen::AngleAxisd(rotation_.y(), Eigen::Vector3d::UnitY()) *
-        Eigen::AngleAxisd(rotation_.x(), Eigen::Vector3d::UnitX());
-    sim_.emplace(simulation::GraspWorld(setup.hand, std::move(object), world, setup.X_OH,
-                                        std::move(q0), X_WO),
-                 scenario_);
+    sim_.emplace(simulation::make_grasp_simulation(setup, o_));
     output_dir_ = setup.output_dir;
     run_name_ = setup.run_name.empty() ? std::string("run") : setup.run_name;
     wall_s_ = 0.0;
@@ -223,7 +187,7 @@ class SimActuator final : public Actuator {
                 {"max_torque_ratio", s.max_torque_ratio},
                 {"simulated_s", s.simulated_s},
                 {"steps", static_cast<double>(s.steps)},
-                {"step_s", scenario_.dt_s},
+                {"step_s", o_.scenario.dt_s},
                 {"real_time_factor", wall_s_ > 0 ? s.simulated_s / wall_s_ : 0.0}};
     if (s.held) r.fields.emplace_back("lift_error_m", s.lift_error_m);
     return r;
@@ -231,12 +195,8 @@ class SimActuator final : public Actuator {
   void on_deactivate() noexcept override {}
 
  private:
-  Eigen::Vector3d offset_, rotation_, gravity_;
-  bool approach_;
-  double approach_open_, object_mass_, friction_;
-  bool write_csv_;
-  simulation::ScenarioParams scenario_;
-  simulation::WorldParams world_;
+  simulation::SimOptions o_;
+  bool write_csv_ = true;
   std::optional<GraspSimulation> sim_;
   std::filesystem::path output_dir_;
   std::string run_name_;

@@ -81,6 +81,8 @@ class GraspWorld {
   std::vector<ContactForce> forces_;
   std::vector<ContactMemory> memory_;
   double t_ = 0.0;
+  double t0_ = 0.0, dt_ = 0.0;  // t_ = t0_ + steps_ dt_ while the step stays the same
+  long steps_ = 0;
   double lift_m_ = 0.0;
   bool tips_valid_ = false;
 };
