@@ -125,7 +125,15 @@ void GraspWorld::step(double dt) {
 double GraspWorld::energy() const {
   double e = kinetic_energy(body_, object_.mass) -
              object_.mass.mass_kg * params_.gravity_W.dot(body_.p_WBcm);
-  for (const ContactForce& c : forces_) e += elastic_energy(params_.contact, c.depth_m);
+  // Depths at the current pose (the stored forces are from before the last position update).
+  const Eigen::Isometry3d X_OW = X_WO().inverse();
+  for (const Eigen::Vector3d& tip : tips_W_) {
+    const Eigen::Vector3d p_OS = X_OW * tip;
+    const SurfaceContact g = object_.mesh.triangles.empty()
+                                 ? sphere_prism(object_.prism, p_OS, params_.contact.radius_m)
+                                 : sphere_mesh(object_.mesh, p_OS, params_.contact.radius_m);
+    e += elastic_energy(params_.contact, g.depth_m);
+  }
   return e;
 }
 

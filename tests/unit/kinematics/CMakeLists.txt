@@ -4,7 +4,7 @@ graspkit_add_gtest(kinematics_hand_test SOURCES hand_loader_test.cpp LIBS graspk
 graspkit_add_gtest(kinematics_fk_test SOURCES forward_test.cpp LIBS graspkit_kinematics)
 # The IK test uses kinematics through libgraspkit, as the plugins do (the objects are in it).
 graspkit_add_gtest(kinematics_ik_test SOURCES ik_test.cpp LIBS graspkit::core)
-add_dependencies(kinematics_ik_test graspkit_ik_analytic graspkit_ik_nlopt)
+add_dependencies(kinematics_ik_test graspkit_actuator_sim graspkit_ik_analytic graspkit_ik_nlopt)
 foreach(_t kinematics_hand_test kinematics_fk_test kinematics_ik_test)
   target_compile_definitions(${_t} PRIVATE KINEMATICS_REPO_DIR="${_kinematics_repo}")
 endforeach()

@@ -1,0 +1,72 @@
+// Sphere against prism and mesh, table-driven, against hand-computed distances.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "graspkit/simulation/contact_geometry.hpp"
+
+namespace graspkit::simulation {
+namespace {
+
+// The unit-ish box [0, 0.04] x [0, 0.02] x [0, 0.1] as a prism and as a mesh.
+PrismShape box() {
+  PrismShape p;
+  p.polygon_O_m = {{0, 0}, {0.04, 0}, {0.04, 0.02}, {0, 0.02}};
+  p.height_m = 0.1;
+  return p;
+}
+MeshShape box_mesh() {
+  MeshShape mesh;
+  for (int k = 0; k < 8; ++k) {
+    mesh.vertices_O_m.emplace_back(k & 1 ? 0.04 : 0, k & 2 ? 0.02 : 0, k & 4 ? 0.1 : 0);
+  }
+  mesh.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                    {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return mesh;
+}
+
+struct Case {
+  const char* name;
+  Eigen::Vector3d centre;
+  double depth;             // expected dr for r = 0.012
+  Eigen::Vector3d point;    // expected contact point
+  Eigen::Vector3d normal;   // expected outward normal
+};
+
+TEST(ContactGeometry, SphereAgainstBoxPrismAndMesh) {
+  const double r = 0.012, s = std::sqrt(0.5);
+  const Case cases[] = {
+      // Centre 0.009 outside the face x = 0.04: dr = 0.012 - 0.009.
+      {"face", {0.049, 0.01, 0.03}, 0.003, {0.04, 0.01, 0.03}, {1, 0, 0}},
+      // Off the vertical edge (0.04, 0.02) by 0.005 diagonally: dr = 0.007.
+      {"edge", {0.04 + 0.005 * s, 0.02 + 0.005 * s, 0.05}, 0.007, {0.04, 0.02, 0.05}, {s, s, 0}},
+      // Centre 0.002 inside the face y = 0 (nearest face): dr = r + 0.002.
+      {"inside", {0.02, 0.002, 0.05}, 0.014, {0.02, 0.0, 0.05}, {0, -1, 0}},
+      // Beyond reach: 0.02 above the top face.
+      {"apart", {0.02, 0.01, 0.12}, -0.008, {0.02, 0.01, 0.1}, {0, 0, 1}},
+  };
+  const MeshShape mesh = box_mesh();
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    for (const SurfaceContact& g : {sphere_prism(box(), c.centre, r), sphere_mesh(mesh, c.centre, r)}) {
+      // 1e-15 m: a few roundings of numbers ~0.05.
+      EXPECT_NEAR(g.depth_m, c.depth, 1e-15);
+      EXPECT_EQ(g.touching, c.depth > 0);
+      EXPECT_LT((g.p_OC - c.point).norm(), 1e-15);
+      EXPECT_LT((g.n_out_O - c.normal).norm(), 1e-12);
+    }
+  }
+}
+
+TEST(ContactGeometry, ContactPointIsRMinusDrFromTheCentre) {
+  // The paper's contact point (Sec. 2): the disc centre, r - dr from the fingertip centre.
+  const double r = 0.012;
+  const Eigen::Vector3d centre(0.043, 0.025, 0.07);  // off the top corner edge region
+  const SurfaceContact g = sphere_prism(box(), centre, r);
+  ASSERT_TRUE(g.touching);
+  EXPECT_NEAR((centre - g.p_OC).norm(), r - g.depth_m, 1e-15);
+  EXPECT_LT((centre - g.p_OC - (r - g.depth_m) * g.n_out_O).norm(), 1e-15);
+}
+
+}  // namespace
+}  // namespace graspkit::simulation
