@@ -54,3 +54,10 @@ stages:
   index:    {plugin: contact_margin, with: {samples: 101}}
   # Fingertip targets -> joint angles (closed form for the reference finger).
   ik:       {plugin: analytic}
+  # `graspkit run` executes the joint targets here: the soft-fingertip simulation (Sec. 6.2,
+  # docs/simulation.md). The fingertips start at the targets and the object at the plan's pose;
+  # --set stages.actuator.with.initial_offset=[0.001,0.001,0] and
+  # --set stages.actuator.with.initial_rotation=[0,0,-0.1] give Fig. 6's second case,
+  # --set stages.actuator.with.lift_height=0.05 the lift of Sec. 6.3. `graspkit plan` only
+  # validates this stage.
+  actuator: {plugin: sim}

@@ -36,3 +36,28 @@ foreach(mode eq15 eq16)
                        PASS_REGULAR_EXPRESSION "all 10 keys match the reference")
 endforeach()
 graspkit_cli_test(plan_default 0 "method +max_psi" plan ${PROJECT_SOURCE_DIR}/configs/default.yaml)
+
+# graspkit run: plan + IK + the simulator (issue 7). Files go to the build tree.
+set(run_out "${CMAKE_CURRENT_BINARY_DIR}/run")
+set(paper "${PROJECT_SOURCE_DIR}/configs/paper_pentagon.yaml")
+graspkit_cli_test(run_help 0 "--output DIR" run --help)
+graspkit_cli_test(run_paper 0 "converged +yes" run ${paper} --output ${run_out}/paper)
+graspkit_cli_test(run_paper_fig6_error 0 "\"converged\": true" run ${paper} --json
+  --output ${run_out}/fig6b --set "stages.actuator.with.initial_offset=[0.001,0.001,0]"
+  --set "stages.actuator.with.initial_rotation=[0,0,-0.1]" --set stages.actuator.with.hold_time=0.3)
+graspkit_cli_test(run_paper_lift 0 "\"held\": true" run ${paper} --json --output ${run_out}/lift
+  --set stages.actuator.with.lift_height=0.02 --set stages.actuator.with.lift_speed=0.1
+  --set stages.actuator.with.hold_time=0.3 --set stages.actuator.with.lift_hold=0.2)
+graspkit_cli_test(run_paper_lost 0 "object lost" run ${paper} --output ${run_out}/lost
+  --set stages.forces.with.maximize_psi=false --set "stages.actuator.with.initial_offset=[-0.012,0,0]"
+  --set stages.actuator.with.hold_time=0.3)
+graspkit_cli_test(run_unreachable_not_executed 0 "not executed: the plan is infeasible \\(ik:" run ${paper}
+  --output ${run_out}/unreachable --set "hand.palm_xyz=[0,0,0.5]")
+graspkit_cli_test(run_default_actuator_is_sim 0 "execution +done \\(sim\\)" run ${paper}
+  --output ${run_out}/default --set stages.actuator=null --set stages.actuator.with.hold_time=0.2)
+graspkit_cli_test(plan_validates_actuator 1 "stages.actuator.with.lift_heigth: unknown key \\(did you mean 'lift_height'\\?\\)"
+  plan ${paper} --set stages.actuator.with.lift_heigth=0.05)
+add_test(NAME cli.run_same_config_same_csv
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_determinism.sh" $<TARGET_FILE:graspkit_app> ${paper}
+                 "${run_out}/determinism")
+set_tests_properties(cli.run_same_config_same_csv PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH=")

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "paper_sim.hpp"
 
@@ -88,6 +89,8 @@ TEST(Dynamics, EnergyIsConservedWithoutDissipation) {
   double ke1 = 0, ke2 = 0;
   const double e1 = max_energy_error(2e-4, &ke1);
   const double e2 = max_energy_error(1e-4, &ke2);
+  std::printf("energy error: %.3g J at dt 2e-4, %.3g J at dt 1e-4; peak kinetic %.3g J\n", e1, e2,
+              ke1);
   ASSERT_GT(ke1, 1e-6);  // it really oscillates
   EXPECT_LT(e1, 0.05 * ke1);
   EXPECT_LT(e2, 0.6 * e1);  // first order: halving dt about halves the error

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "paper_sim.hpp"
 
@@ -32,6 +33,8 @@ TEST(PaperGrasp, SteadyForcesEqualThePlan) {
     const Eigen::Vector3d f_O = R.transpose() * contacts[i].force_on_object_W;
     const double n = plan.forces.normal_n[i], t = plan.forces.tangential_n[i];
     const double scale = std::hypot(n, t);
+    std::printf("finger %zu: n %.4f (plan %.4f), t %.4f (plan %.4f), z %.4f N\n", i + 1,
+                f_O.dot(n_hat), n, f_O.dot(t_hat), t, f_O.z());
     EXPECT_NEAR(f_O.dot(n_hat), n, 0.02 * scale);
     EXPECT_NEAR(f_O.dot(t_hat), t, 0.02 * scale);
     // The vertical share: each finger carries part of the weight, 0.0481 kg x 9.81 = 0.472 N.
