@@ -1,0 +1,49 @@
+// One simulated second of the paper's grasp (configs/paper_pentagon.yaml, Eq. 16 targets) at the
+// sim actuator's default step; the goal (issue 7) is >= 50x real time. real_time_factor is
+// simulated seconds per second of this process's time; step_s the integration step used.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "graspkit/core/execution.hpp"
+#include "graspkit/core/pipeline.hpp"
+#include "graspkit/simulation/sim_setup.hpp"
+
+namespace {
+
+namespace gs = graspkit::simulation;
+
+const graspkit::PlanResult& paper_plan() {
+  static const graspkit::PlanResult plan = [] {
+    const graspkit::Config config = graspkit::Config::load_file(
+        std::string(GRASPKIT_SOURCE_DIR) + "/configs/paper_pentagon.yaml");
+    const graspkit::PluginLoader loader(graspkit::loader_options(config));
+    return graspkit::Pipeline(config, loader).plan();
+  }();
+  return plan;
+}
+
+// Fig. 6's cases: 0 = no pose error, 1 = p_obj = (1, 1) mm, theta = -0.1 rad.
+void BM_SimulateOneSecond(benchmark::State& state) {
+  const graspkit::ActuatorSetup setup = graspkit::actuator_setup(paper_plan(), {}, "bench");
+  gs::SimOptions o;  // the plugin's defaults
+  if (state.range(0) == 1) {
+    o.initial_offset_m = {0.001, 0.001, 0.0};
+    o.initial_rpy_rad = {0.0, 0.0, -0.1};
+  }
+  o.scenario.hold_s = 10.0;  // stays in the hold for the whole second
+  for (auto _ : state) {
+    gs::GraspSimulation sim = gs::make_grasp_simulation(setup, o);
+    sim.command(setup.q_target_rad, 0.0);
+    for (int i = 0; i < 100; ++i) sim.advance(0.01);  // as the host polls: 10 ms per wait
+    benchmark::DoNotOptimize(sim.world().body().p_WBcm);
+  }
+  state.counters["real_time_factor"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["step_s"] = o.scenario.dt_s;
+}
+BENCHMARK(BM_SimulateOneSecond)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
