@@ -62,9 +62,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   run->add_option("--output", options->output,
                   "folder for the files (default results/run-<config>-<UTC time>/)")
       ->type_name("DIR");
-  run->footer("Without stages.actuator in the config the actuator is `sim`. An infeasible plan "
-              "or a failed execution is a result: exit 0 with the reason; Ctrl-C stops cleanly "
-              "(actuator deactivated), exit 130.");
+  run->footer(
+      "Without stages.actuator in the config the actuator is `sim`. An infeasible plan "
+      "or a failed execution is a result: exit 0 with the reason; Ctrl-C stops cleanly "
+      "(actuator deactivated), exit 130.");
   run->callback([options, &exit_code] {
     exit_code = run_guarded([&] {
       Config config = Config::load_file(options->config, options->overrides);
@@ -101,7 +102,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
         joints_csv = (dir / (stem + "-joints.csv")).string();
         write_file_atomically(joints_csv, joint_samples_csv(result));
       }
-      const std::string doc = run_json(plan, config.name(), result, plugin, dir.string(), joints_csv);
+      const std::string doc =
+          run_json(plan, config.name(), result, plugin, dir.string(), joints_csv);
       write_file_atomically(dir / (stem + "-run.json"), doc);
       const std::string text =
           options->json ? doc : plan_table(plan) + execution_table(result, plugin, dir.string());

@@ -13,12 +13,27 @@ namespace graspkit {
 namespace {
 
 constexpr ParamDecl kExecutionKeys[] = {
-    {.name = "duration", .type = ParamType::kDouble, .default_yaml = "1.0", .unit = "s",
-     .min = 0.0, .max = 3600.0, .doc = "playtime of the joint command"},
-    {.name = "period", .type = ParamType::kDouble, .default_yaml = "0.01", .unit = "s",
-     .min = 1e-4, .max = 10.0, .doc = "poll period: wait(period), then read()"},
-    {.name = "timeout", .type = ParamType::kDouble, .default_yaml = "60.0", .unit = "s",
-     .min = 1e-3, .max = 86400.0, .doc = "stop when the actuator is still busy after this long"},
+    {.name = "duration",
+     .type = ParamType::kDouble,
+     .default_yaml = "1.0",
+     .unit = "s",
+     .min = 0.0,
+     .max = 3600.0,
+     .doc = "playtime of the joint command"},
+    {.name = "period",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.01",
+     .unit = "s",
+     .min = 1e-4,
+     .max = 10.0,
+     .doc = "poll period: wait(period), then read()"},
+    {.name = "timeout",
+     .type = ParamType::kDouble,
+     .default_yaml = "60.0",
+     .unit = "s",
+     .min = 1e-3,
+     .max = 86400.0,
+     .doc = "stop when the actuator is still busy after this long"},
 };
 
 // Deactivates on every way out of the execution, exceptions included.
@@ -91,8 +106,7 @@ ExecutionResult execute_plan(const PlanResult& plan, Actuator& actuator, const s
   if (stop && stop->load()) {
     result.interrupted = true;
   } else {
-    guarded(plugin, "command",
-            [&] { actuator.command({setup.q_target_rad, options.duration_s}); });
+    guarded(plugin, "command", [&] { actuator.command({setup.q_target_rad, options.duration_s}); });
     result.executed = true;
     double waited = 0.0;
     while (true) {
@@ -128,10 +142,11 @@ ExecutionResult execute_plan(const PlanResult& plan, Actuator& actuator, const s
     }
   }
   std::vector<std::string> why;
-  if (result.interrupted) why.push_back("interrupted (stop requested); the actuator was deactivated");
+  if (result.interrupted)
+    why.push_back("interrupted (stop requested); the actuator was deactivated");
   if (result.timed_out) {
-    why.push_back(fmt::format("timeout: still busy after {:.6g} s (execution.timeout)",
-                              options.timeout_s));
+    why.push_back(
+        fmt::format("timeout: still busy after {:.6g} s (execution.timeout)", options.timeout_s));
   }
   if (!result.faults.empty()) {
     std::string f;
@@ -140,7 +155,7 @@ ExecutionResult execute_plan(const PlanResult& plan, Actuator& actuator, const s
   }
   if (result.report.status != StageStatus::kOk) {
     why.push_back(result.report.reason.empty() ? std::string("the actuator reports a failure")
-                                                : result.report.reason);
+                                               : result.report.reason);
   }
   for (const auto& w : why) result.reason += (result.reason.empty() ? "" : "; ") + w;
   if (!why.empty()) result.status = StageStatus::kFailed;

@@ -11,8 +11,8 @@ namespace {
 
 using nlohmann::ordered_json;
 
-constexpr const char* kFixedKeys[] = {"converged",  "held",        "final_position_error_m",
-                                      "final_rotation_error_rad", "max_slip_m", "csv"};
+constexpr const char* kFixedKeys[] = {
+    "converged", "held", "final_position_error_m", "final_rotation_error_rad", "max_slip_m", "csv"};
 
 ordered_json value_json(const ReportValue& v) {
   return std::visit(
@@ -71,15 +71,16 @@ std::string run_json(const PlanResult& plan, const std::string& config_name,
 
 std::string execution_table(const ExecutionResult& e, const std::string& plugin,
                             const std::string& output_dir) {
-  std::string out = fmt::format("\nexecution    {} ({})\n", e.executed ? "done" : "not executed",
-                                plugin);
+  std::string out =
+      fmt::format("\nexecution    {} ({})\n", e.executed ? "done" : "not executed", plugin);
   out += fmt::format("status       {}\n", to_string(e.status));
   if (!e.reason.empty()) out += fmt::format("reason       {}\n", e.reason);
   for (const auto& [name, value] : e.report.fields) {
     out += fmt::format("  {:<26} {}\n", name, value_text(value));
   }
   if (e.executed) {
-    out += fmt::format("  {:<26} {:.6g}\n", "max_final_joint_error_rad", e.max_final_joint_error_rad);
+    out +=
+        fmt::format("  {:<26} {:.6g}\n", "max_final_joint_error_rad", e.max_final_joint_error_rad);
   }
   if (!output_dir.empty()) out += fmt::format("files        {}\n", output_dir);
   return out;

@@ -15,8 +15,8 @@ namespace gs = graspkit::simulation;
 
 const graspkit::PlanResult& paper_plan() {
   static const graspkit::PlanResult plan = [] {
-    const graspkit::Config config = graspkit::Config::load_file(
-        std::string(GRASPKIT_SOURCE_DIR) + "/configs/paper_pentagon.yaml");
+    const graspkit::Config config = graspkit::Config::load_file(std::string(GRASPKIT_SOURCE_DIR) +
+                                                                "/configs/paper_pentagon.yaml");
     const graspkit::PluginLoader loader(graspkit::loader_options(config));
     return graspkit::Pipeline(config, loader).plan();
   }();

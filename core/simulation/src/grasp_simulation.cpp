@@ -99,7 +99,8 @@ SimSummary GraspSimulation::summary() const {
   out.simulated_s = world_.time();
   out.steps = steps_;
   out.max_torque_ratio = max_torque_ratio_;
-  for (const ContactMemory& m : world_.contact_memory()) out.max_slip_m = std::max(out.max_slip_m, m.slip_m);
+  for (const ContactMemory& m : world_.contact_memory())
+    out.max_slip_m = std::max(out.max_slip_m, m.slip_m);
   out.contacts_at_end = touching();
   const std::size_t fingers = world_.contacts().size();
   const Eigen::Isometry3d X_end = hold_done_ ? X_WO_hold_ : world_.X_WO();
@@ -143,9 +144,10 @@ SimSummary GraspSimulation::summary() const {
   const double off = (world_.X_WO().translation() - expected).norm();
   out.lost = out.contacts_at_end < 2 || off > p_.lost_distance_m;
   if (out.lost) {
-    why.push_back(fmt::format("object lost: {} of {} fingers touch at the end, {:.4g} m from "
-                              "where the hand carried it (limit {:.3g} m)",
-                              out.contacts_at_end, fingers, off, p_.lost_distance_m));
+    why.push_back(
+        fmt::format("object lost: {} of {} fingers touch at the end, {:.4g} m from "
+                    "where the hand carried it (limit {:.3g} m)",
+                    out.contacts_at_end, fingers, off, p_.lost_distance_m));
   }
   if (p_.lift_height_m > 0) {
     out.lift_error_m = off;
@@ -154,9 +156,10 @@ SimSummary GraspSimulation::summary() const {
     if (!lifted) {
       why.push_back("the lift did not finish");
     } else if (!*out.held && !out.lost) {
-      why.push_back(fmt::format("dropped: the object is {:.4g} m from where the hand carried it "
-                                "(limit {:.3g} m)",
-                                off, p_.held_tolerance_m));
+      why.push_back(
+          fmt::format("dropped: the object is {:.4g} m from where the hand carried it "
+                      "(limit {:.3g} m)",
+                      off, p_.held_tolerance_m));
     }
   }
   for (const auto& w : why) out.reason += (out.reason.empty() ? "" : "; ") + w;

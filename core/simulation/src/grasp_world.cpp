@@ -63,8 +63,8 @@ void GraspWorld::update_fingertips(double dt) {
     const Eigen::Vector3d p = X_WH * kinematics::fingertip_position(
                                          f, std::span<const double>(q.data() + k, f.joints.size()));
     k += f.joints.size();
-    tips_v_W_[i] = tips_valid_ && dt > 0 ? Eigen::Vector3d((p - tips_W_[i]) / dt)
-                                         : Eigen::Vector3d::Zero();
+    tips_v_W_[i] =
+        tips_valid_ && dt > 0 ? Eigen::Vector3d((p - tips_W_[i]) / dt) : Eigen::Vector3d::Zero();
     tips_W_[i] = p;
   }
   tips_valid_ = true;

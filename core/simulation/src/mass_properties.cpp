@@ -22,7 +22,8 @@ MassProperties prism_mass_properties(const PrismShape& prism, double mass_kg) {
     sxx += (a.y() * a.y() + a.y() * b.y() + b.y() * b.y()) * cross / 12;  // int y^2 dA
     sxy += (a.x() * b.y() + 2 * a.x() * a.y() + 2 * b.x() * b.y() + b.x() * a.y()) * cross / 24;
   }
-  if (!(area > 0.0)) throw std::invalid_argument("prism: the polygon has no (counter-clockwise) area");
+  if (!(area > 0.0))
+    throw std::invalid_argument("prism: the polygon has no (counter-clockwise) area");
   cx /= area;
   cy /= area;
   // Parallel-axis shift to the centroid.
@@ -55,10 +56,12 @@ MassProperties mesh_mass_properties(const MeshShape& mesh, double mass_kg) {
     first += det / 24 * (a + b + c);
     const Eigen::Vector3d s = a + b + c;
     // The unit tetrahedron's covariance is (I + 1 1^T) / 120, mapped by [a b c].
-    second += det / 120 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+    second +=
+        det / 120 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
   }
   if (!(volume > 0.0)) {
-    throw std::invalid_argument("mesh: the enclosed volume is not positive (open or inward-facing mesh)");
+    throw std::invalid_argument(
+        "mesh: the enclosed volume is not positive (open or inward-facing mesh)");
   }
   const double density = mass_kg / volume;
   const Eigen::Vector3d com = first / volume;

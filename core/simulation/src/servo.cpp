@@ -26,8 +26,8 @@ void ServoBank::step(double t_s, double dt) {
   const double alpha = 1.0 - std::exp(-dt / p_.time_constant_s);
   for (std::size_t k = 0; k < q_.size(); ++k) {
     const double ref = start_[k] + s * (goal_[k] - start_[k]);
-    const double dq = std::clamp(alpha * (ref - q_[k]), -p_.max_speed_rad_s * dt,
-                                 p_.max_speed_rad_s * dt);
+    const double dq =
+        std::clamp(alpha * (ref - q_[k]), -p_.max_speed_rad_s * dt, p_.max_speed_rad_s * dt);
     q_[k] += dq;
     qdot_[k] = dq / dt;
   }

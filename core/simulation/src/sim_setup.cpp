@@ -27,7 +27,8 @@ GraspSimulation make_grasp_simulation(const ActuatorSetup& setup, const SimOptio
     std::size_t k = 0;
     for (const FingerModel& f : setup.hand->fingers) {
       for (std::size_t j = 0; j < f.joints.size(); ++j, ++k) {
-        if (j > 0 && k < q0.size()) q0[k] = std::max(f.joints[j].lower_rad, q0[k] - o.approach_open_rad);
+        if (j > 0 && k < q0.size())
+          q0[k] = std::max(f.joints[j].lower_rad, q0[k] - o.approach_open_rad);
       }
     }
   }

@@ -28,9 +28,9 @@ MeshShape box_mesh() {
 struct Case {
   const char* name;
   Eigen::Vector3d centre;
-  double depth;             // expected dr for r = 0.012
-  Eigen::Vector3d point;    // expected contact point
-  Eigen::Vector3d normal;   // expected outward normal
+  double depth;            // expected dr for r = 0.012
+  Eigen::Vector3d point;   // expected contact point
+  Eigen::Vector3d normal;  // expected outward normal
 };
 
 TEST(ContactGeometry, SphereAgainstBoxPrismAndMesh) {
@@ -48,7 +48,8 @@ TEST(ContactGeometry, SphereAgainstBoxPrismAndMesh) {
   const MeshShape mesh = box_mesh();
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    for (const SurfaceContact& g : {sphere_prism(box(), c.centre, r), sphere_mesh(mesh, c.centre, r)}) {
+    for (const SurfaceContact& g :
+         {sphere_prism(box(), c.centre, r), sphere_mesh(mesh, c.centre, r)}) {
       // 1e-15 m: a few roundings of numbers ~0.05.
       EXPECT_NEAR(g.depth_m, c.depth, 1e-15);
       EXPECT_EQ(g.touching, c.depth > 0);

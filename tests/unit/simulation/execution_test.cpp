@@ -12,7 +12,7 @@ namespace {
 
 class FakeActuator final : public Actuator {
  public:
-  int busy_reads = 3;            // read() says busy this many times; < 0: forever
+  int busy_reads = 3;  // read() says busy this many times; < 0: forever
   bool throw_on_command = false;
   std::vector<std::string> calls;
   JointCommand last_command;
@@ -65,9 +65,9 @@ TEST(ExecutionHost, RunsTheLifecycleInOrder) {
   ExecutionOptions o;
   o.duration_s = 0.7;
   const ExecutionResult r = execute_plan(feasible_plan(), a, "fake", o, "/tmp/out", "run1");
-  const std::vector<std::string> expected = {
-      "configure", "activate", "command", "wait", "read", "wait", "read", "wait", "read",
-      "wait",      "read",     "report",  "deactivate"};
+  const std::vector<std::string> expected = {"configure", "activate", "command",   "wait", "read",
+                                             "wait",      "read",     "wait",      "read", "wait",
+                                             "read",      "report",   "deactivate"};
   EXPECT_EQ(a.calls, expected);
   EXPECT_EQ(a.state(), Actuator::State::kInactive);
   EXPECT_TRUE(r.executed);

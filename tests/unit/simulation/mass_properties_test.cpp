@@ -30,7 +30,8 @@ TEST(MassProperties, BoxPrismMatchesTheClosedForm) {
 TEST(MassProperties, MeshOfTheSameBoxAgreesWithThePrism) {
   const double a = 0.03, b = 0.04, h = 0.06, m = 0.2;
   MeshShape mesh;
-  for (int k = 0; k < 8; ++k) mesh.vertices_O_m.emplace_back(k & 1 ? a : 0, k & 2 ? b : 0, k & 4 ? h : 0);
+  for (int k = 0; k < 8; ++k)
+    mesh.vertices_O_m.emplace_back(k & 1 ? a : 0, k & 2 ? b : 0, k & 4 ? h : 0);
   // Outward-facing triangles of the 6 faces.
   mesh.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                     {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};

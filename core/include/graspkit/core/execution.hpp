@@ -29,15 +29,15 @@ struct ExecutionOptions {
 ExecutionOptions execution_options(const Config& config);
 
 struct JointSample {
-  double t_s = 0.0;             // the actuator's stamp
-  std::vector<double> q_rad;    // read
+  double t_s = 0.0;           // the actuator's stamp
+  std::vector<double> q_rad;  // read
   bool busy = false;
 };
 
 struct ExecutionResult {
   bool executed = false;  // the actuator was commanded
   StageStatus status = StageStatus::kOk;
-  std::string reason;     // why not executed, or what went wrong
+  std::string reason;  // why not executed, or what went wrong
   bool timed_out = false;
   bool interrupted = false;
   ExecutionReport report;  // the actuator's own account (empty when not executed)

@@ -10,9 +10,9 @@
 namespace graspkit::simulation {
 
 struct SurfaceContact {
-  bool touching = false;   // dr > 0
-  double depth_m = 0.0;    // dr = r - signed distance from the centre to the surface
-  Eigen::Vector3d p_OC = Eigen::Vector3d::Zero();    // the contact point on the surface, in O
+  bool touching = false;  // dr > 0
+  double depth_m = 0.0;   // dr = r - signed distance from the centre to the surface
+  Eigen::Vector3d p_OC = Eigen::Vector3d::Zero();      // the contact point on the surface, in O
   Eigen::Vector3d n_out_O = Eigen::Vector3d::UnitX();  // unit outward surface normal at p_OC
 };
 

@@ -30,8 +30,8 @@ struct ScenarioParams {
   double converged_angular_speed_rad_s = 1e-2;
   double held_tolerance_m = 0.005;
   double lost_distance_m = 0.02;
-  double settle_band_m = 5e-5;     // settling time: last entry into this band around the final
-  double settle_band_rad = 5e-4;   // position and rotation of the hold
+  double settle_band_m = 5e-5;    // settling time: last entry into this band around the final
+  double settle_band_rad = 5e-4;  // position and rotation of the hold
 };
 
 struct SimSummary {
@@ -78,7 +78,7 @@ class GraspSimulation {
   GraspWorld world_;
   ScenarioParams p_;
   Phase phase_ = Phase::kIdle;
-  double t_goal_ = 0.0;        // advance() target time
+  double t_goal_ = 0.0;  // advance() target time
   double phase_start_ = 0.0;
   double next_record_ = 0.0;
   long steps_ = 0;

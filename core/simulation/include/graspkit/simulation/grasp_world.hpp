@@ -26,11 +26,11 @@ struct ObjectModel {
 
 struct SupportParams {
   bool enabled = false;
-  double height_m = 0.0;      // z of the plane in W
-  double stiffness = 1e4;     // N/m per support point (the object's lowest vertices)
-  double damping = 20.0;      // N s/m per support point
+  double height_m = 0.0;   // z of the plane in W
+  double stiffness = 1e4;  // N/m per support point (the object's lowest vertices)
+  double damping = 20.0;   // N s/m per support point
   double friction = 0.5;
-  double slip_speed = 1e-3;   // m/s: below it friction is viscous (regularised: it creeps)
+  double slip_speed = 1e-3;  // m/s: below it friction is viscous (regularised: it creeps)
 };
 
 struct WorldParams {

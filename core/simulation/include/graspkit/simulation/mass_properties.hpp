@@ -9,8 +9,8 @@ namespace graspkit::simulation {
 
 struct MassProperties {
   double mass_kg = 0.0;
-  Eigen::Vector3d p_OBcm = Eigen::Vector3d::Zero();         // centre of mass in O, m
-  Eigen::Matrix3d I_Bcm_O = Eigen::Matrix3d::Identity();   // inertia about Bcm, O's axes, kg m^2
+  Eigen::Vector3d p_OBcm = Eigen::Vector3d::Zero();       // centre of mass in O, m
+  Eigen::Matrix3d I_Bcm_O = Eigen::Matrix3d::Identity();  // inertia about Bcm, O's axes, kg m^2
 };
 
 // The convex polygon (counter-clockwise) extruded from z = 0 to height_m. Throws

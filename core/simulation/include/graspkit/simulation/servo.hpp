@@ -10,9 +10,9 @@
 namespace graspkit::simulation {
 
 struct ServoParams {
-  double time_constant_s = 0.02;  // position-loop lag; DRS-0201 settles in tens of ms
-  double max_speed_rad_s = 6.0;   // DRS-0201 at 7.4 V: 0.147 s / 60 deg = 7.1 rad/s, URDF 6
-  double stall_torque_nm = 2.35;  // DRS-0201 at 7.4 V (24 kgf cm)
+  double time_constant_s = 0.02;     // position-loop lag; DRS-0201 settles in tens of ms
+  double max_speed_rad_s = 6.0;      // DRS-0201 at 7.4 V: 0.147 s / 60 deg = 7.1 rad/s, URDF 6
+  double stall_torque_nm = 2.35;     // DRS-0201 at 7.4 V (24 kgf cm)
   double goal_tolerance_rad = 1e-4;  // "arrived" for busy()
 };
 

@@ -21,9 +21,9 @@ namespace graspkit::simulation {
 
 struct SoftContactParams {
   double radius_m = 0.012;
-  double k_e = 4.2e5;           // N/m^2
-  double c_xi = 1.0;            // scale of xi = c_xi pi dr (2r - dr)
-  double friction = 0.5;        // mu_0
+  double k_e = 4.2e5;            // N/m^2
+  double c_xi = 1.0;             // scale of xi = c_xi pi dr (2r - dr)
+  double friction = 0.5;         // mu_0
   double stick_stiffness = 2e5;  // k_t, N/m: stiff, so that sticking is nearly rigid
   double stick_damping = 20.0;   // c_t, N s/m
 };
@@ -38,10 +38,10 @@ struct ContactMemory {
 
 struct ContactForce {
   ContactMode mode = ContactMode::kNone;
-  double normal_n = 0.0;                               // f_n >= 0
+  double normal_n = 0.0;  // f_n >= 0
   Eigen::Vector3d tangential_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d force_on_object_W = Eigen::Vector3d::Zero();
-  Eigen::Vector3d p_WC = Eigen::Vector3d::Zero();      // where it acts
+  Eigen::Vector3d p_WC = Eigen::Vector3d::Zero();  // where it acts
   Eigen::Vector3d n_out_W = Eigen::Vector3d::UnitX();
   double depth_m = 0.0;
 };
