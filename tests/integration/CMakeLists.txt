@@ -61,3 +61,7 @@ add_test(NAME cli.run_same_config_same_csv
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_determinism.sh" $<TARGET_FILE:graspkit_app> ${paper}
                  "${run_out}/determinism")
 set_tests_properties(cli.run_same_config_same_csv PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH=")
+add_test(NAME cli.run_sigint_stops_cleanly
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_sigint.sh" $<TARGET_FILE:graspkit_app> ${paper}
+                 "${run_out}/sigint")
+set_tests_properties(cli.run_sigint_stops_cleanly PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH=")
