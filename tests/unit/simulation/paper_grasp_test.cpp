@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include <fstream>
+
+#include "../../support/temp_dir.hpp"
 #include "paper_sim.hpp"
 
 namespace graspkit::simulation {
@@ -98,6 +101,45 @@ TEST(PaperGrasp, LargePoseErrorWithEq15TargetsLosesTheObject) {
   EXPECT_FALSE(s.converged);
   EXPECT_TRUE(s.lost);
   EXPECT_NE(s.reason.find("object lost"), std::string::npos) << s.reason;
+}
+
+TEST(PaperGrasp, MeshOfThePrismGivesThePrismsResult) {
+  // The pentagonal prism written as a closed triangle mesh: the mesh path (mesh mass properties,
+  // sphere-triangle contacts) must reproduce the exact prism path on Fig. 6's second case.
+  const PlanResult prism_plan = paper_plan();
+  const auto& poly = prism_plan.problem.prism.polygon_O_m;
+  const double h = prism_plan.problem.prism.height_m;
+  graspkit::test::TempDir dir;
+  const auto file = dir.path() / "pentagon.obj";
+  {
+    std::ofstream out(file);
+    out.precision(17);
+    for (double z : {0.0, h}) {
+      for (const auto& p : poly) out << "v " << p.x() << " " << p.y() << " " << z << "\n";
+    }
+    const int n = static_cast<int>(poly.size());
+    for (int i = 1; i + 1 < n; ++i) out << "f 1 " << i + 2 << " " << i + 1 << "\n";  // base, -z
+    for (int i = 1; i + 1 < n; ++i)
+      out << "f " << n + 1 << " " << n + i + 1 << " " << n + i + 2 << "\n";
+    for (int i = 0; i < n; ++i) {
+      const int j = (i + 1) % n;
+      out << "f " << i + 1 << " " << j + 1 << " " << n + j + 1 << "\n";
+      out << "f " << i + 1 << " " << n + j + 1 << " " << n + i + 1 << "\n";
+    }
+  }
+  const PlanResult mesh_plan =
+      paper_plan({"object.prism=null", "object.mesh.file=" + file.string()});
+  ASSERT_TRUE(mesh_plan.feasible) << mesh_plan.reason;
+  ASSERT_FALSE(mesh_plan.problem.mesh.triangles.empty());
+  SimOptions o = short_options();
+  o.initial_offset_m = {0.001, 0.001, 0.0};
+  o.initial_rpy_rad = {0.0, 0.0, -0.1};
+  const SimSummary a = run_paper(prism_plan, o).summary();
+  const SimSummary b = run_paper(mesh_plan, o).summary();
+  EXPECT_TRUE(b.converged) << b.reason;
+  // 1e-9 m / rad: the same geometry by two exact routes; only the rounding differs.
+  EXPECT_NEAR(b.final_position_error_m, a.final_position_error_m, 1e-9);
+  EXPECT_NEAR(b.final_rotation_error_rad, a.final_rotation_error_rad, 1e-9);
 }
 
 TEST(PaperGrasp, SameConfigSameCsv) {
