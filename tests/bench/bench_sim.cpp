@@ -1,6 +1,7 @@
 // One simulated second of the paper's grasp (configs/paper_pentagon.yaml, Eq. 16 targets) at the
 // sim actuator's default step; the goal (issue 7) is >= 50x real time. real_time_factor is
-// simulated seconds per second of this process's time; step_s the integration step used.
+// simulated seconds per CPU second of this process (CPU, not wall time: the machine is shared,
+// as in bench_paper_planner); step_s the integration step used.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -42,7 +43,7 @@ void BM_SimulateOneSecond(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["step_s"] = o.scenario.dt_s;
 }
-BENCHMARK(BM_SimulateOneSecond)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SimulateOneSecond)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
