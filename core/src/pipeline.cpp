@@ -18,7 +18,7 @@ struct StageSpec {
   bool required;
 };
 
-// Stages in the order they run; the actuator is only built here (validated), execution.cpp runs it.
+// Stages in the order they run; the actuator is only built (validated): execution.cpp runs it.
 constexpr StageSpec kStages[] = {
     {"contacts", ContactSelector::kInterfaceName, true},
     {"forces", ForceDistributor::kInterfaceName, true},
@@ -146,8 +146,7 @@ std::vector<Eigen::Vector3d> fingertip_targets(const FingertipModel& tip, const 
 }
 
 const std::vector<std::string>& Pipeline::stage_names() {
-  static const std::vector<std::string> names = {"contacts", "forces", "index", "ik",
-                                                     "actuator"};
+  static const std::vector<std::string> names = {"contacts", "forces", "index", "ik", "actuator"};
   return names;
 }
 
