@@ -3,6 +3,7 @@ add_executable(graspkit_app
   exit_codes.cpp
   plan_command.cpp
   plugins_command.cpp
+  run_command.cpp
   servo_command.cpp)
 set_target_properties(graspkit_app PROPERTIES OUTPUT_NAME graspkit EXPORT_NAME graspkit
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -21,12 +21,13 @@ struct StageSpec {
   bool required;
 };
 
-// Stages in the order they run; actuation joins with its issue.
+// Stages in the order they run; the actuator is only built (validated): execution.cpp runs it.
 constexpr StageSpec kStages[] = {
     {"contacts", ContactSelector::kInterfaceName, true},
     {"forces", ForceDistributor::kInterfaceName, true},
     {"index", IndexEvaluator::kInterfaceName, false},
     {"ik", IkSolver::kInterfaceName, false},
+    {"actuator", Actuator::kInterfaceName, false},
 };
 
 constexpr ParamDecl kHandKeys[] = {
@@ -195,7 +196,7 @@ std::vector<Eigen::Vector3d> fingertip_targets(const FingertipModel& tip, const 
 }
 
 const std::vector<std::string>& Pipeline::stage_names() {
-  static const std::vector<std::string> names = {"contacts", "forces", "index", "ik"};
+  static const std::vector<std::string> names = {"contacts", "forces", "index", "ik", "actuator"};
   return names;
 }
 
@@ -218,7 +219,7 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
     if (std::find(names.begin(), names.end(), key) == names.end()) {
       config.fail(it->first, "stages." + key,
                   "unknown stage" + did_you_mean(key, names) +
-                      "; known: contacts, forces, index, ik");
+                      "; known: contacts, forces, index, ik, actuator");
     }
   }
   for (const StageSpec& spec : kStages) {
@@ -238,6 +239,7 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
     if (name == "forces") forces_ = make_stage<ForceDistributor>(config, loader, spec, node, stages_);
     if (name == "index") index_ = make_stage<IndexEvaluator>(config, loader, spec, node, stages_);
     if (name == "ik") ik_ = make_stage<IkSolver>(config, loader, spec, node, stages_);
+    if (name == "actuator") actuator_ = make_stage<Actuator>(config, loader, spec, node, stages_);
   }
   const YAML::Node hand = config.root()["hand"];
   const bool has_hand = hand.IsDefined() && !hand.IsNull();
@@ -247,8 +249,9 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
   if (has_hand) {
     const Params params = bind_params(param_infos(kHandKeys), hand, config, "hand");
     std::optional<kinematics::HandLoadResult> loaded;
+    hand_file_ = config.resolve_path(params.get_string("model"));
     try {
-      loaded = kinematics::load_hand(config.resolve_path(params.get_string("model")));
+      loaded = kinematics::load_hand(hand_file_);
     } catch (const kinematics::HandLoadError& e) {
       config.fail(hand["model"], "hand.model", e.what());
     }
@@ -334,6 +337,8 @@ PlanResult Pipeline::plan() const {
   }
   if (hand_) {
     result.hand_name = hand_->name;
+    result.hand = hand_;
+    result.hand_file = hand_file_;
     result.X_OH = X_OH_;
     result.palm_rpy = palm_rpy_;
     for (const FingerModel& f : hand_->fingers) result.joints_per_finger.push_back(f.joints.size());

@@ -2,7 +2,7 @@ find_package(benchmark REQUIRED CONFIG)
 add_executable(bench_paper_planner bench_paper_planner.cpp)
 target_compile_definitions(bench_paper_planner PRIVATE GRASPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bench_paper_planner PRIVATE graspkit::core benchmark::benchmark graspkit_warnings)
-add_dependencies(bench_paper_planner graspkit_fixed graspkit_pinv_polygon graspkit_contact_margin
+add_dependencies(bench_paper_planner graspkit_actuator_sim graspkit_fixed graspkit_pinv_polygon graspkit_contact_margin
                  graspkit_exact_max_psi)
 # A smoke run so that the benchmarks keep working; the numbers come from scripts/bench.
 add_test(NAME bench.smoke COMMAND bench_paper_planner --benchmark_min_time=0.001)
@@ -11,7 +11,7 @@ add_executable(bench_hand bench_hand.cpp)
 target_compile_definitions(bench_hand PRIVATE GRASPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bench_hand PRIVATE graspkit::core benchmark::benchmark graspkit_warnings)
 add_dependencies(bench_hand graspkit_fixed graspkit_pinv_polygon graspkit_contact_margin
-                 graspkit_ik_analytic graspkit_ik_nlopt)
+                 graspkit_ik_analytic graspkit_ik_nlopt graspkit_actuator_sim)
 add_test(NAME bench.hand.smoke COMMAND bench_hand --benchmark_min_time=0.001
          --benchmark_filter=-BM_PalmSearch)
 
@@ -25,3 +25,11 @@ target_link_libraries(bench_contacts PRIVATE graspkit::core benchmark::benchmark
 add_dependencies(bench_contacts graspkit_pinv_polygon graspkit_contact_margin)
 add_test(NAME bench.contacts_smoke COMMAND bench_contacts --benchmark_min_time=0.001
          --benchmark_filter=-BM_RankAllTriples)
+
+# The simulator: one simulated second of the paper's grasp (issue 7; goal >= 50x real time).
+add_executable(bench_sim bench_sim.cpp)
+target_compile_definitions(bench_sim PRIVATE GRASPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_sim PRIVATE graspkit::core benchmark::benchmark graspkit_warnings)
+add_dependencies(bench_sim graspkit_actuator_sim graspkit_fixed graspkit_pinv_polygon
+                 graspkit_contact_margin graspkit_ik_analytic)
+add_test(NAME bench.sim_smoke COMMAND bench_sim --benchmark_min_time=0.001)
