@@ -83,9 +83,14 @@ HandCollisionReport HandCollisionChecker::check(const Eigen::Isometry3d& X_OH,
       radius = std::max(0.0, radius - dr - options_.tip_tolerance_m);
     }
     const bool point = (a - b).norm() < 1e-12;
-    Eigen::AlignedBox3d box(a.cwiseMin(b), a.cwiseMax(b));
-    box.min().array() -= radius;
-    box.max().array() += radius;
+    // The shape's bounding box: a cylinder's rim reaches r sqrt(1 - u_i^2) past its cap centres
+    // along axis i (u its unit axis), a capsule's or sphere's r.
+    Eigen::Vector3d reach = Eigen::Vector3d::Constant(radius);
+    if (s.cylinder && !point) {
+      const Eigen::Vector3d u = (b - a).normalized();
+      for (int i = 0; i < 3; ++i) reach[i] = radius * std::sqrt(std::max(0.0, 1 - u[i] * u[i]));
+    }
+    Eigen::AlignedBox3d box(a.cwiseMin(b) - reach, a.cwiseMax(b) + reach);
     const double bound = std::sqrt(object_box_.squaredExteriorDistance(box));
     ShapeClearance c;
     if (bound > options_.exact_within_m) {

@@ -362,26 +362,27 @@ ShapeDistance CollisionObject::distance_cylinder(const V3& p_WS0, const V3& p_WS
   fcl::Transform3d X = fcl::Transform3d::Identity();
   X.linear() = Eigen::Quaterniond::FromTwoVectors(V3::UnitZ(), axis / length).toRotationMatrix();
   X.translation() = 0.5 * (s0 + s1);
-  // One distance query: FCL reports min_distance <= 0 (an unspecified negative number) when the
-  // cylinder touches the surface, the gap otherwise.
+  // Touching: FCL's collision test (its distance query alone reported contact for a disk
+  // parallel to a face 5 mm away when the cylinder's axis pointed down). Inside a closed solid
+  // without touching: the centre tells.
+  fcl::CollisionRequestd collide_request;
+  fcl::CollisionResultd collide_result;
+  fcl::collide(m.model.get(), fcl::Transform3d::Identity(), &cylinder, X, collide_request,
+               collide_result);
+  const bool touching = collide_result.isCollision();
+  const bool inside =
+      !touching && m.closed && distance_sphere(m.X_WO * X.translation(), 0.0).penetrating;
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
   request.gjk_solver_type = fcl::GST_INDEP;
   // FCL's default (1e-6) leaves errors of a few micrometres on curved rims; 1e-9 costs ~10 %.
   request.distance_tolerance = 1e-9;
   fcl::DistanceResultd result;
-  fcl::distance(m.model.get(), fcl::Transform3d::Identity(), &cylinder, X, request, result);
+  if (!touching && !inside) {
+    fcl::distance(m.model.get(), fcl::Transform3d::Identity(), &cylinder, X, request, result);
+  }
   const bool mesh_first = result.o1 == m.model.get();
   const int tri = mesh_first ? static_cast<int>(result.b1) : static_cast<int>(result.b2);
-  bool touching = result.min_distance <= 0.0;
-  bool inside = false;
-  if (!touching && m.closed && tri >= 0) {
-    // Apart from the surface: inside the solid when the gap points against the outward normal of
-    // the nearest triangle (a cylinder wholly inside touches no triangle).
-    const V3 p_A = mesh_first ? result.nearest_points[0] : result.nearest_points[1];
-    const V3 p_B = mesh_first ? result.nearest_points[1] : result.nearest_points[0];
-    inside = (p_B - p_A).dot(m.face_normal[static_cast<std::size_t>(tri)]) < 0.0;
-  }
   out.ok = true;
   if (touching || inside) {
     // FCL gives no depth for mesh-shape pairs; the inscribed capsule's depth is a lower bound.

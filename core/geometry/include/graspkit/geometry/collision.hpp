@@ -82,7 +82,8 @@ class CollisionObject {
   // Cylinder between the cap centres p_WS0 and p_WS1 (distinct), radius_m >= 0, through FCL's
   // GJK: distance_m when apart (to GJK's tolerance, better than 1e-6 m in the tests, not exact
   // like the two above);
-  // when it intersects the surface, or its centre is inside a closed solid, penetrating is true
+  // when it intersects the surface (FCL's collision test), or its centre is inside a closed solid,
+  // penetrating is true
   // and depth_m is only a lower bound (that of the inscribed capsule, at least 1e-9 m). For
   // flat cylinders (a palm disk) where the enclosing capsule would be far too conservative.
   [[nodiscard]] ShapeDistance distance_cylinder(const Eigen::Vector3d& p_WS0,
