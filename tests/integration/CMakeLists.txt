@@ -87,3 +87,10 @@ add_test(NAME cli.run_sigint_stops_cleanly
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_sigint.sh" $<TARGET_FILE:graspkit_app> ${paper}
                  "${run_out}/sigint")
 set_tests_properties(cli.run_sigint_stops_cleanly PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH=")
+
+# graspkit run with the herkulex actuator on the emulator (issues 7 + 8 together).
+add_test(NAME cli.run_herkulex_on_emulator
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_herkulex.sh" $<TARGET_FILE:graspkit_app> ${paper}
+                 "${run_out}/herkulex")
+set_tests_properties(cli.run_herkulex_on_emulator PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH="
+                     TIMEOUT 60 PASS_REGULAR_EXPRESSION "all 9 joints reached their targets; torque off")
