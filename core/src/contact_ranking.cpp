@@ -107,20 +107,39 @@ SelectionContext make_selection_context(const GraspProblem& problem,
         say(why_not, "no forces for the fingertip targets: " + plan.reason);
         return false;
       }
+      std::vector<double> dr;
+      const std::vector<Eigen::Vector3d> targets =
+          fingertip_targets(problem.fingertip, set, plan.normal_n, &dr);
+      if (reach->palm_auto && reach->collision) {
+        const PalmSearchResult found = guarded(reach->ik_stage, [&] {
+          return search_palm_pose(reach->hand, *reach->ik, *reach->collision, targets, dr,
+                                  reach->palm_search);
+        });
+        if (!found.found) say(why_not, "palm: " + found.reason);
+        return found.found;
+      }
       IkRequest request;
       request.hand = reach->hand;
       const Eigen::Isometry3d X_HO = reach->X_OH.inverse();
-      for (const Eigen::Vector3d& p_OF : fingertip_targets(problem.fingertip, set, plan.normal_n)) {
-        request.p_HF_targets.push_back(X_HO * p_OF);
-      }
+      for (const Eigen::Vector3d& p_OF : targets) request.p_HF_targets.push_back(X_HO * p_OF);
       const IkResult ik = guarded(reach->ik_stage, [&] { return reach->ik->solve(request); });
       if (ik.status != StageStatus::kOk) {
         say(why_not, ik.reason);
         return false;
       }
+      if (reach->collision) {
+        const HandCollisionReport hit = reach->collision->check(reach->X_OH, ik.q_rad, dr);
+        if (!hit.collision_free) {
+          say(why_not, "collision: " + hit.reason);
+          return false;
+        }
+      }
       return true;
     };
   }
+  // Finger bearings from the palm pose; with palm_auto the yaw is searched later, so X_OH is a
+  // nominal palm-down pose and only the bearings' cyclic order (which fixes the assignment of
+  // contacts to fingers) carries over.
   if (reach && reach->hand) {
     for (const FingerModel& finger : reach->hand->fingers) {
       Eigen::Vector3d p_H = Eigen::Vector3d::Zero();

@@ -305,7 +305,13 @@ PlanResult Pipeline::plan() const {
       reach->hand = hand_;
       reach->ik = ik_;
       if (ik_) reach->ik_stage = stage("ik");
-      reach->X_OH = X_OH_;
+      reach->X_OH = palm_auto_ ? palm_down_pose({0, 0, 0.15}, 0.0) : X_OH_;
+      reach->collision = collision_;
+      reach->palm_auto = palm_auto_;
+      // Per candidate: 15 deg x 1 cm (12 x 21 poses), a sixth of the final search's grid cost.
+      reach->palm_search = palm_search_;
+      reach->palm_search.yaw_step_rad = std::max(palm_search_.yaw_step_rad, 0.2617993877991494);
+      reach->palm_search.height_step_m = std::max(palm_search_.height_step_m, 0.01);
     }
     const SelectionContext context = make_selection_context(problem_, ranking_, reach);
     result.selection =

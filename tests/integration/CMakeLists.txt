@@ -94,3 +94,8 @@ add_test(NAME cli.run_herkulex_on_emulator
                  "${run_out}/herkulex")
 set_tests_properties(cli.run_herkulex_on_emulator PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH="
                      TIMEOUT 60 PASS_REGULAR_EXPRESSION "all 9 joints reached their targets; torque off")
+
+# Contacts chosen by force_closure with the palm pose searched per candidate (hand.palm_pose: auto).
+graspkit_cli_test(plan_pentagon_auto_palm_auto 0 "\"feasible\": true"
+                  plan ${PROJECT_SOURCE_DIR}/configs/pentagon_auto.yaml --json --set hand.palm_pose=auto
+                  --set hand.palm_xyz=null --set hand.palm_rpy=null)

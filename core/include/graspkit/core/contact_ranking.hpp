@@ -35,11 +35,17 @@ struct RankingStages {
   std::string scalar = "psi";
 };
 
+// With a collision checker, a reachable candidate must also be collision-free at its joint
+// targets. With palm_auto the palm pose is searched per candidate (on palm_search's grid, which
+// the pipeline makes coarser than the final search's: selection checks many candidates).
 struct ReachabilityStages {
   std::shared_ptr<const HandModel> hand;
   std::shared_ptr<IkSolver> ik;
   StageInfo ik_stage;
   Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
+  std::shared_ptr<const HandCollisionChecker> collision;
+  bool palm_auto = false;
+  PalmSearchOptions palm_search;
 };
 
 // Either pointer may be null (then that part of the context is empty). The returned functions
