@@ -15,6 +15,7 @@
 #include "graspkit/core/triple_selection.hpp"
 #include "graspkit/mechanics/contact_margin.hpp"
 #include "graspkit/mechanics/epsilon_quality.hpp"
+#include "graspkit/mechanics/equilibrium.hpp"
 #include "graspkit/mechanics/fingertip_targets.hpp"
 #include "graspkit/mechanics/force_closure.hpp"
 #include "graspkit/mechanics/pinv_polygon.hpp"
@@ -44,6 +45,13 @@ const std::vector<gm::PlanarContacts>& triples() {
   }();
   return set;
 }
+
+// The same baseline as bench_paper_planner, so ratios compare across the benchmark programs.
+void BM_Baseline_EquilibriumMatrix(benchmark::State& state) {
+  const gm::PlanarContacts c = graspkit::test::paper_contacts();
+  for (auto _ : state) benchmark::DoNotOptimize(gm::equilibrium_matrix(c));
+}
+BENCHMARK(BM_Baseline_EquilibriumMatrix);
 
 void BM_ForceClosure_PerTriple(benchmark::State& state) {
   const auto& set = triples();

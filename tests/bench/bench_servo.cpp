@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "graspkit/herkulex/bus.hpp"
+#include "graspkit/herkulex/codec.hpp"
 #include "graspkit/herkulex/emulator.hpp"
 #include "graspkit/herkulex/serial_port.hpp"
 
@@ -44,6 +45,15 @@ void report(benchmark::State& state, double seconds, std::size_t bytes) {
   state.counters["wire_ms"] = wire * 1e3;
   state.counters["ratio"] = per / wire;
 }
+
+// CPU baseline in the same process: encoding the 9-servo S_JOG that a command cycle sends. The
+// cycles themselves are judged against the bytes' wire time (their counters), not this.
+void BM_Baseline_EncodeSJog(benchmark::State& state) {
+  std::vector<hx::JogEntry> entries;
+  for (std::uint8_t id = 1; id <= 9; ++id) entries.push_back({static_cast<std::uint16_t>(500 + id), 0, id, 0});
+  for (auto _ : state) benchmark::DoNotOptimize(hx::encode_s_jog(45, entries));
+}
+BENCHMARK(BM_Baseline_EncodeSJog);
 
 void BM_CommandCycle(benchmark::State& state) {
   Rig& r = rig();

@@ -6,7 +6,9 @@
 
 #include <string>
 
+#include "../support/paper_example.hpp"
 #include "graspkit/core/execution.hpp"
+#include "graspkit/mechanics/equilibrium.hpp"
 #include "graspkit/core/pipeline.hpp"
 #include "graspkit/simulation/sim_setup.hpp"
 
@@ -25,6 +27,13 @@ const graspkit::PlanResult& paper_plan() {
 }
 
 // Fig. 6's cases: 0 = no pose error, 1 = p_obj = (1, 1) mm, theta = -0.1 rad.
+// A fixed small computation in the same process, for ratios (as in bench_paper_planner).
+void BM_Baseline_EquilibriumMatrix(benchmark::State& state) {
+  const graspkit::mechanics::PlanarContacts c = graspkit::test::paper_contacts();
+  for (auto _ : state) benchmark::DoNotOptimize(graspkit::mechanics::equilibrium_matrix(c));
+}
+BENCHMARK(BM_Baseline_EquilibriumMatrix);
+
 void BM_SimulateOneSecond(benchmark::State& state) {
   const graspkit::ActuatorSetup setup = graspkit::actuator_setup(paper_plan(), {}, "bench");
   gs::SimOptions o;  // the plugin's defaults
