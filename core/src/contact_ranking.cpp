@@ -5,26 +5,12 @@
 
 #include "graspkit/core/did_you_mean.hpp"
 #include "graspkit/core/plugin_error.hpp"
+#include "graspkit/core/stage_guard.hpp"
 
 namespace graspkit {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The ranking stages are plugins like any other: an exception from one names it and its stage.
-template <class F>
-auto guarded(const StageInfo& stage, F&& call) {
-  try {
-    return call();
-  } catch (const std::exception& e) {
-    throw PluginError(PluginError::Kind::kPluginThrew, "plugin '" + stage.plugin + "' (stage " +
-                                                           stage.stage + ") threw: " + e.what());
-  } catch (...) {
-    throw PluginError(
-        PluginError::Kind::kPluginThrew,
-        "plugin '" + stage.plugin + "' (stage " + stage.stage + ") threw a non-standard exception");
-  }
-}
 
 void say(std::string* why_not, std::string text) {
   if (why_not) *why_not = std::move(text);

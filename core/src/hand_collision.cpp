@@ -48,8 +48,8 @@ HandCollisionChecker::HandCollisionChecker(const kinematics::HandLoadResult& han
     if (s.kind == kinematics::CollisionShape::Kind::kSphere && s.finger >= 0 &&
         static_cast<std::size_t>(s.finger) < hand_.fingers.size()) {
       const FingerModel& f = hand_.fingers[static_cast<std::size_t>(s.finger)];
-      shape.fingertip = s.joint == static_cast<int>(f.joints.size()) - 1 &&
-                        (s.a_J - f.p_LF).norm() < 1e-6;
+      shape.fingertip =
+          s.joint == static_cast<int>(f.joints.size()) - 1 && (s.a_J - f.p_LF).norm() < 1e-6;
     }
     shapes_.push_back(std::move(shape));
   }
@@ -59,8 +59,10 @@ HandCollisionReport HandCollisionChecker::check(const Eigen::Isometry3d& X_OH,
                                                 std::span<const double> q,
                                                 std::span<const double> tip_deformation_m) const {
   if (q.size() != kinematics::joint_count(hand_)) {
-    throw std::invalid_argument(fmt::format("HandCollisionChecker::check: {} joint values for a "
-                                            "hand with {}", q.size(), kinematics::joint_count(hand_)));
+    throw std::invalid_argument(
+        fmt::format("HandCollisionChecker::check: {} joint values for a "
+                    "hand with {}",
+                    q.size(), kinematics::joint_count(hand_)));
   }
   std::vector<kinematics::FingerPose> poses;
   for (std::size_t f = 0; f < hand_.fingers.size(); ++f) {
@@ -72,7 +74,8 @@ HandCollisionReport HandCollisionChecker::check(const Eigen::Isometry3d& X_OH,
   for (const Shape& s : shapes_) {
     Eigen::Isometry3d X_OJ = X_OH;
     if (s.finger >= 0 && s.joint >= 0) {
-      X_OJ = X_OH * poses[static_cast<std::size_t>(s.finger)].X_HJ[static_cast<std::size_t>(s.joint)];
+      X_OJ =
+          X_OH * poses[static_cast<std::size_t>(s.finger)].X_HJ[static_cast<std::size_t>(s.joint)];
     }
     const Eigen::Vector3d a = X_OJ * s.a_J;
     const Eigen::Vector3d b = X_OJ * s.b_J;
@@ -107,21 +110,23 @@ HandCollisionReport HandCollisionChecker::check(const Eigen::Isometry3d& X_OH,
     c.fingertip = s.fingertip;
     // Lowest point: a capsule's is a cap centre minus r; a cylinder's is a rim point, r |sin|
     // below its cap centre, where sin is that of the axis' angle to the vertical.
-    const Eigen::Vector3d u = point ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d((b - a).normalized());
-    const double drop = s.cylinder && !point ? radius * std::sqrt(std::max(0.0, 1 - u.z() * u.z())) : radius;
+    const Eigen::Vector3d u =
+        point ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d((b - a).normalized());
+    const double drop =
+        s.cylinder && !point ? radius * std::sqrt(std::max(0.0, 1 - u.z() * u.z())) : radius;
     c.table_m = std::min(a.z(), b.z()) - drop;
     const double required = s.fingertip ? 0.0 : options_.clearance_m;
     if (report.collision_free && c.object_m < required) {
       report.collision_free = false;
-      report.reason = fmt::format("link '{}' {} the object ({:.2f} mm{})", s.link,
-                                  c.object_m < 0 ? "penetrates" : "is too close to",
-                                  c.object_m * 1e3,
-                                  s.fingertip ? ", beyond the planned deformation" : "");
+      report.reason =
+          fmt::format("link '{}' {} the object ({:.2f} mm{})", s.link,
+                      c.object_m < 0 ? "penetrates" : "is too close to", c.object_m * 1e3,
+                      s.fingertip ? ", beyond the planned deformation" : "");
     }
     if (options_.support_plane && report.collision_free && c.table_m < 0) {
       report.collision_free = false;
-      report.reason = fmt::format("link '{}' goes {:.2f} mm below the support plane z = 0",
-                                  s.link, -c.table_m * 1e3);
+      report.reason = fmt::format("link '{}' goes {:.2f} mm below the support plane z = 0", s.link,
+                                  -c.table_m * 1e3);
     }
     if (!s.fingertip && c.object_m < report.min_object_clearance_m) {
       report.min_object_clearance_m = c.object_m;

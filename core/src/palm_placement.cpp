@@ -45,10 +45,12 @@ PalmSearchResult search_palm_pose(const std::shared_ptr<const HandModel>& hand, 
     IkResult ik;
   };
   std::vector<Candidate> reachable;
-  const int yaw_steps = std::max(1, static_cast<int>(std::lround(2 * std::numbers::pi / options.yaw_step_rad)));
-  const int height_steps =
-      std::max(1, static_cast<int>(std::floor((options.height_max_m - options.height_min_m) /
-                                              options.height_step_m + 1e-9)) + 1);
+  const int yaw_steps =
+      std::max(1, static_cast<int>(std::lround(2 * std::numbers::pi / options.yaw_step_rad)));
+  const int height_steps = std::max(
+      1, static_cast<int>(std::floor(
+             (options.height_max_m - options.height_min_m) / options.height_step_m + 1e-9)) +
+             1);
   IkRequest request;
   request.hand = hand;
   request.stop_at_unreachable = true;

@@ -7,6 +7,7 @@
 #include "graspkit/core/did_you_mean.hpp"
 #include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/plugin_error.hpp"
+#include "graspkit/core/stage_guard.hpp"
 #include "graspkit/core/problem_config.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/kinematics/forward.hpp"
@@ -117,21 +118,6 @@ std::shared_ptr<Interface> make_stage(const Config& config, const PluginLoader& 
   }
   stages.push_back(std::move(stage));
   return instance;
-}
-
-// Every call into a plugin is guarded: an exception becomes an error naming the plugin.
-template <class F>
-auto guarded(const StageInfo& stage, F&& call) {
-  try {
-    return call();
-  } catch (const std::exception& e) {
-    throw PluginError(PluginError::Kind::kPluginThrew, "plugin '" + stage.plugin + "' (stage " +
-                                                           stage.stage + ") threw: " + e.what());
-  } catch (...) {
-    throw PluginError(PluginError::Kind::kPluginThrew,
-                      "plugin '" + stage.plugin + "' (stage " + stage.stage +
-                          ") threw a non-standard exception");
-  }
 }
 
 // The object's surface for collision checks: its mesh, or the prism's.

@@ -33,7 +33,8 @@ std::shared_ptr<const graspkit::HandModel> hand() {
 // The paper's plan, as configs/paper_pentagon.yaml computes it (targets, dr, palm, joints).
 const graspkit::PlanResult& paper_plan() {
   static const graspkit::PlanResult plan = [] {
-    const graspkit::Config config = graspkit::Config::load_file(kRepo + "/configs/paper_pentagon.yaml", {});
+    const graspkit::Config config =
+        graspkit::Config::load_file(kRepo + "/configs/paper_pentagon.yaml", {});
     const graspkit::PluginLoader loader(graspkit::loader_options(config));
     return graspkit::Pipeline(config, loader).plan();
   }();
@@ -51,7 +52,8 @@ std::shared_ptr<graspkit::IkSolver> ik(const char* name) {
 void BM_Baseline_FingertipPosition(benchmark::State& state) {
   const graspkit::FingerModel& finger = hand()->fingers[0];
   const std::vector<double> q = {0.1, 0.2, 0.9};
-  for (auto _ : state) benchmark::DoNotOptimize(graspkit::kinematics::fingertip_position(finger, q));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(graspkit::kinematics::fingertip_position(finger, q));
 }
 BENCHMARK(BM_Baseline_FingertipPosition);
 
@@ -61,7 +63,8 @@ void ik_benchmark(benchmark::State& state, const char* name) {
   const graspkit::PlanResult& plan = paper_plan();
   graspkit::IkRequest request;
   request.hand = hand();
-  for (const auto& p : plan.fingertip_targets_O) request.p_HF_targets.push_back(plan.X_OH.inverse() * p);
+  for (const auto& p : plan.fingertip_targets_O)
+    request.p_HF_targets.push_back(plan.X_OH.inverse() * p);
   for (auto _ : state) benchmark::DoNotOptimize(solver->solve(request));
   state.counters["per_finger"] = benchmark::Counter(
       static_cast<double>(request.p_HF_targets.size()),
@@ -113,8 +116,8 @@ BENCHMARK(BM_SliceMesh)->ArgName("z_mm")->Arg(50)->Arg(5);
 void BM_HandCollision(benchmark::State& state) {
   const graspkit::PlanResult& plan = paper_plan();
   const graspkit::HandCollisionChecker checker(
-      hand_data(), graspkit::geometry::prism_mesh(plan.problem.prism.polygon_O_m,
-                                                  plan.problem.prism.height_m));
+      hand_data(),
+      graspkit::geometry::prism_mesh(plan.problem.prism.polygon_O_m, plan.problem.prism.height_m));
   for (auto _ : state) {
     benchmark::DoNotOptimize(checker.check(plan.X_OH, plan.ik->q_rad, plan.deformation_m));
   }
@@ -125,8 +128,8 @@ BENCHMARK(BM_HandCollision);
 void BM_PalmSearch(benchmark::State& state) {
   const graspkit::PlanResult& plan = paper_plan();
   const graspkit::HandCollisionChecker checker(
-      hand_data(), graspkit::geometry::prism_mesh(plan.problem.prism.polygon_O_m,
-                                                  plan.problem.prism.height_m));
+      hand_data(),
+      graspkit::geometry::prism_mesh(plan.problem.prism.polygon_O_m, plan.problem.prism.height_m));
   const auto solver = ik("analytic");
   graspkit::PalmSearchResult result;
   for (auto _ : state) {

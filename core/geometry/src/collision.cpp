@@ -139,6 +139,16 @@ V3 normalized_or_zero(const V3& v) {
   return n > 0.0 ? V3(v / n) : V3::Zero();
 }
 
+// The frame FCL's capsules and cylinders are built in (centred, axis along z) for the segment
+// s0 -> s1 (distinct points), in O.
+fcl::Transform3d segment_frame(const V3& s0, const V3& s1) {
+  fcl::Transform3d X = fcl::Transform3d::Identity();
+  X.linear() =
+      Eigen::Quaterniond::FromTwoVectors(V3::UnitZ(), (s1 - s0).normalized()).toRotationMatrix();
+  X.translation() = 0.5 * (s0 + s1);
+  return X;
+}
+
 }  // namespace
 
 struct CollisionObject::Impl {
@@ -328,15 +338,12 @@ ShapeDistance CollisionObject::distance_capsule(const V3& p_WS0, const V3& p_WS1
     return out;
   const Impl& m = *impl_;
   const V3 s0 = m.X_OW * p_WS0, s1 = m.X_OW * p_WS1;
-  const V3 axis = s1 - s0;
-  const double length = axis.norm();
+  const double length = (s1 - s0).norm();
   if (length == 0.0) return distance_sphere(p_WS0, radius_m);
   // The bare axis (radius 0) through FCL: its GJK picks the nearest triangle (to ~1e-6 of GJK's
   // tolerance when two triangles are almost equally near), the exact points are computed below.
   const fcl::Capsuled segment(0.0, length);
-  fcl::Transform3d X = fcl::Transform3d::Identity();
-  X.linear() = Eigen::Quaterniond::FromTwoVectors(V3::UnitZ(), axis / length).toRotationMatrix();
-  X.translation() = 0.5 * (s0 + s1);
+  const fcl::Transform3d X = segment_frame(s0, s1);
   const int tri = m.nearest_triangle(segment, X);
   if (tri < 0) return out;
   const auto& t = m.triangles[static_cast<std::size_t>(tri)];
@@ -355,13 +362,10 @@ ShapeDistance CollisionObject::distance_cylinder(const V3& p_WS0, const V3& p_WS
     return out;
   const Impl& m = *impl_;
   const V3 s0 = m.X_OW * p_WS0, s1 = m.X_OW * p_WS1;
-  const V3 axis = s1 - s0;
-  const double length = axis.norm();
+  const double length = (s1 - s0).norm();
   if (length == 0.0) return out;
   const fcl::Cylinderd cylinder(radius_m, length);
-  fcl::Transform3d X = fcl::Transform3d::Identity();
-  X.linear() = Eigen::Quaterniond::FromTwoVectors(V3::UnitZ(), axis / length).toRotationMatrix();
-  X.translation() = 0.5 * (s0 + s1);
+  const fcl::Transform3d X = segment_frame(s0, s1);
   // Touching: FCL's collision test (its distance query alone reported contact for a disk
   // parallel to a face 5 mm away when the cylinder's axis pointed down). Inside a closed solid
   // without touching: the centre tells.

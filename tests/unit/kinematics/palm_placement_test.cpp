@@ -7,13 +7,13 @@
 #include <numbers>
 #include <random>
 
+#include "../../support/temp_dir.hpp"
 #include "graspkit/core/hand_collision.hpp"
 #include "graspkit/core/palm_placement.hpp"
 #include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/pipeline.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/kinematics/forward.hpp"
-#include "../../support/temp_dir.hpp"
 
 namespace graspkit {
 namespace {
@@ -210,7 +210,8 @@ TEST(IkFeasibilityOnly, SameVerdictAsTheFullSolve) {
     std::uniform_real_distribution<double> u(-0.12, 0.12), w(0.0, 0.16);
     int stopped = 0;
     for (int n = 0; n < 40; ++n) {
-      IkRequest full{hand, {{u(rng), u(rng), w(rng)}, {u(rng), u(rng), w(rng)}, {u(rng), u(rng), w(rng)}}, {}};
+      IkRequest full{
+          hand, {{u(rng), u(rng), w(rng)}, {u(rng), u(rng), w(rng)}, {u(rng), u(rng), w(rng)}}, {}};
       IkRequest quick = full;
       quick.stop_at_unreachable = true;
       const IkResult a = ik->solve(full);

@@ -31,10 +31,10 @@
 namespace graspkit {
 
 struct HandCollisionOptions {
-  double clearance_m = 0.0;        // required gap between non-fingertip shapes and the object
-  double tip_tolerance_m = 2e-4;   // fingertip spheres shrunk by this beyond dr
-  bool support_plane = true;       // a table at z = 0 in the object frame
-  double exact_within_m = 0.01;    // broad phase: exact distances only for shapes this near
+  double clearance_m = 0.0;       // required gap between non-fingertip shapes and the object
+  double tip_tolerance_m = 2e-4;  // fingertip spheres shrunk by this beyond dr
+  bool support_plane = true;      // a table at z = 0 in the object frame
+  double exact_within_m = 0.01;   // broad phase: exact distances only for shapes this near
 };
 
 struct ShapeClearance {
@@ -43,7 +43,8 @@ struct ShapeClearance {
   bool fingertip = false;
   double object_m = 0.0;  // signed distance to the object (negative: penetration)
   bool exact = true;      // false: object_m is the broad phase's lower bound
-  double table_m = std::numeric_limits<double>::infinity();  // height of the lowest point above z = 0
+  double table_m =
+      std::numeric_limits<double>::infinity();  // height of the lowest point above z = 0
 };
 
 struct HandCollisionReport {
@@ -58,8 +59,8 @@ struct HandCollisionReport {
 class HandCollisionChecker {
  public:
   // `object_O` is the object's surface in its frame O (for a prism: geometry::prism_mesh).
-  HandCollisionChecker(const kinematics::HandLoadResult& hand, const geometry::TriangleMesh& object_O,
-                       HandCollisionOptions options = {});
+  HandCollisionChecker(const kinematics::HandLoadResult& hand,
+                       const geometry::TriangleMesh& object_O, HandCollisionOptions options = {});
 
   // q: all joints in order (IkResult::q_rad); tip_deformation_m: dr per finger (empty: 0).
   // Checks every shape (no early exit) so the report says how close each one is.

@@ -45,8 +45,7 @@ struct PalmSearchResult {
 [[nodiscard]] Eigen::Isometry3d palm_down_pose(const Eigen::Vector3d& xyz, double yaw_rad);
 
 [[nodiscard]] PalmSearchResult search_palm_pose(const std::shared_ptr<const HandModel>& hand,
-                                                IkSolver& ik,
-                                                const HandCollisionChecker& collision,
+                                                IkSolver& ik, const HandCollisionChecker& collision,
                                                 const std::vector<Eigen::Vector3d>& targets_O,
                                                 const std::vector<double>& tip_deformation_m,
                                                 const PalmSearchOptions& options = {});
