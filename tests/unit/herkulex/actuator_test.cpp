@@ -221,7 +221,8 @@ TEST_F(HerkulexActuatorTest, LineNoiseIsLoggedAndCleared) {
   JointState st = run_until_idle(*a);
   EXPECT_TRUE(st.faults.empty());
   EXPECT_TRUE(eventually([&] { return emulator_.ram(2, hx::ram::kStatusError) == 0; }));
-  const ReportValue* seen = field(a->report(), "status_bits_seen");
+  const ExecutionReport report = a->report();  // field() points into it
+  const ReportValue* seen = field(report, "status_bits_seen");
   ASSERT_TRUE(seen);
   EXPECT_THAT(std::get<std::string>(*seen), HasSubstr("servo 2 (f1_flexion1): invalid packet"));
   EXPECT_THAT(std::get<std::string>(*seen), HasSubstr("checksum error"));
