@@ -27,6 +27,12 @@ add_library(graspkit_core SHARED
   src/plugin_error.cpp
   src/plugin_loader.cpp
   src/problem_config.cpp
+  src/comparison_spec.cpp
+  src/comparison_run.cpp
+  src/comparison_stats.cpp
+  src/comparison_report.cpp
+  src/comparison_files.cpp
+  src/comparison_ompl.cpp
   $<TARGET_OBJECTS:graspkit_mechanics>
   $<TARGET_OBJECTS:graspkit_geometry>
   $<TARGET_OBJECTS:graspkit_kinematics>

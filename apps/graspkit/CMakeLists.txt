@@ -4,7 +4,9 @@ add_executable(graspkit_app
   plan_command.cpp
   plugins_command.cpp
   run_command.cpp
-  servo_command.cpp)
+  servo_command.cpp
+  compare_command.cpp
+  results_dir.cpp)
 set_target_properties(graspkit_app PROPERTIES OUTPUT_NAME graspkit EXPORT_NAME graspkit
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(graspkit_app PRIVATE graspkit::core graspkit::herkulex CLI11::CLI11 spdlog::spdlog fmt::fmt

@@ -1,14 +1,12 @@
 // graspkit run: plan + IK + execute on the configured actuator (default: the simulator).
-#include <fmt/chrono.h>
 #include <fmt/format.h>
 
-#include <atomic>
-#include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
 #include "commands.hpp"
+#include "results_dir.hpp"
+#include "sigint_scope.hpp"
 #include "exit_codes.hpp"
 #include "graspkit/core/atomic_file.hpp"
 #include "graspkit/core/config.hpp"
@@ -18,31 +16,6 @@
 #include "graspkit/core/plan_report.hpp"
 
 namespace graspkit::cli {
-namespace {
-
-// Set by SIGINT; execute_plan polls it between waits and deactivates the actuator.
-std::atomic<bool> g_stop{false};
-static_assert(std::atomic<bool>::is_always_lock_free);
-extern "C" void on_sigint(int) { g_stop.store(true); }
-
-// Restores the previous SIGINT handler on every way out.
-class SigintScope {
- public:
-  SigintScope() : previous_(std::signal(SIGINT, on_sigint)) { g_stop.store(false); }
-  ~SigintScope() { std::signal(SIGINT, previous_); }
-  SigintScope(const SigintScope&) = delete;
-  SigintScope& operator=(const SigintScope&) = delete;
-
- private:
-  void (*previous_)(int);
-};
-
-std::string utc_stamp() {
-  const auto now = std::chrono::floor<std::chrono::seconds>(std::chrono::system_clock::now());
-  return fmt::format("{:%Y%m%dT%H%M%SZ}", now);
-}
-
-}  // namespace
 
 void add_run_command(CLI::App& app, int& exit_code) {
   struct Options {
@@ -87,15 +60,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
         if (s.stage == "actuator") plugin = s.plugin;
       }
       const std::string stem = std::filesystem::path(options->config).stem().string();
-      const std::filesystem::path dir =
-          options->output.empty()
-              ? std::filesystem::path("results") / ("run-" + stem + "-" + utc_stamp())
-              : std::filesystem::path(options->output);
+      const std::filesystem::path dir = results_dir(options->output, "run", stem);
       std::filesystem::create_directories(dir);
       ExecutionResult result;
       {
         SigintScope sigint;
-        result = execute_plan(plan, *pipeline.actuator(), plugin, execution, dir, stem, &g_stop);
+        result = execute_plan(plan, *pipeline.actuator(), plugin, execution, dir, stem, sigint.flag());
       }
       std::string joints_csv;
       if (result.executed) {

@@ -15,9 +15,11 @@ add_library(graspkit_mechanics OBJECT
   src/max_psi_exact.cpp
   src/force_closure.cpp
   src/epsilon_cdd.cpp
+  src/cdd_session.cpp
   src/edge_candidates.cpp
   src/box_model.cpp
-  src/pose_error_contact.cpp)
+  src/pose_error_contact.cpp
+  src/random_grasp.cpp)
 # The objects land in libgraspkit, whose API is exported whole; visibility is decided when the
 # objects are compiled, so a hidden preset at the top level must not apply here.
 set_target_properties(graspkit_mechanics PROPERTIES

@@ -41,7 +41,7 @@ struct ActuatorSetup {
 };
 
 // The actuator's own account of an execution, in the order it wants it printed. Values are
-// JSON-like: null, bool, number or string. `files` names what it wrote (e.g. "csv" -> path).
+// JSON-like: null, bool, number or string. A file it wrote is a string field (e.g. "csv" -> path).
 using ReportValue = std::variant<std::monostate, bool, double, std::string>;
 struct ExecutionReport {
   StageStatus status = StageStatus::kOk;  // kFailed: the execution did not do what was asked

@@ -1,5 +1,4 @@
-// cddlib cross-check of extreme_rays_exact. cddlib's double build keeps global constants that
-// must be set once before any call; it is not otherwise thread-safe, so calls are serialised.
+// cddlib cross-check of extreme_rays_exact; cddlib calls hold a CddSession (cdd_session.hpp).
 // cddlib's headers are not self-contained: <cstdio> (FILE) and setoper.h must come first, in this
 // order, so they are kept apart from the sorted include blocks.
 // clang-format off
@@ -9,24 +8,11 @@
 // clang-format on
 
 #include <cmath>
-#include <mutex>
 
+#include "cdd_session.hpp"
 #include "graspkit/mechanics/cone.hpp"
 
 namespace graspkit::mechanics {
-namespace {
-
-std::mutex& cdd_mutex() {
-  static std::mutex m;
-  return m;
-}
-
-void ensure_cdd_initialised() {
-  static std::once_flag once;
-  std::call_once(once, [] { dd_set_global_constants(); });
-}
-
-}  // namespace
 
 ConeGenerators extreme_rays_cdd(std::span<const Eigen::Vector3d> rows) {
   ConeGenerators g;
@@ -41,8 +27,7 @@ ConeGenerators extreme_rays_cdd(std::span<const Eigen::Vector3d> rows) {
     return g;
   }
 
-  ensure_cdd_initialised();
-  const std::lock_guard<std::mutex> lock(cdd_mutex());
+  const CddSession cdd;
 
   // H-representation rows [b | -A] mean b - A x >= 0; for H x >= 0 that is [0 | h].
   dd_MatrixPtr H = dd_CreateMatrix(static_cast<dd_rowrange>(rows.size()), 4);

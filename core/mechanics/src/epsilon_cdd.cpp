@@ -9,26 +9,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <mutex>
 
+#include "cdd_session.hpp"
 #include "graspkit/mechanics/epsilon_quality.hpp"
 
 namespace graspkit::mechanics {
-namespace {
-
-// cddlib's double build keeps global state: initialise once, serialise calls (cone_cdd.cpp does
-// the same with its own mutex; the two never nest).
-std::mutex& cdd_mutex() {
-  static std::mutex m;
-  return m;
-}
-
-void ensure_cdd_initialised() {
-  static std::once_flag once;
-  std::call_once(once, [] { dd_set_global_constants(); });
-}
-
-}  // namespace
 
 EpsilonResult epsilon_l1(std::span<const Eigen::Vector2d> p_OC,
                          std::span<const Eigen::Vector2d> n_hat, const EpsilonParams& params) {
@@ -51,8 +36,7 @@ EpsilonResult epsilon_l1(std::span<const Eigen::Vector2d> p_OC,
   out.wrenches = m;
   const double half = std::atan(params.friction_coefficient);
 
-  ensure_cdd_initialised();
-  const std::lock_guard<std::mutex> lock(cdd_mutex());
+  const CddSession cdd;
   // V-representation rows [1 | w]: points (not rays) of the hull.
   dd_MatrixPtr V = dd_CreateMatrix(static_cast<dd_rowrange>(m), 4);
   V->representation = dd_Generator;

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <mutex>
 #include <string>
 
 #include "graspkit/core/max_psi_plan.hpp"
@@ -211,7 +212,11 @@ class IpoptMaxPsi final : public ForceDistributor {
     app_->Options()->SetStringValue("mu_strategy", lp ? "adaptive" : "monotone");
     app_->Options()->SetStringValue("mu_oracle", lp ? "probing" : "quality-function");
     Solve result;
-    // OptimizeTNLP catches Ipopt's and other exceptions and returns them as a status.
+    // OptimizeTNLP catches Ipopt's and other exceptions and returns them as a status. Ipopt 3.11
+    // (Debian 12) calls MUMPS without a lock of its own and MUMPS keeps Fortran module state, so
+    // instances on different threads (`graspkit compare --threads`) solve one at a time.
+    static std::mutex solver_mutex;
+    const std::lock_guard<std::mutex> lock(solver_mutex);
     result.status = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
     result.f = nlp->x().head<6>();
     result.iterations = nlp->iterations();

@@ -1,0 +1,48 @@
+#pragma once
+// What a comparison gives back: a table for the terminal (variants as columns, medians and
+// ranges over the problems), a results folder (one CSV per measure, a JSON summary, an OMPL
+// benchmark log) and the statistics behind both. Files: docs/comparison.md.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "graspkit/core/comparison_run.hpp"
+
+namespace graspkit {
+
+struct Summary {
+  std::size_t count = 0;  // finite values
+  double median = 0, min = 0, max = 0, q1 = 0, q3 = 0;
+};
+Summary summarize(std::vector<double> values);  // NaNs are skipped
+
+struct Correlation {
+  std::size_t n = 0;
+  double pearson = 0, spearman = 0;  // NaN when n < 3 or a side is constant
+  // Within each problem, over pairs of variants whose x and y both differ: the share where the
+  // higher x also has the higher y (1: always, 0.5: a coin).
+  std::size_t pairs = 0;
+  double concordance = 0;
+};
+Correlation correlate(const std::vector<std::vector<double>>& x,
+                      const std::vector<std::vector<double>>& y);
+
+// [problem][variant] of a measure's primary scalar (NaN where missing), of the simulated hold
+// rate, and of a stage's median time.
+std::vector<std::vector<double>> primary_values(const ComparisonResult& result, std::size_t measure);
+std::vector<std::vector<double>> hold_rates(const ComparisonResult& result);
+std::vector<std::vector<double>> stage_times(const ComparisonResult& result, const std::string& stage);
+
+// The measure whose primary scalar is `primary` (e.g. "psi", "kept_fraction"), if any.
+std::optional<std::size_t> measure_with_primary(const ComparisonResult& result,
+                                                const std::string& primary);
+
+std::string comparison_table(const ComparisonResult& result);
+std::string comparison_json(const ComparisonResult& result);
+
+// Writes every file into `dir` (created), each atomically; returns the paths written.
+std::vector<std::filesystem::path> write_comparison(const ComparisonResult& result,
+                                                    const std::filesystem::path& dir);
+
+}  // namespace graspkit

@@ -1,0 +1,155 @@
+// The results folder of a comparison: CSVs (one per measure, per stage time, the long cell table,
+// the error sweep, the curves), the JSON summary and the OMPL benchmark log.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "graspkit/core/atomic_file.hpp"
+#include "graspkit/core/comparison_report.hpp"
+
+namespace graspkit {
+namespace {
+
+std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.17g}", v) : ""; }
+
+// RFC 4180: a field with a comma, quote or line break is quoted, quotes doubled.
+std::string field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string join(const std::vector<std::string>& fields) {
+  std::string out;
+  for (std::size_t i = 0; i < fields.size(); ++i) out += (i ? "," : "") + fields[i];
+  return out + "\n";
+}
+
+// problem, then one column per variant.
+std::string wide_csv(const ComparisonResult& r, const std::vector<std::vector<double>>& values) {
+  std::vector<std::string> header{"problem"};
+  for (const auto& v : r.spec.variants) header.push_back(v.name);
+  std::string out = join(header);
+  for (std::size_t p = 0; p < values.size(); ++p) {
+    std::vector<std::string> row{r.spec.problems[p].name};
+    for (double v : values[p]) row.push_back(num(v));
+    out += join(row);
+  }
+  return out;
+}
+
+// One row per done cell with every value but the times (so it is the same for any thread count).
+std::string cells_csv(const ComparisonResult& r) {
+  std::size_t forces = 0;
+  std::vector<std::vector<std::string>> scalars(r.spec.measures.size());
+  for (const CellResult& c : r.cells) {
+    forces = std::max(forces, c.normal_n.size());
+    for (std::size_t m = 0; m < c.measures.size(); ++m) {
+      for (const auto& [name, value] : c.measures[m].scalars) {
+        if (std::find(scalars[m].begin(), scalars[m].end(), name) == scalars[m].end()) scalars[m].push_back(name);
+      }
+    }
+  }
+  for (auto& s : scalars) std::sort(s.begin(), s.end());
+  std::vector<std::string> header{"problem", "variant", "planned", "feasible", "reason", "method_used"};
+  for (std::size_t i = 0; i < forces; ++i) header.push_back(fmt::format("n{}_N", i + 1));
+  for (std::size_t i = 0; i < forces; ++i) header.push_back(fmt::format("t{}_N", i + 1));
+  for (std::size_t m = 0; m < scalars.size(); ++m) {
+    header.push_back(r.spec.measures[m].name + ".status");
+    for (const auto& s : scalars[m]) header.push_back(r.spec.measures[m].name + "." + s);
+  }
+  for (double t : r.spec.sweep.translations_m) header.push_back(fmt::format("kept_at_{:g}_m", t));
+  const bool sim = r.spec.simulate.samples > 0;
+  if (sim) header.insert(header.end(), {"sim_runs", "sim_held", "sim_lost", "sim_reason"});
+  std::string out = join(header);
+  for (std::size_t p = 0; p < r.spec.problems.size(); ++p) {
+    for (std::size_t v = 0; v < r.spec.variants.size(); ++v) {
+      const CellResult& c = r.cell(p, v);
+      if (!c.done) continue;
+      std::vector<std::string> row{r.spec.problems[p].name, r.spec.variants[v].name,
+                                   c.planned ? "1" : "0", c.feasible ? "1" : "0", field(c.reason),
+                                   field(c.method_used)};
+      for (std::size_t i = 0; i < forces; ++i) row.push_back(i < c.normal_n.size() ? num(c.normal_n[i]) : "");
+      for (std::size_t i = 0; i < forces; ++i) row.push_back(i < c.tangential_n.size() ? num(c.tangential_n[i]) : "");
+      for (std::size_t m = 0; m < scalars.size(); ++m) {
+        const MeasureValue* mv = m < c.measures.size() ? &c.measures[m] : nullptr;
+        row.push_back(mv ? to_string(mv->status) : "");
+        for (const auto& s : scalars[m]) {
+          const auto it = mv ? mv->scalars.find(s) : std::map<std::string, double>::const_iterator{};
+          row.push_back(mv && it != mv->scalars.end() ? num(it->second) : "");
+        }
+      }
+      for (std::size_t k = 0; k < r.spec.sweep.translations_m.size(); ++k) {
+        row.push_back(k < c.kept_sweep.size() ? num(c.kept_sweep[k]) : "");
+      }
+      if (sim) {
+        row.insert(row.end(), {std::to_string(c.sim_runs), std::to_string(c.sim_held),
+                               std::to_string(c.sim_lost), field(c.sim_reason)});
+      }
+      out += join(row);
+    }
+  }
+  return out;
+}
+
+std::string sweep_csv(const ComparisonResult& r) {
+  std::string out = join({"variant", "max_translation_m", "phi_rad", "problem", "kept_fraction"});
+  for (std::size_t v = 0; v < r.spec.variants.size(); ++v) {
+    for (std::size_t k = 0; k < r.spec.sweep.translations_m.size(); ++k) {
+      for (std::size_t p = 0; p < r.spec.problems.size(); ++p) {
+        const CellResult& c = r.cell(p, v);
+        if (!c.done || k >= c.kept_sweep.size() || !std::isfinite(c.kept_sweep[k])) continue;
+        out += join({r.spec.variants[v].name, num(r.spec.sweep.translations_m[k]),
+                     num(r.spec.sweep.phi_rad), r.spec.problems[p].name, num(c.kept_sweep[k])});
+      }
+    }
+  }
+  return out;
+}
+
+std::string curves_csv(const ComparisonResult& r) {
+  std::string out = join({"problem", "variant", "finger", "theta_rad", "dr_m"});
+  for (std::size_t p = 0; p < r.spec.problems.size(); ++p) {
+    for (std::size_t v = 0; v < r.spec.variants.size(); ++v) {
+      const CellResult& c = r.cell(p, v);
+      if (!c.done || !c.curve) continue;
+      for (std::size_t f = 0; f < c.curve->y.size(); ++f) {
+        for (std::size_t i = 0; i < c.curve->x.size() && i < c.curve->y[f].size(); ++i) {
+          out += join({r.spec.problems[p].name, r.spec.variants[v].name, std::to_string(f + 1),
+                       num(c.curve->x[i]), num(c.curve->y[f][i])});
+        }
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string comparison_ompl_log(const ComparisonResult& result);  // comparison_ompl.cpp
+
+std::vector<std::filesystem::path> write_comparison(const ComparisonResult& r,
+                                                    const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  std::vector<std::filesystem::path> written;
+  auto write = [&](const std::string& name, const std::string& text) {
+    write_file_atomically(dir / name, text);
+    written.push_back(dir / name);
+  };
+  write("cells.csv", cells_csv(r));
+  for (std::size_t m = 0; m < r.spec.measures.size(); ++m) {
+    write(r.spec.measures[m].name + ".csv", wide_csv(r, primary_values(r, m)));
+  }
+  if (r.spec.simulate.samples > 0) write("sim_hold_rate.csv", wide_csv(r, hold_rates(r)));
+  for (const std::string& stage : r.timed_stages()) {
+    write("time_" + stage + ".csv", wide_csv(r, stage_times(r, stage)));
+  }
+  if (!r.spec.sweep.translations_m.empty()) write("kept_vs_error.csv", sweep_csv(r));
+  if (!r.spec.curves_problem.empty()) write("curves.csv", curves_csv(r));
+  write("benchmark.log", comparison_ompl_log(r));
+  write("summary.json", comparison_json(r));
+  return written;
+}
+
+}  // namespace graspkit
