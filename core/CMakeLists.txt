@@ -33,6 +33,7 @@ add_library(graspkit_core SHARED
   src/comparison_report.cpp
   src/comparison_files.cpp
   src/comparison_ompl.cpp
+  src/ompl_log.cpp
   $<TARGET_OBJECTS:graspkit_mechanics>
   $<TARGET_OBJECTS:graspkit_geometry>
   $<TARGET_OBJECTS:graspkit_kinematics>

@@ -10,7 +10,8 @@
 namespace graspkit {
 namespace {
 
-std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.17g}", v) : ""; }
+// The shortest text that reads back as the same double.
+std::string num(double v) { return std::isfinite(v) ? fmt::format("{}", v) : ""; }
 
 // RFC 4180: a field with a comma, quote or line break is quoted, quotes doubled.
 std::string field(const std::string& text) {
@@ -147,7 +148,7 @@ std::vector<std::filesystem::path> write_comparison(const ComparisonResult& r,
   }
   if (!r.spec.sweep.translations_m.empty()) write("kept_vs_error.csv", sweep_csv(r));
   if (!r.spec.curves_problem.empty()) write("curves.csv", curves_csv(r));
-  write("benchmark.log", comparison_ompl_log(r));
+  if (const std::string log = comparison_ompl_log(r); !log.empty()) write("benchmark.log", log);
   write("summary.json", comparison_json(r));
   return written;
 }

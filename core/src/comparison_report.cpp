@@ -186,7 +186,7 @@ std::string comparison_json(const ComparisonResult& r) {
   json variants = json::array(), problems = json::array(), measures = json::array();
   for (const auto& v : spec.variants) variants.push_back({{"name", v.name}, {"overrides", v.overrides}});
   for (const auto& p : spec.problems) {
-    problems.push_back({{"name", p.name}, {"kind", p.kind}, {"config", p.config.string()}});
+    problems.push_back({{"name", p.name}, {"kind", p.kind}, {"config", p.config.string()}, {"overrides", p.overrides}});
   }
   const auto psi = measure_with_primary(r, "psi");
   const auto kept = measure_with_primary(r, "kept_fraction");

@@ -124,9 +124,12 @@ void simulate(const ComparisonSpec& spec, const PluginLoader& loader, const Conf
   }
   // The pipeline config's actuator parameters apply when it names the same plugin.
   YAML::Node base(YAML::NodeType::Map);
-  const YAML::Node stage = config.root()["stages"]["actuator"];
-  if (stage.IsMap() && stage["plugin"].IsScalar() && stage["plugin"].Scalar() == trials.plugin &&
-      stage["with"].IsMap()) {
+  // Lookups of missing keys in a const node give invalid nodes: test IsDefined first.
+  const YAML::Node stages = config.root()["stages"];
+  const YAML::Node stage = stages.IsDefined() && stages.IsMap() ? stages["actuator"] : YAML::Node();
+  if (stage.IsDefined() && stage.IsMap() && stage["plugin"].IsDefined() &&
+      stage["plugin"].IsScalar() && stage["plugin"].Scalar() == trials.plugin &&
+      stage["with"].IsDefined() && stage["with"].IsMap()) {
     base = YAML::Clone(stage["with"]);
   }
   if (trials.with.IsMap()) {

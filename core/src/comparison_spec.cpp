@@ -44,6 +44,9 @@ constexpr ParamDecl kSimulateKeys[] = {
      .doc = "the Actuator that simulates"},
 };
 
+// Looking up a missing key in a const node gives an invalid node whose IsScalar() throws.
+bool is_scalar(const YAML::Node& node) { return node.IsDefined() && node.IsScalar(); }
+
 // A name that is safe as a CSV header, a file name and an OMPL planner name.
 void check_name(const Config& config, const YAML::Node& node, const std::string& path,
                 const std::string& name) {
@@ -69,7 +72,7 @@ std::vector<std::string> overrides_of(const Config& config, const YAML::Node& se
     }
   } else if (set.IsSequence()) {
     for (std::size_t i = 0; i < set.size(); ++i) {
-      const std::string text = set[i].IsScalar() ? set[i].Scalar() : "";
+      const std::string text = is_scalar(set[i]) ? set[i].Scalar() : "";
       if (text.find('=') == std::string::npos) {
         config.fail(set[i], fmt::format("{}[{}]", path, i), "expected KEY.PATH=VALUE");
       }
@@ -124,7 +127,7 @@ std::vector<ComparisonVariant> read_variants(const Config& config) {
     const std::string path = fmt::format("variants[{}]", i);
     check_keys(config, node[i], path, {"name", "set"});
     const YAML::Node name = node[i]["name"];
-    if (!name.IsScalar()) config.fail(node[i], path + ".name", "missing: the variant's name");
+    if (!is_scalar(name)) config.fail(node[i], path + ".name", "missing: the variant's name");
     check_name(config, name, path + ".name", name.Scalar());
     if (!names.insert(name.Scalar()).second) {
       config.fail(name, path + ".name", "'" + name.Scalar() + "' is used twice");
@@ -146,7 +149,7 @@ std::vector<ComparisonProblem> read_problems(const Config& config,
   for (std::size_t i = 0; i < node.size(); ++i) {
     const std::string path = fmt::format("problems[{}]", i);
     const YAML::Node p = node[i];
-    if (p.IsScalar() && p.Scalar() == "base") {
+    if (is_scalar(p) && p.Scalar() == "base") {
       problems.push_back({stem, "config", base, {}});
       continue;
     }
@@ -186,7 +189,7 @@ std::vector<ComparisonProblem> read_problems(const Config& config,
       continue;
     }
     check_keys(config, p, path, {"name", "config", "set"});
-    if (!p["config"].IsScalar()) config.fail(p, path + ".config", "missing: a pipeline config");
+    if (!is_scalar(p["config"])) config.fail(p, path + ".config", "missing: a pipeline config");
     const std::filesystem::path file = config.resolve_path(p["config"].Scalar());
     const std::string name = p["name"].IsDefined() ? p["name"].Scalar() : file.stem().string();
     check_name(config, p["name"].IsDefined() ? p["name"] : p, path + ".name", name);
@@ -212,7 +215,7 @@ std::vector<ComparisonMeasure> read_measures(const Config& config, const PluginL
     const std::string path = fmt::format("measures[{}]", i);
     check_keys(config, node[i], path, {"name", "plugin", "with"});
     const YAML::Node plugin = node[i]["plugin"];
-    if (!plugin.IsScalar()) config.fail(node[i], path + ".plugin", "missing: an index plugin");
+    if (!is_scalar(plugin)) config.fail(node[i], path + ".plugin", "missing: an index plugin");
     const std::string name =
         node[i]["name"].IsDefined() ? node[i]["name"].Scalar() : plugin.Scalar();
     check_name(config, node[i]["name"].IsDefined() ? node[i]["name"] : plugin, path + ".name", name);
@@ -245,8 +248,8 @@ void read_sweep_and_simulation(const Config& config, ComparisonSpec& spec) {
     YAML::Node scalars = YAML::Clone(sim);
     YAML::Node with;
     if (scalars.IsMap() && scalars["with"].IsDefined()) {
-      with = scalars["with"];
-      if (!with.IsMap()) config.fail(sim["with"], "simulate.with", "expected a mapping");
+      if (!sim["with"].IsMap()) config.fail(sim["with"], "simulate.with", "expected a mapping");
+      with = YAML::Clone(sim["with"]);  // a copy: removing the key below invalidates a reference
       scalars.remove("with");
     }
     const Params p = bind_params(param_infos(kSimulateKeys), scalars, config, "simulate");
@@ -276,7 +279,7 @@ ComparisonSpec load_comparison(const Config& config, const PluginLoader& loader)
   ComparisonSpec spec;
   spec.name = std::filesystem::path(config.name()).stem().string();
   spec.file = config.name();
-  if (!root["base"].IsScalar()) {
+  if (!is_scalar(root["base"])) {
     config.fail(root, "base", "missing: the pipeline config the variants change");
   }
   const std::filesystem::path base = config.resolve_path(root["base"].Scalar());
@@ -366,11 +369,15 @@ std::vector<ComparisonProblem> random_planar_problems(
     const auto& g = grasps[i];
     std::string polygon, points, normals;
     for (const Eigen::Vector2d& v : g.polygon_O_m) {
-      polygon += fmt::format("{}[{:.17g}, {:.17g}]", polygon.empty() ? "" : ", ", v.x(), v.y());
+      polygon += fmt::format("{}[{}, {}]", polygon.empty() ? "" : ", ", v.x(), v.y());
     }
-    for (int k = 0; k < 3; ++k) {
-      points += fmt::format("{}[{:.17g}, {:.17g}]", k ? ", " : "", g.contacts.p_OC[k].x(), g.contacts.p_OC[k].y());
-      normals += fmt::format("{}[{:.17g}, {:.17g}]", k ? ", " : "", g.contacts.n_hat[k].x(), g.contacts.n_hat[k].y());
+    // Contact i goes to finger i. The generator's contacts run counter-clockwise; the reference
+    // hand's fingers (and the paper's contacts P1, P2, P3) run clockwise seen from above, so the
+    // order is reversed: otherwise one finger would reach across the object.
+    for (int k = 2; k >= 0; --k) {
+      const char* sep = k == 2 ? "" : ", ";
+      points += fmt::format("{}[{}, {}]", sep, g.contacts.p_OC[k].x(), g.contacts.p_OC[k].y());
+      normals += fmt::format("{}[{}, {}]", sep, g.contacts.n_hat[k].x(), g.contacts.n_hat[k].y());
     }
     ComparisonProblem p;
     p.name = fmt::format("random-s{}-{:0{}}", seed, i + 1, digits);
@@ -378,7 +385,7 @@ std::vector<ComparisonProblem> random_planar_problems(
     p.config = template_config;
     p.overrides = template_overrides;
     p.overrides.insert(p.overrides.end(), {
-        fmt::format("object={{mass: {:.17g}, prism: {{height: {:.17g}, polygon: [{}]}}}}",
+        fmt::format("object={{mass: {}, prism: {{height: {}, polygon: [{}]}}}}",
                     base.object_mass_kg, height, polygon),
         fmt::format("stages.contacts={{plugin: fixed, with: {{points: [{}], normals: [{}]}}}}",
                     points, normals)});
