@@ -99,3 +99,21 @@ set_tests_properties(cli.run_herkulex_on_emulator PROPERTIES ENVIRONMENT "GRASPK
 graspkit_cli_test(plan_pentagon_auto_palm_auto 0 "\"feasible\": true"
                   plan ${PROJECT_SOURCE_DIR}/configs/pentagon_auto.yaml --json --set hand.palm_pose=auto
                   --set hand.palm_xyz=null --set hand.palm_rpy=null)
+
+# graspkit compare (issue 9): the whole command on a tiny comparison, and its plots.
+add_test(NAME cli.compare_tiny
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/compare_cli.sh" $<TARGET_FILE:graspkit_app>
+                 "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/compare")
+set_tests_properties(cli.compare_tiny PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH=" TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "Ctrl-C and plots ok")
+graspkit_cli_test(compare_bad_variant_flag 1 "--variant eq15: expected NAME:KEY=VALUE"
+                  compare ${paper} --variant eq15 --output ${CMAKE_CURRENT_BINARY_DIR}/compare/bad)
+graspkit_cli_test(compare_variant_unknown_plugin 2 "variant 'x' on problem 'paper_pentagon': .*no plugin named 'pinv_polygn' \\(did you mean 'pinv_polygon'\\?\\)"
+                  compare ${paper} --variant x:stages.forces.plugin=pinv_polygn --output ${CMAKE_CURRENT_BINARY_DIR}/compare/bad)
+graspkit_cli_test(compare_without_variants 1 "no variants: add variants: or --variant NAME:KEY=VALUE"
+                  compare ${paper} --output ${CMAKE_CURRENT_BINARY_DIR}/compare/bad)
+# scripts/plot compare on a synthetic results folder (tests/reference/make_fake_compare_results.py).
+add_test(NAME scripts.plot_compare
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/plot_compare.sh" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(scripts.plot_compare PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77
+                     PASS_REGULAR_EXPRESSION "6 PNGs, optional plots skipped")
