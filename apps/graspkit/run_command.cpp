@@ -22,6 +22,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     std::string config;
     std::vector<std::string> overrides;
     bool json = false;
+    bool details = false;
     std::string output;
   };
   auto options = std::make_shared<Options>();
@@ -32,6 +33,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->type_name("K=V");
   run->add_flag("--json", options->json,
                 "print one JSON document: the plan plus an `execution` object");
+  run->add_flag("--details", options->details,
+                "print the full plan and execution tables instead of the one-screen summary");
   run->add_option("--output", options->output,
                   "folder for the files (default results/run-<config>-<UTC time>/)")
       ->type_name("DIR");
@@ -67,16 +70,27 @@ void add_run_command(CLI::App& app, int& exit_code) {
         SigintScope sigint;
         result = execute_plan(plan, *pipeline.actuator(), plugin, execution, dir, stem, sigint.flag());
       }
+      std::vector<WrittenFile> files;
+      const std::string run_file = (dir / (stem + "-run.json")).string();
+      files.push_back({run_file, "plan + execution: the --json document"});
+      for (const auto& [name, value] : result.report.fields) {
+        if (name == "csv" && std::holds_alternative<std::string>(value)) {
+          files.push_back({std::get<std::string>(value), "the " + plugin + " actuator's record"});
+        }
+      }
       std::string joints_csv;
       if (result.executed) {
         joints_csv = (dir / (stem + "-joints.csv")).string();
         write_file_atomically(joints_csv, joint_samples_csv(result));
+        files.push_back({joints_csv, "commanded and read joint angles"});
       }
       const std::string doc =
           run_json(plan, config.name(), result, plugin, dir.string(), joints_csv);
-      write_file_atomically(dir / (stem + "-run.json"), doc);
+      write_file_atomically(run_file, doc);
       const std::string text =
-          options->json ? doc : plan_table(plan) + execution_table(result, plugin, dir.string());
+          options->json      ? doc
+          : options->details ? plan_table(plan) + execution_table(result, plugin, dir.string())
+                             : run_summary(plan, result, plugin, files);
       std::fwrite(text.data(), 1, text.size(), stdout);
       return result.interrupted ? kInterrupted : kOk;
     });

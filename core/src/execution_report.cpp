@@ -86,4 +86,51 @@ std::string execution_table(const ExecutionResult& e, const std::string& plugin,
   return out;
 }
 
+std::string run_summary(const PlanResult& plan, const ExecutionResult& e, const std::string& plugin,
+                        const std::vector<WrittenFile>& files, std::size_t fields) {
+  std::string out = fmt::format("plan         {}", plan.feasible ? "feasible" : "infeasible");
+  if (!plan.forces.method_used.empty()) out += fmt::format(" ({})", plan.forces.method_used);
+  if (plan.index && !plan.index->primary.empty() && plan.index->scalars.count(plan.index->primary)) {
+    out += fmt::format("; {} = {:.6g}", plan.index->primary, plan.index->scalars.at(plan.index->primary));
+  }
+  out += "\n";
+  if (!plan.reason.empty()) out += fmt::format("reason       {}\n", plan.reason);
+  if (plan.forces.status == StageStatus::kOk && !plan.forces.normal_n.empty()) {
+    out += "forces [N]   n";
+    for (double n : plan.forces.normal_n) out += fmt::format(" {:.4f}", n);
+    out += "   t";
+    for (double t : plan.forces.tangential_n) out += fmt::format(" {:.4f}", t);
+    out += "\n";
+  }
+  if (plan.ik) {
+    out += "joints [rad]";
+    std::size_t k = 0;
+    for (std::size_t f = 0; f < plan.joints_per_finger.size(); ++f) {
+      out += fmt::format("{}f{}", f ? "   " : " ", f + 1);
+      for (std::size_t j = 0; j < plan.joints_per_finger[f] && k < plan.ik->q_rad.size(); ++j) {
+        out += fmt::format(" {:.4f}", plan.ik->q_rad[k++]);
+      }
+    }
+    out += "\n";
+  }
+  out += fmt::format("execution    {} ({}): {}\n", e.executed ? "done" : "not executed", plugin,
+                     to_string(e.status));
+  if (!e.reason.empty()) out += fmt::format("reason       {}\n", e.reason);
+  std::size_t shown = 0, hidden = 0;
+  for (const auto& [name, value] : e.report.fields) {
+    if (std::holds_alternative<std::string>(value) && name == "csv") continue;  // listed as a file
+    if (shown < fields) {
+      out += fmt::format("  {:<26} {}\n", name, value_text(value));
+      ++shown;
+    } else {
+      ++hidden;
+    }
+  }
+  if (hidden) out += fmt::format("  ({} more: --details, or the run JSON)\n", hidden);
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    out += fmt::format("{:<13}{}  ({})\n", i == 0 ? "files" : "", files[i].path, files[i].what);
+  }
+  return out;
+}
+
 }  // namespace graspkit

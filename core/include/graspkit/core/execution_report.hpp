@@ -17,4 +17,17 @@ std::string run_json(const PlanResult& plan, const std::string& config_name,
 std::string execution_table(const ExecutionResult& execution, const std::string& plugin,
                             const std::string& output_dir);
 
+// A file `graspkit run` wrote and what is in it.
+struct WrittenFile {
+  std::string path;
+  std::string what;
+};
+
+// One screen: the plan in three lines (status and index, forces, joint targets), the execution's
+// status and first `fields` report fields, and the files written (the actuator's own string
+// fields that name files come first). The full tables: plan_table + execution_table.
+std::string run_summary(const PlanResult& plan, const ExecutionResult& execution,
+                        const std::string& plugin, const std::vector<WrittenFile>& files,
+                        std::size_t fields = 7);
+
 }  // namespace graspkit
