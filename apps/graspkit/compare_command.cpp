@@ -22,7 +22,9 @@ namespace {
 class ProgressBar {
  public:
   ProgressBar(std::size_t variants, bool enabled)
-      : variants_(variants), enabled_(enabled), tty_(isatty(STDERR_FILENO) != 0),
+      : variants_(variants),
+        enabled_(enabled),
+        tty_(isatty(STDERR_FILENO) != 0),
         start_(std::chrono::steady_clock::now()) {}
 
   void update(std::size_t done, std::size_t total) {
@@ -32,12 +34,14 @@ class ProgressBar {
     last_tenth_ = tenth;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double eta = done ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
+    const double eta =
+        done ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
     constexpr std::size_t kWidth = 30;
     const std::size_t filled = done * kWidth / total;
-    const std::string line = fmt::format(
-        "compare [{}{}] {}/{} cells ({} of {} problems) {:.1f} s, ETA {:.0f} s", std::string(filled, '#'),
-        std::string(kWidth - filled, '.'), done, total, done / variants_, total / variants_, elapsed, eta);
+    const std::string line =
+        fmt::format("compare [{}{}] {}/{} cells ({} of {} problems) {:.1f} s, ETA {:.0f} s",
+                    std::string(filled, '#'), std::string(kWidth - filled, '.'), done, total,
+                    done / variants_, total / variants_, elapsed, eta);
     std::fputs(tty_ ? ("\r" + line + "\033[K").c_str() : (line + "\n").c_str(), stderr);
     if (tty_ && done == total) std::fputs("\n", stderr);
   }
@@ -85,14 +89,16 @@ void add_compare_command(CLI::App& app, int& exit_code) {
     bool quiet = false;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("compare", "Run planner variants side by side on the same problems");
+  CLI::App* cmd =
+      app.add_subcommand("compare", "Run planner variants side by side on the same problems");
   cmd->add_option("CONFIG", options->config,
                   "comparison config (base, variants, problems, measures; docs/comparison.md) or a "
                   "pipeline config compared under --variant flags")
       ->required();
-  cmd->add_option("--variant", options->variants,
-                  "a variant NAME:KEY=VALUE[,KEY=VALUE...] (pipeline config overrides), repeatable; "
-                  "added after the config's own")
+  cmd->add_option(
+         "--variant", options->variants,
+         "a variant NAME:KEY=VALUE[,KEY=VALUE...] (pipeline config overrides), repeatable; "
+         "added after the config's own")
       ->type_name("SPEC");
   cmd->add_option("--set", options->overrides,
                   "override a key of CONFIG: KEY.PATH=VALUE (VALUE is YAML), repeatable")
@@ -124,11 +130,13 @@ void add_compare_command(CLI::App& app, int& exit_code) {
         // The overrides are part of the base config every variant starts from.
         for (ComparisonProblem& p : spec.problems) p.overrides = options->overrides;
       }
-      for (const std::string& flag : options->variants) spec.variants.push_back(parse_variant_flag(flag));
+      for (const std::string& flag : options->variants)
+        spec.variants.push_back(parse_variant_flag(flag));
       if (!options->random_planar.empty()) {
         const auto [count, seed] = random_flag(options->random_planar);
         const ComparisonProblem first = spec.problems.front();
-        for (ComparisonProblem& p : random_planar_problems(first.config, first.overrides, count, seed, false)) {
+        for (ComparisonProblem& p :
+             random_planar_problems(first.config, first.overrides, count, seed, false)) {
           spec.problems.push_back(std::move(p));
         }
       }
@@ -149,8 +157,8 @@ void add_compare_command(CLI::App& app, int& exit_code) {
       const std::string text = options->json ? comparison_json(result) : comparison_table(result);
       std::fwrite(text.data(), 1, text.size(), stdout);
       if (!options->json) {
-        std::fputs(fmt::format("results: {}/ ({} files; plots: scripts/plot compare {})\n", dir.string(),
-                               files.size(), dir.string())
+        std::fputs(fmt::format("results: {}/ ({} files; plots: scripts/plot compare {})\n",
+                               dir.string(), files.size(), dir.string())
                        .c_str(),
                    stdout);
       }

@@ -9,7 +9,7 @@ enum ExitCode : int {
   kUsageOrConfigError = 1,
   kPluginError = 2,
   kRuntimeError = 3,
-  kInterrupted = 130,  // Ctrl-C during `run`: stopped cleanly, actuator deactivated
+  kInterrupted = 130,  // Ctrl-C during `run` or `compare`: stopped cleanly, what is done is written
 };
 
 // Runs `body`, turning every exception into one line on stderr and the matching exit code.

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("graspkit ") + graspkit::kVersion);
   app.require_subcommand(1);
   app.footer("Exit codes: 0 ok (an infeasible grasp is a result), 1 usage or config error, "
-             "2 plugin error, 3 runtime error, 130 interrupted (run). Docs: docs/cli.md");
+             "2 plugin error, 3 runtime error, 130 interrupted (run, compare). Docs: docs/cli.md");
   int exit_code = graspkit::cli::kOk;
   graspkit::cli::add_plan_command(app, exit_code);
   graspkit::cli::add_run_command(app, exit_code);

@@ -5,8 +5,6 @@
 #include <filesystem>
 
 #include "commands.hpp"
-#include "results_dir.hpp"
-#include "sigint_scope.hpp"
 #include "exit_codes.hpp"
 #include "graspkit/core/atomic_file.hpp"
 #include "graspkit/core/config.hpp"
@@ -14,6 +12,8 @@
 #include "graspkit/core/execution_report.hpp"
 #include "graspkit/core/pipeline.hpp"
 #include "graspkit/core/plan_report.hpp"
+#include "results_dir.hpp"
+#include "sigint_scope.hpp"
 
 namespace graspkit::cli {
 
@@ -68,7 +68,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ExecutionResult result;
       {
         SigintScope sigint;
-        result = execute_plan(plan, *pipeline.actuator(), plugin, execution, dir, stem, sigint.flag());
+        result =
+            execute_plan(plan, *pipeline.actuator(), plugin, execution, dir, stem, sigint.flag());
       }
       std::vector<WrittenFile> files;
       const std::string run_file = (dir / (stem + "-run.json")).string();

@@ -48,12 +48,14 @@ std::string cells_csv(const ComparisonResult& r) {
     forces = std::max(forces, c.normal_n.size());
     for (std::size_t m = 0; m < c.measures.size(); ++m) {
       for (const auto& [name, value] : c.measures[m].scalars) {
-        if (std::find(scalars[m].begin(), scalars[m].end(), name) == scalars[m].end()) scalars[m].push_back(name);
+        if (std::find(scalars[m].begin(), scalars[m].end(), name) == scalars[m].end())
+          scalars[m].push_back(name);
       }
     }
   }
   for (auto& s : scalars) std::sort(s.begin(), s.end());
-  std::vector<std::string> header{"problem", "variant", "planned", "feasible", "reason", "method_used"};
+  std::vector<std::string> header{"problem",  "variant", "planned",
+                                  "feasible", "reason",  "method_used"};
   for (std::size_t i = 0; i < forces; ++i) header.push_back(fmt::format("n{}_N", i + 1));
   for (std::size_t i = 0; i < forces; ++i) header.push_back(fmt::format("t{}_N", i + 1));
   for (std::size_t m = 0; m < scalars.size(); ++m) {
@@ -69,15 +71,18 @@ std::string cells_csv(const ComparisonResult& r) {
       const CellResult& c = r.cell(p, v);
       if (!c.done) continue;
       std::vector<std::string> row{r.spec.problems[p].name, r.spec.variants[v].name,
-                                   c.planned ? "1" : "0", c.feasible ? "1" : "0", field(c.reason),
-                                   field(c.method_used)};
-      for (std::size_t i = 0; i < forces; ++i) row.push_back(i < c.normal_n.size() ? num(c.normal_n[i]) : "");
-      for (std::size_t i = 0; i < forces; ++i) row.push_back(i < c.tangential_n.size() ? num(c.tangential_n[i]) : "");
+                                   c.planned ? "1" : "0",   c.feasible ? "1" : "0",
+                                   field(c.reason),         field(c.method_used)};
+      for (std::size_t i = 0; i < forces; ++i)
+        row.push_back(i < c.normal_n.size() ? num(c.normal_n[i]) : "");
+      for (std::size_t i = 0; i < forces; ++i)
+        row.push_back(i < c.tangential_n.size() ? num(c.tangential_n[i]) : "");
       for (std::size_t m = 0; m < scalars.size(); ++m) {
         const MeasureValue* mv = m < c.measures.size() ? &c.measures[m] : nullptr;
         row.push_back(mv ? to_string(mv->status) : "");
         for (const auto& s : scalars[m]) {
-          const auto it = mv ? mv->scalars.find(s) : std::map<std::string, double>::const_iterator{};
+          const auto it =
+              mv ? mv->scalars.find(s) : std::map<std::string, double>::const_iterator{};
           row.push_back(mv && it != mv->scalars.end() ? num(it->second) : "");
         }
       }
@@ -102,7 +107,7 @@ std::string sweep_csv(const ComparisonResult& r) {
         const CellResult& c = r.cell(p, v);
         if (!c.done || k >= c.kept_sweep.size() || !std::isfinite(c.kept_sweep[k])) continue;
         out += join({r.spec.variants[v].name, num(r.spec.sweep.translations_m[k]),
-                     num(r.spec.sweep.phi_rad), r.spec.problems[p].name, num(c.kept_sweep[k])});
+                     num(c.sweep_phi_rad), r.spec.problems[p].name, num(c.kept_sweep[k])});
       }
     }
   }

@@ -40,9 +40,9 @@ std::string host_name() {
 
 std::string setup_text(const ComparisonResult& r) {
   const auto& spec = r.spec;
-  std::string s = fmt::format("graspkit compare {} ({} variants x {} problems, {} repeats)\n",
-                              spec.file.string(), spec.variants.size(), spec.problems.size(),
-                              spec.repeats);
+  std::string s =
+      fmt::format("graspkit compare {} ({} variants x {} problems, {} repeats)\n",
+                  spec.file.string(), spec.variants.size(), spec.problems.size(), spec.repeats);
   for (const auto& v : spec.variants) {
     s += "variant " + v.name + ":";
     for (const auto& o : v.overrides) s += " " + o;
@@ -70,8 +70,9 @@ std::string comparison_ompl_log(const ComparisonResult& r) {
   e.name = column_name(spec.name);
   e.host = host_name();
   // started_utc is "YYYY-MM-DDTHH:MM:SSZ"; OMPL writes "%F %T".
-  e.start_time = r.started_utc.size() >= 19 ? r.started_utc.substr(0, 10) + " " + r.started_utc.substr(11, 8)
-                                            : r.started_utc;
+  e.start_time = r.started_utc.size() >= 19
+                     ? r.started_utc.substr(0, 10) + " " + r.started_utc.substr(11, 8)
+                     : r.started_utc;
   e.setup = setup_text(r);
   e.seed = static_cast<std::uint64_t>(spec.simulate.seed);
   e.total_time_s = r.elapsed_s;
@@ -89,16 +90,22 @@ std::string comparison_ompl_log(const ComparisonResult& r) {
     forces = std::max(forces, c.normal_n.size());
     for (std::size_t m = 0; m < c.measures.size(); ++m) {
       for (const auto& [name, value] : c.measures[m].scalars) {
-        if (std::find(scalars[m].begin(), scalars[m].end(), name) == scalars[m].end()) scalars[m].push_back(name);
+        if (std::find(scalars[m].begin(), scalars[m].end(), name) == scalars[m].end())
+          scalars[m].push_back(name);
       }
     }
   }
   const std::vector<std::string> stages = r.timed_stages();
-  std::vector<OmplProperty> properties = {
-      {"time", "REAL"}, {"solved", "BOOLEAN"}, {"feasible", "BOOLEAN"}, {"status", "ENUM"}, {"problem", "STRING"}};
-  for (std::size_t i = 0; i < forces; ++i) properties.push_back({fmt::format("normal_force_{}", i + 1), "REAL"});
+  std::vector<OmplProperty> properties = {{"time", "REAL"},
+                                          {"solved", "BOOLEAN"},
+                                          {"feasible", "BOOLEAN"},
+                                          {"status", "ENUM"},
+                                          {"problem", "STRING"}};
+  for (std::size_t i = 0; i < forces; ++i)
+    properties.push_back({fmt::format("normal_force_{}", i + 1), "REAL"});
   for (std::size_t m = 0; m < scalars.size(); ++m) {
-    for (const auto& s : scalars[m]) properties.push_back({column_name(spec.measures[m].name + "_" + s), "REAL"});
+    for (const auto& s : scalars[m])
+      properties.push_back({column_name(spec.measures[m].name + "_" + s), "REAL"});
   }
   for (double t : spec.sweep.translations_m) {
     properties.push_back({column_name(fmt::format("kept_at_{:g}_mm", t * 1e3)), "REAL"});
@@ -134,7 +141,8 @@ std::string comparison_ompl_log(const ComparisonResult& r) {
                          : c.planned      ? kUnreachable
                                           : kInfeasible;
       std::vector<std::optional<std::string>> run = {real(total), flag(c.planned), flag(c.feasible),
-                                                     std::to_string(status), column_name(spec.problems[p].name)};
+                                                     std::to_string(status),
+                                                     column_name(spec.problems[p].name)};
       for (std::size_t i = 0; i < forces; ++i) {
         run.push_back(i < c.normal_n.size() ? real(c.normal_n[i]) : std::nullopt);
       }
@@ -153,8 +161,9 @@ std::string comparison_ompl_log(const ComparisonResult& r) {
       }
       if (spec.simulate.samples > 0) {
         run.push_back(std::to_string(c.sim_runs));
-        run.push_back(c.sim_runs ? real(static_cast<double>(c.sim_held) / static_cast<double>(c.sim_runs))
-                                 : std::nullopt);
+        run.push_back(c.sim_runs
+                          ? real(static_cast<double>(c.sim_held) / static_cast<double>(c.sim_runs))
+                          : std::nullopt);
       }
       for (const std::string& stage : stages) {
         if (stage == "total") continue;

@@ -23,14 +23,16 @@ struct Table {
   std::string render() const {
     std::vector<std::size_t> width(header.size(), 0);
     auto widen = [&](const std::vector<std::string>& r) {
-      for (std::size_t i = 0; i < r.size() && i < width.size(); ++i) width[i] = std::max(width[i], r[i].size());
+      for (std::size_t i = 0; i < r.size() && i < width.size(); ++i)
+        width[i] = std::max(width[i], r[i].size());
     };
     widen(header);
     for (const auto& r : rows) widen(r);
     std::string out;
     auto line = [&](const std::vector<std::string>& r) {
       for (std::size_t i = 0; i < r.size(); ++i) {
-        out += i == 0 ? fmt::format("{:<{}}", r[i], width[i]) : fmt::format("  {:>{}}", r[i], width[i]);
+        out += i == 0 ? fmt::format("{:<{}}", r[i], width[i])
+                      : fmt::format("  {:>{}}", r[i], width[i]);
       }
       out += "\n";
     };
@@ -40,9 +42,11 @@ struct Table {
   }
 };
 
-void add_summary_rows(Table& t, const std::string& label, const std::vector<std::vector<double>>& values,
-                      std::size_t variants, bool show_range) {
-  std::vector<std::string> med{label + "  median"}, range{std::string(label.size(), ' ') + "  range"};
+void add_summary_rows(Table& t, const std::string& label,
+                      const std::vector<std::vector<double>>& values, std::size_t variants,
+                      bool show_range) {
+  std::vector<std::string> med{label + "  median"},
+      range{std::string(label.size(), ' ') + "  range"};
   for (std::size_t v = 0; v < variants; ++v) {
     std::vector<double> column;
     for (const auto& row : values) column.push_back(row[v]);
@@ -60,8 +64,11 @@ json summary_json(const Summary& s) {
 }
 
 json correlation_json(const Correlation& c) {
-  return {{"n", c.n}, {"pearson", c.pearson}, {"spearman", c.spearman},
-          {"pairs", c.pairs}, {"concordance", c.concordance}};
+  return {{"n", c.n},
+          {"pearson", c.pearson},
+          {"spearman", c.spearman},
+          {"pairs", c.pairs},
+          {"concordance", c.concordance}};
 }
 
 std::vector<double> column(const std::vector<std::vector<double>>& values, std::size_t v) {
@@ -94,8 +101,8 @@ json cell_json(const ComparisonResult& r, std::size_t p, std::size_t v) {
               {"kept_sweep", c.kept_sweep},
               {"time_s", times}};
   if (r.spec.simulate.samples > 0) {
-    out["simulation"] = {{"runs", c.sim_runs}, {"held", c.sim_held}, {"lost", c.sim_lost},
-                         {"reason", c.sim_reason}};
+    out["simulation"] = {
+        {"runs", c.sim_runs}, {"held", c.sim_held}, {"lost", c.sim_lost}, {"reason", c.sim_reason}};
   }
   if (!c.error.empty()) out["error"] = c.error;
   return out;
@@ -147,7 +154,8 @@ std::string comparison_table(const ComparisonResult& r) {
         if (k < c.kept_sweep.size()) kept[p][v] = c.kept_sweep[k];
       }
     }
-    add_summary_rows(t, fmt::format("kept @ {:g} mm", spec.sweep.translations_m[k] * 1e3), kept, V, false);
+    add_summary_rows(t, fmt::format("kept @ {:g} mm", spec.sweep.translations_m[k] * 1e3), kept, V,
+                     false);
   }
   if (spec.simulate.samples > 0) {
     std::vector<std::string> held{"sim held (all trials)"};
@@ -164,18 +172,20 @@ std::string comparison_table(const ComparisonResult& r) {
   for (const std::string& stage : r.timed_stages()) {
     add_summary_rows(t, "time " + stage + " [s]", stage_times(r, stage), V, false);
   }
-  std::string out = fmt::format("graspkit compare {}: {} variants x {} problems, {}/{} cells, {} threads, {:.2f} s{}\n",
-                                spec.name, V, P, r.done(), r.cells.size(), r.threads, r.elapsed_s,
-                                r.interrupted ? " (interrupted: the table shows finished cells)" : "");
+  std::string out = fmt::format(
+      "graspkit compare {}: {} variants x {} problems, {}/{} cells, {} threads, {:.2f} s{}\n",
+      spec.name, V, P, r.done(), r.cells.size(), r.threads, r.elapsed_s,
+      r.interrupted ? " (interrupted: the table shows finished cells)" : "");
   out += t.render();
   const auto psi = measure_with_primary(r, "psi");
   const auto kept = measure_with_primary(r, "kept_fraction");
   if (psi && kept) {
     const Correlation c = correlate(primary_values(r, *psi), primary_values(r, *kept));
-    out += fmt::format("psi vs kept: Pearson {}, Spearman {} over {} plans; within a problem the "
-                       "higher-psi variant keeps contact more often in {} of {} pairs\n",
-                       number(c.pearson), number(c.spearman), c.n,
-                       c.pairs ? fmt::format("{:.0f} %", 100 * c.concordance) : "-", c.pairs);
+    out += fmt::format(
+        "psi vs kept: Pearson {}, Spearman {} over {} plans; within a problem the "
+        "higher-psi variant keeps contact more often in {} of {} pairs\n",
+        number(c.pearson), number(c.spearman), c.n,
+        c.pairs ? fmt::format("{:.0f} %", 100 * c.concordance) : "-", c.pairs);
   }
   return out;
 }
@@ -184,9 +194,13 @@ std::string comparison_json(const ComparisonResult& r) {
   const auto& spec = r.spec;
   const std::size_t P = spec.problems.size(), V = spec.variants.size();
   json variants = json::array(), problems = json::array(), measures = json::array();
-  for (const auto& v : spec.variants) variants.push_back({{"name", v.name}, {"overrides", v.overrides}});
+  for (const auto& v : spec.variants)
+    variants.push_back({{"name", v.name}, {"overrides", v.overrides}});
   for (const auto& p : spec.problems) {
-    problems.push_back({{"name", p.name}, {"kind", p.kind}, {"config", p.config.string()}, {"overrides", p.overrides}});
+    problems.push_back({{"name", p.name},
+                        {"kind", p.kind},
+                        {"config", p.config.string()},
+                        {"overrides", p.overrides}});
   }
   const auto psi = measure_with_primary(r, "psi");
   const auto kept = measure_with_primary(r, "kept_fraction");
@@ -197,9 +211,15 @@ std::string comparison_json(const ComparisonResult& r) {
     }
     json per_variant = json::object();
     const auto values = primary_values(r, m);
-    for (std::size_t v = 0; v < V; ++v) per_variant[spec.variants[v].name] = summary_json(summarize(column(values, v)));
+    for (std::size_t v = 0; v < V; ++v)
+      per_variant[spec.variants[v].name] = summary_json(summarize(column(values, v)));
+    json params = json::object();
+    for (const auto& [key, value] : spec.measures[m].params.values()) {
+      params[key] = std::visit([](const auto& x) { return json(x); }, value);
+    }
     measures.push_back({{"name", spec.measures[m].name},
                         {"plugin", spec.measures[m].plugin},
+                        {"params", params},
                         {"primary", primary},
                         {"file", spec.measures[m].name + ".csv"},
                         {"summary", per_variant}});
@@ -220,13 +240,17 @@ std::string comparison_json(const ComparisonResult& r) {
     for (const std::string& stage : r.timed_stages()) {
       times[stage] = summary_json(summarize(column(stage_times(r, stage), v)));
     }
-    stats[spec.variants[v].name] = {{"done", n_done}, {"planned", n_planned}, {"feasible", n_feasible},
-                                    {"sim_runs", runs}, {"sim_held", held}, {"time_s", times}};
+    stats[spec.variants[v].name] = {{"done", n_done},         {"planned", n_planned},
+                                    {"feasible", n_feasible}, {"sim_runs", runs},
+                                    {"sim_held", held},       {"time_s", times}};
   }
   json correlations = json::object();
-  if (psi && kept) correlations["psi_vs_kept"] = correlation_json(correlate(primary_values(r, *psi), primary_values(r, *kept)));
+  if (psi && kept)
+    correlations["psi_vs_kept"] =
+        correlation_json(correlate(primary_values(r, *psi), primary_values(r, *kept)));
   if (psi && spec.simulate.samples > 0) {
-    correlations["psi_vs_hold_rate"] = correlation_json(correlate(primary_values(r, *psi), hold_rates(r)));
+    correlations["psi_vs_hold_rate"] =
+        correlation_json(correlate(primary_values(r, *psi), hold_rates(r)));
   }
   json cells = json::array();
   for (std::size_t p = 0; p < P; ++p) {
@@ -234,32 +258,38 @@ std::string comparison_json(const ComparisonResult& r) {
       if (r.cell(p, v).done) cells.push_back(cell_json(r, p, v));
     }
   }
-  const json doc = {{"graspkit_version", kVersion},
-                    {"config", spec.file.string()},
-                    {"started_utc", r.started_utc},
-                    {"complete", !r.interrupted},
-                    {"interrupted", r.interrupted},
-                    {"cells_done", r.done()},
-                    {"cells_total", r.cells.size()},
-                    {"threads", r.threads},
-                    {"elapsed_s", r.elapsed_s},
-                    {"repeats", spec.repeats},
-                    {"curves_problem", spec.curves_problem.empty() ? json(nullptr) : json(spec.curves_problem)},
-                    {"variants", variants},
-                    {"problems", problems},
-                    {"measures", measures},
-                    {"psi_measure", psi ? json(spec.measures[*psi].name) : json(nullptr)},
-                    {"kept_measure", kept ? json(spec.measures[*kept].name) : json(nullptr)},
-                    {"error_sweep", {{"translations_m", spec.sweep.translations_m}, {"samples", spec.sweep.samples},
-                                     {"phi_rad", spec.sweep.phi_rad}, {"seed", spec.sweep.seed}}},
-                    {"simulate", {{"samples", spec.simulate.samples}, {"seed", spec.simulate.seed},
-                                  {"max_translation_m", spec.simulate.max_translation_m},
-                                  {"max_rotation_rad", spec.simulate.max_rotation_rad},
-                                  {"plugin", spec.simulate.plugin}}},
-                    {"timed_stages", plan_stages(r)},
-                    {"stats", stats},
-                    {"correlations", correlations},
-                    {"cells", cells}};
+  const json doc = {
+      {"graspkit_version", kVersion},
+      {"config", spec.file.string()},
+      {"started_utc", r.started_utc},
+      {"complete", !r.interrupted},
+      {"interrupted", r.interrupted},
+      {"cells_done", r.done()},
+      {"cells_total", r.cells.size()},
+      {"threads", r.threads},
+      {"elapsed_s", r.elapsed_s},
+      {"repeats", spec.repeats},
+      {"curves_problem", spec.curves_problem.empty() ? json(nullptr) : json(spec.curves_problem)},
+      {"variants", variants},
+      {"problems", problems},
+      {"measures", measures},
+      {"psi_measure", psi ? json(spec.measures[*psi].name) : json(nullptr)},
+      {"kept_measure", kept ? json(spec.measures[*kept].name) : json(nullptr)},
+      {"error_sweep",
+       {{"translations_m", spec.sweep.translations_m},
+        {"samples", spec.sweep.samples},
+        {"phi_rad", spec.sweep.phi_rad},
+        {"seed", spec.sweep.seed}}},
+      {"simulate",
+       {{"samples", spec.simulate.samples},
+        {"seed", spec.simulate.seed},
+        {"max_translation_m", spec.simulate.max_translation_m},
+        {"max_rotation_rad", spec.simulate.max_rotation_rad},
+        {"plugin", spec.simulate.plugin}}},
+      {"timed_stages", plan_stages(r)},
+      {"stats", stats},
+      {"correlations", correlations},
+      {"cells", cells}};
   return doc.dump(2) + "\n";
 }
 

@@ -112,8 +112,8 @@ void simulate(const ComparisonSpec& spec, const PluginLoader& loader, const Conf
               const std::atomic<bool>* stop) {
   const SimulationTrials& trials = spec.simulate;
   if (!plan.feasible || !plan.ik) {
-    cell.sim_reason = plan.feasible ? "no joint targets (the config has no hand or ik stage)"
-                                    : "plan infeasible";
+    cell.sim_reason =
+        plan.feasible ? "no joint targets (the config has no hand or ik stage)" : "plan infeasible";
     return;
   }
   const ClassInfo info = loader.load_class(trials.plugin);
@@ -140,7 +140,8 @@ void simulate(const ComparisonSpec& spec, const PluginLoader& loader, const Conf
   const ExecutionOptions execution = execution_options(config);
   for (std::int64_t s = 0; s < trials.samples; ++s) {
     if (stop && stop->load()) return;
-    const std::array<double, 3> e = simulated_pose_error(trials, problem, static_cast<std::size_t>(s));
+    const std::array<double, 3> e =
+        simulated_pose_error(trials, problem, static_cast<std::size_t>(s));
     YAML::Node with = YAML::Clone(base);
     with["initial_offset"] = std::vector<double>{e[0], e[1], 0.0};
     with["initial_rotation"] = std::vector<double>{0.0, 0.0, e[2]};
@@ -189,22 +190,32 @@ CellResult run_cell(const ComparisonSpec& spec, const PluginLoader& loader, Work
     cell.tangential_n = plan.forces.tangential_n;
     for (std::size_t m = 0; m < judges.measures.size(); ++m) {
       const auto start = std::chrono::steady_clock::now();
-      const IndexReport report = judges.measures[m]->evaluate(plan.problem, plan.contacts, plan.forces);
+      const IndexReport report =
+          judges.measures[m]->evaluate(plan.problem, plan.contacts, plan.forces);
       cell.time_s.emplace_back(
           "measure." + spec.measures[m].name,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       cell.measures.push_back({report.status, report.reason, report.primary, report.scalars});
-      if (p.name == spec.curves_problem && !cell.curve && spec.measures[m].plugin == "contact_margin" &&
-          !report.curves.empty()) {
+      if (p.name == spec.curves_problem && !cell.curve &&
+          spec.measures[m].plugin == "contact_margin" && !report.curves.empty()) {
         cell.curve = report.curves.front();
       }
     }
+    const auto sweep_start = std::chrono::steady_clock::now();
     for (const auto& sweep : judges.sweep) {
       const IndexReport report = sweep->evaluate(plan.problem, plan.contacts, plan.forces);
       const auto it = report.scalars.find("kept_fraction");
+      if (const auto phi = report.scalars.find("phi_rad"); phi != report.scalars.end()) {
+        cell.sweep_phi_rad = phi->second;
+      }
       cell.kept_sweep.push_back(report.status == StageStatus::kOk && it != report.scalars.end()
                                     ? it->second
                                     : std::numeric_limits<double>::quiet_NaN());
+    }
+    if (!judges.sweep.empty()) {
+      cell.time_s.emplace_back(
+          "error_sweep",
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - sweep_start).count());
     }
   }
   if (spec.simulate.samples > 0) {
@@ -214,7 +225,8 @@ CellResult run_cell(const ComparisonSpec& spec, const PluginLoader& loader, Work
       return cell;  // interrupted mid-simulation: the cell stays undone
     }
     cell.time_s.emplace_back(
-        "simulate", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        "simulate",
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   cell.done = true;
   return cell;
@@ -257,7 +269,8 @@ std::array<double, 3> simulated_pose_error(const SimulationTrials& trials, std::
 
 void validate_comparison(const ComparisonSpec& spec, const PluginLoader& loader) {
   if (spec.variants.empty()) {
-    throw ConfigError(spec.file.string() + ": no variants: add variants: or --variant NAME:KEY=VALUE");
+    throw ConfigError(spec.file.string() +
+                      ": no variants: add variants: or --variant NAME:KEY=VALUE");
   }
   if (spec.problems.empty()) throw ConfigError(spec.file.string() + ": no problems");
   std::set<std::pair<std::string, std::string>> seen;  // (config, kind)
@@ -323,7 +336,8 @@ ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& 
     for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
   }
   if (failure) std::rethrow_exception(failure);
-  result.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.interrupted = result.done() < total;
   return result;
 }

@@ -17,30 +17,64 @@
 namespace graspkit {
 namespace {
 
-const std::vector<std::string> kTopLevelKeys = {"base",    "variants", "problems", "measures",
-                                                "error_sweep", "simulate", "repeats", "curves"};
+const std::vector<std::string> kTopLevelKeys = {"base",        "variants", "problems", "measures",
+                                                "error_sweep", "simulate", "repeats",  "curves"};
 
 constexpr ParamDecl kSweepKeys[] = {
-    {.name = "translations", .type = ParamType::kVector, .default_yaml = "[]", .unit = "m",
+    {.name = "translations",
+     .type = ParamType::kVector,
+     .default_yaml = "[]",
+     .unit = "m",
      .doc = "translation bounds of monte_carlo_contact (the disc radius), one point each"},
-    {.name = "samples", .type = ParamType::kInt, .default_yaml = "2000", .min = 1,
-     .max = 100000000, .doc = "pose errors per point"},
-    {.name = "phi", .type = ParamType::kDouble, .default_yaml = "-1", .unit = "rad", .min = -1.0,
-     .max = 3.14159, .doc = "rotation bound; negative: grasp.phi"},
-    {.name = "seed", .type = ParamType::kInt, .default_yaml = "1", .min = 0,
+    {.name = "samples",
+     .type = ParamType::kInt,
+     .default_yaml = "2000",
+     .min = 1,
+     .max = 100000000,
+     .doc = "pose errors per point"},
+    {.name = "phi",
+     .type = ParamType::kDouble,
+     .default_yaml = "-1",
+     .unit = "rad",
+     .min = -1.0,
+     .max = 3.14159,
+     .doc = "rotation bound; negative: grasp.phi"},
+    {.name = "seed",
+     .type = ParamType::kInt,
+     .default_yaml = "1",
+     .min = 0,
      .doc = "seed of the pose errors (the same for every variant and problem)"},
 };
 
 constexpr ParamDecl kSimulateKeys[] = {
-    {.name = "samples", .type = ParamType::kInt, .default_yaml = "0", .min = 0, .max = 1000000,
+    {.name = "samples",
+     .type = ParamType::kInt,
+     .default_yaml = "0",
+     .min = 0,
+     .max = 1000000,
      .doc = "simulated executions per plan; 0: no simulation"},
-    {.name = "seed", .type = ParamType::kInt, .default_yaml = "1", .min = 0,
+    {.name = "seed",
+     .type = ParamType::kInt,
+     .default_yaml = "1",
+     .min = 0,
      .doc = "seed of the pose errors (the same errors for every variant of a problem)"},
-    {.name = "max_translation", .type = ParamType::kDouble, .default_yaml = "0.002", .unit = "m",
-     .min = 0.0, .max = 0.1, .doc = "radius of the disc the initial object offset is drawn from"},
-    {.name = "max_rotation", .type = ParamType::kDouble, .default_yaml = "0.1", .unit = "rad",
-     .min = 0.0, .max = 3.14159, .doc = "initial yaw error drawn from [-max_rotation, max_rotation]"},
-    {.name = "plugin", .type = ParamType::kString, .default_yaml = "sim",
+    {.name = "max_translation",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.002",
+     .unit = "m",
+     .min = 0.0,
+     .max = 0.1,
+     .doc = "radius of the disc the initial object offset is drawn from"},
+    {.name = "max_rotation",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.1",
+     .unit = "rad",
+     .min = 0.0,
+     .max = 3.14159,
+     .doc = "initial yaw error drawn from [-max_rotation, max_rotation]"},
+    {.name = "plugin",
+     .type = ParamType::kString,
+     .default_yaml = "sim",
      .doc = "the Actuator that simulates"},
 };
 
@@ -106,8 +140,8 @@ ComparisonMeasure make_measure(const Config& config, const PluginLoader& loader,
   try {
     info = loader.load_class(plugin);
   } catch (const PluginError& e) {
-    throw PluginError(e.kind(), config.where(at, path + ".plugin") + ": " + path +
-                                    ".plugin: " + e.what());
+    throw PluginError(e.kind(),
+                      config.where(at, path + ".plugin") + ": " + path + ".plugin: " + e.what());
   }
   if (info.interface_name != IndexEvaluator::kInterfaceName) {
     config.fail(at, path + ".plugin",
@@ -166,7 +200,8 @@ std::vector<ComparisonProblem> read_problems(const Config& config,
         } catch (const YAML::Exception&) {
           config.fail(r[key], path + ".random_planar." + key, "expected an integer");
         }
-        if (v < lo) config.fail(r[key], path + ".random_planar." + key, fmt::format("must be >= {}", lo));
+        if (v < lo)
+          config.fail(r[key], path + ".random_planar." + key, fmt::format("must be >= {}", lo));
         return v;
       };
       const long count = integer("count", 0, 1);
@@ -198,8 +233,8 @@ std::vector<ComparisonProblem> read_problems(const Config& config,
   std::set<std::string> names;
   for (std::size_t i = 0; i < problems.size(); ++i) {
     if (!names.insert(problems[i].name).second) {
-      config.fail(node, "problems", "the problem name '" + problems[i].name +
-                                        "' is used twice (give one a name:)");
+      config.fail(node, "problems",
+                  "the problem name '" + problems[i].name + "' is used twice (give one a name:)");
     }
   }
   return problems;
@@ -218,9 +253,16 @@ std::vector<ComparisonMeasure> read_measures(const Config& config, const PluginL
     if (!is_scalar(plugin)) config.fail(node[i], path + ".plugin", "missing: an index plugin");
     const std::string name =
         node[i]["name"].IsDefined() ? node[i]["name"].Scalar() : plugin.Scalar();
-    check_name(config, node[i]["name"].IsDefined() ? node[i]["name"] : plugin, path + ".name", name);
+    check_name(config, node[i]["name"].IsDefined() ? node[i]["name"] : plugin, path + ".name",
+               name);
     if (!names.insert(name).second) {
       config.fail(node[i], path + ".name", "'" + name + "' is used twice");
+    }
+    // A measure's CSV is <name>.csv beside the folder's other files.
+    static const std::set<std::string> kTaken = {"cells", "summary", "curves", "kept_vs_error",
+                                                 "sim_hold_rate"};
+    if (kTaken.count(name) || name.rfind("time_", 0) == 0) {
+      config.fail(node[i], path + ".name", "'" + name + "' would overwrite another results file");
     }
     measures.push_back(
         make_measure(config, loader, name, plugin.Scalar(), plugin, node[i]["with"], path));
@@ -235,7 +277,8 @@ void read_sweep_and_simulation(const Config& config, ComparisonSpec& spec) {
     spec.sweep.translations_m = p.get_vector("translations");
     for (double t : spec.sweep.translations_m) {
       if (!(t >= 0.0 && t <= 1.0)) {
-        config.fail(sweep["translations"], "error_sweep.translations", "bounds must be in [0, 1] m");
+        config.fail(sweep["translations"], "error_sweep.translations",
+                    "bounds must be in [0, 1] m");
       }
     }
     spec.sweep.samples = p.get_int("samples");
@@ -296,7 +339,8 @@ ComparisonSpec load_comparison(const Config& config, const PluginLoader& loader)
     } catch (const YAML::Exception&) {
       config.fail(root["repeats"], "repeats", "expected an integer");
     }
-    if (spec.repeats < 1 || spec.repeats > 1000) config.fail(root["repeats"], "repeats", "must be in [1, 1000]");
+    if (spec.repeats < 1 || spec.repeats > 1000)
+      config.fail(root["repeats"], "repeats", "must be in [1, 1000]");
   }
   spec.curves_problem = spec.problems.front().name;
   if (root["curves"].IsDefined()) {
@@ -304,7 +348,9 @@ ComparisonSpec load_comparison(const Config& config, const PluginLoader& loader)
     const bool known = spec.curves_problem.empty() ||
                        std::any_of(spec.problems.begin(), spec.problems.end(),
                                    [&](const auto& p) { return p.name == spec.curves_problem; });
-    if (!known) config.fail(root["curves"], "curves", "'" + spec.curves_problem + "' is not a problem's name");
+    if (!known)
+      config.fail(root["curves"], "curves",
+                  "'" + spec.curves_problem + "' is not a problem's name");
   }
   return spec;
 }
@@ -328,7 +374,8 @@ ComparisonVariant parse_variant_flag(const std::string& flag) {
   if (colon == std::string::npos || colon == 0) return fail("expected NAME:KEY=VALUE[,KEY=VALUE]");
   ComparisonVariant v{flag.substr(0, colon), {}};
   static const std::regex kName("[A-Za-z0-9_.-]+");
-  if (!std::regex_match(v.name, kName)) return fail("'" + v.name + "' is not a name: use letters, digits, '_', '.', '-'");
+  if (!std::regex_match(v.name, kName))
+    return fail("'" + v.name + "' is not a name: use letters, digits, '_', '.', '-'");
   int depth = 0;
   char quote = 0;
   std::string current;
@@ -351,7 +398,8 @@ ComparisonVariant parse_variant_flag(const std::string& flag) {
   }
   v.overrides.push_back(current);
   for (const std::string& o : v.overrides) {
-    if (o.find('=') == std::string::npos || o.front() == '=') return fail("'" + o + "' is not KEY=VALUE");
+    if (o.find('=') == std::string::npos || o.front() == '=')
+      return fail("'" + o + "' is not KEY=VALUE");
   }
   return v;
 }
@@ -360,7 +408,8 @@ std::vector<ComparisonProblem> random_planar_problems(
     const std::filesystem::path& template_config,
     const std::vector<std::string>& template_overrides, std::size_t count, unsigned seed,
     bool keep_hand) {
-  const GraspProblem base = problem_from_config(Config::load_file(template_config, template_overrides));
+  const GraspProblem base =
+      problem_from_config(Config::load_file(template_config, template_overrides));
   const double height = base.prism.height_m > 0.0 ? base.prism.height_m : 0.1;
   std::vector<ComparisonProblem> problems;
   const auto grasps = mechanics::random_force_closure_grasps(count, seed, base.friction);
@@ -384,16 +433,18 @@ std::vector<ComparisonProblem> random_planar_problems(
     p.kind = "random_planar";
     p.config = template_config;
     p.overrides = template_overrides;
-    p.overrides.insert(p.overrides.end(), {
-        fmt::format("object={{mass: {}, prism: {{height: {}, polygon: [{}]}}}}",
-                    base.object_mass_kg, height, polygon),
-        fmt::format("stages.contacts={{plugin: fixed, with: {{points: [{}], normals: [{}]}}}}",
-                    points, normals)});
+    p.overrides.insert(
+        p.overrides.end(),
+        {fmt::format("object={{mass: {}, prism: {{height: {}, polygon: [{}]}}}}",
+                     base.object_mass_kg, height, polygon),
+         fmt::format("stages.contacts={{plugin: fixed, with: {{points: [{}], normals: [{}]}}}}",
+                     points, normals)});
     if (keep_hand) {
       p.overrides.insert(p.overrides.end(),
                          {"hand.palm_pose=auto", "hand.palm_xyz=null", "hand.palm_rpy=null"});
     } else {
-      p.overrides.insert(p.overrides.end(), {"hand=null", "stages.ik=null", "stages.actuator=null"});
+      p.overrides.insert(p.overrides.end(),
+                         {"hand=null", "stages.ik=null", "stages.actuator=null"});
     }
     problems.push_back(std::move(p));
   }

@@ -93,7 +93,8 @@ Correlation correlate(const std::vector<std::vector<double>>& x,
   return c;
 }
 
-std::vector<std::vector<double>> primary_values(const ComparisonResult& result, std::size_t measure) {
+std::vector<std::vector<double>> primary_values(const ComparisonResult& result,
+                                                std::size_t measure) {
   const std::size_t P = result.spec.problems.size(), V = result.spec.variants.size();
   std::vector<std::vector<double>> out(P, std::vector<double>(V, kNaN));
   for (std::size_t p = 0; p < P; ++p) {
@@ -122,7 +123,8 @@ std::vector<std::vector<double>> hold_rates(const ComparisonResult& result) {
   return out;
 }
 
-std::vector<std::vector<double>> stage_times(const ComparisonResult& result, const std::string& stage) {
+std::vector<std::vector<double>> stage_times(const ComparisonResult& result,
+                                             const std::string& stage) {
   const std::size_t P = result.spec.problems.size(), V = result.spec.variants.size();
   std::vector<std::vector<double>> out(P, std::vector<double>(V, kNaN));
   for (std::size_t p = 0; p < P; ++p) {

@@ -90,8 +90,10 @@ std::string run_summary(const PlanResult& plan, const ExecutionResult& e, const 
                         const std::vector<WrittenFile>& files, std::size_t fields) {
   std::string out = fmt::format("plan         {}", plan.feasible ? "feasible" : "infeasible");
   if (!plan.forces.method_used.empty()) out += fmt::format(" ({})", plan.forces.method_used);
-  if (plan.index && !plan.index->primary.empty() && plan.index->scalars.count(plan.index->primary)) {
-    out += fmt::format("; {} = {:.6g}", plan.index->primary, plan.index->scalars.at(plan.index->primary));
+  if (plan.index && !plan.index->primary.empty() &&
+      plan.index->scalars.count(plan.index->primary)) {
+    out += fmt::format("; {} = {:.6g}", plan.index->primary,
+                       plan.index->scalars.at(plan.index->primary));
   }
   out += "\n";
   if (!plan.reason.empty()) out += fmt::format("reason       {}\n", plan.reason);

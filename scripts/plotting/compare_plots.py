@@ -443,7 +443,7 @@ def plot_time(plt, summary, total, stages):
     if use_log:
         bx.set_yscale("log")
     bx.set_xticks(range(len(stages)))
-    bx.set_xticklabels([n for n, _ in stages] or [], fontsize=9)
+    bx.set_xticklabels([n for n, _ in stages] or [], fontsize=9, rotation=30, ha="right")
     if not stages:
         bx.text(0.5, 0.5, "no timed stages in summary.json", transform=bx.transAxes, ha="center")
     bx.set_xlabel("stage")

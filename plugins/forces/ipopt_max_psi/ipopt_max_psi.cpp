@@ -38,25 +38,44 @@ constexpr double kAcceptRel = 1e-9;
 
 const char* status_text(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
-    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed: return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option: return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
-    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
-    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
-    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
-    case Ipopt::Internal_Error: return "Internal_Error";
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception:
+      return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory:
+      return "Insufficient_Memory";
+    case Ipopt::Internal_Error:
+      return "Internal_Error";
   }
   return "unknown Ipopt status";
 }
@@ -77,22 +96,36 @@ class IpoptMaxPsi final : public ForceDistributor {
  public:
   static constexpr ParamDecl kParams[] = {
       kMinNormalForceParam,
-      {.name = "tie_break", .type = ParamType::kString, .default_yaml = "central",
+      {.name = "tie_break",
+       .type = ParamType::kString,
+       .default_yaml = "central",
        .choices = "central|least_force",
        .doc = "secondary goal among the maximizers: central = one solve, ending near the "
               "analytic centre of the optimal set; least_force = a second solve minimizing "
               "sum n_i with Psi kept to 1e-10 relative (about twice the time)"},
-      {.name = "tolerance", .type = ParamType::kDouble, .default_yaml = "1e-10",
+      {.name = "tolerance",
+       .type = ParamType::kDouble,
+       .default_yaml = "1e-10",
        .min = 1e-300,
        .max = 1e-2,
        .doc = "Ipopt's tol and constr_viol_tol (N); the epigraph variable is in sqrt(N), so Psi "
               "comes out to about this, relative"},
-      {.name = "max_iter", .type = ParamType::kInt, .default_yaml = "200", .min = 1, .max = 10000,
+      {.name = "max_iter",
+       .type = ParamType::kInt,
+       .default_yaml = "200",
+       .min = 1,
+       .max = 10000,
        .doc = "Ipopt iteration limit per solve"},
-      {.name = "print_level", .type = ParamType::kInt, .default_yaml = "0", .min = 0, .max = 12,
+      {.name = "print_level",
+       .type = ParamType::kInt,
+       .default_yaml = "0",
+       .min = 0,
+       .max = 12,
        .doc = "Ipopt's print_level (0 = silent, 5 = Ipopt's usual iteration log, on stdout: "
               "it mixes with graspkit's own output, --json included)"},
-      {.name = "warm_start", .type = ParamType::kString, .default_yaml = "none",
+      {.name = "warm_start",
+       .type = ParamType::kString,
+       .default_yaml = "none",
        .choices = "none|pinv_polygon",
        .doc = "starting point: none = n_i = (n_min + f_max)/2, t_i = 0 projected onto "
               "equilibrium; pinv_polygon = the paper planner's forces (Eqs. 4-8) when they "

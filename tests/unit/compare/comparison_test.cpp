@@ -67,8 +67,10 @@ TEST(ComparisonSpec, ReadsTheTinyConfig) {
   const ComparisonSpec spec = load(kTiny);
   ASSERT_EQ(spec.variants.size(), 3u);
   EXPECT_EQ(spec.variants[0].name, "eq15");
-  EXPECT_EQ(spec.variants[0].overrides, std::vector<std::string>{"stages.forces.with={maximize_psi: false}"});
-  EXPECT_EQ(spec.variants[1].overrides, std::vector<std::string>{"stages.forces.with={maximize_psi: true}"});
+  EXPECT_EQ(spec.variants[0].overrides,
+            std::vector<std::string>{"stages.forces.with={maximize_psi: false}"});
+  EXPECT_EQ(spec.variants[1].overrides,
+            std::vector<std::string>{"stages.forces.with={maximize_psi: true}"});
   ASSERT_EQ(spec.problems.size(), 4u);
   EXPECT_EQ(spec.problems[0].name, "paper_pentagon");
   EXPECT_EQ(spec.problems[1].name, "random-s7-1");
@@ -88,16 +90,15 @@ TEST(ComparisonSpec, ErrorsNameTheKey) {
   EXPECT_THAT(error_of([] {
                 load_text("base: paper_pentagon.yaml\nmeasures: [{name: m, plugin: analytic}]\n");
               }),
-              HasSubstr("measures[0].plugin: 'analytic' is a graspkit.IkSolver; a measure needs an graspkit.IndexEvaluator"));
+              HasSubstr("measures[0].plugin: 'analytic' is a graspkit.IkSolver; a measure needs an "
+                        "graspkit.IndexEvaluator"));
   EXPECT_THAT(error_of([] {
                 load_text("base: paper_pentagon.yaml\nvariants: [{name: a, set: {}}, {name: a}]\n");
               }),
               HasSubstr("variants[1].name: 'a' is used twice"));
   EXPECT_THAT(error_of([] { load_text("base: paper_pentagon.yaml\nvariants: [{name: 'a b'}]\n"); }),
               HasSubstr("'a b' is not a name"));
-  EXPECT_THAT(error_of([] {
-                load_text("base: paper_pentagon.yaml\nsimulate: {samples: -1}\n");
-              }),
+  EXPECT_THAT(error_of([] { load_text("base: paper_pentagon.yaml\nsimulate: {samples: -1}\n"); }),
               HasSubstr("simulate.samples"));
   EXPECT_THAT(error_of([] {
                 load_text("base: paper_pentagon.yaml\nproblems: [{random_planar: {count: 0}}]\n");
@@ -109,10 +110,13 @@ TEST(ComparisonSpec, VariantFlagsKeepBracketsTogether) {
   const ComparisonVariant v =
       parse_variant_flag("off:stages.actuator.with.initial_offset=[0.001,0.002,0],grasp.phi=0.2");
   EXPECT_EQ(v.name, "off");
-  EXPECT_EQ(v.overrides, (std::vector<std::string>{"stages.actuator.with.initial_offset=[0.001,0.002,0]",
-                                                   "grasp.phi=0.2"}));
-  EXPECT_THAT(error_of([] { parse_variant_flag("nocolon"); }), HasSubstr("--variant nocolon: expected NAME:KEY=VALUE"));
-  EXPECT_THAT(error_of([] { parse_variant_flag("a:grasp.phi"); }), HasSubstr("'grasp.phi' is not KEY=VALUE"));
+  EXPECT_EQ(v.overrides,
+            (std::vector<std::string>{"stages.actuator.with.initial_offset=[0.001,0.002,0]",
+                                      "grasp.phi=0.2"}));
+  EXPECT_THAT(error_of([] { parse_variant_flag("nocolon"); }),
+              HasSubstr("--variant nocolon: expected NAME:KEY=VALUE"));
+  EXPECT_THAT(error_of([] { parse_variant_flag("a:grasp.phi"); }),
+              HasSubstr("'grasp.phi' is not KEY=VALUE"));
 }
 
 // Independent of the generator: every contact lies on an edge of its convex, counter-clockwise
@@ -186,7 +190,8 @@ TEST_F(TinyComparison, CellsEqualPlanningEachVariantAlone) {
       ASSERT_TRUE(cell.planned) << cell.reason;
       EXPECT_EQ(cell.feasible, plan.feasible);
       EXPECT_EQ(cell.normal_n, plan.forces.normal_n);
-      const auto margin = loader.create<IndexEvaluator>("contact_margin", spec_->measures[0].params);
+      const auto margin =
+          loader.create<IndexEvaluator>("contact_margin", spec_->measures[0].params);
       const IndexReport psi = margin->evaluate(plan.problem, plan.contacts, plan.forces);
       EXPECT_EQ(cell.measures[0].scalars.at("psi"), psi.scalars.at("psi"));
     }
@@ -199,7 +204,9 @@ TEST_F(TinyComparison, CellsEqualPlanningEachVariantAlone) {
 // (the paper prints -0.0229, -0.0223, 0.0283, 0.0279); Eq. 16's Psi is above Eq. 15's.
 TEST_F(TinyComparison, PaperProblemReproducesEqs15And16) {
   const double r = 0.012, k = 4.2e5;
-  auto target_x2 = [&](const CellResult& c) { return -0.0137 - (r - std::sqrt(c.normal_n[1] / k)); };
+  auto target_x2 = [&](const CellResult& c) {
+    return -0.0137 - (r - std::sqrt(c.normal_n[1] / k));
+  };
   auto target_y3 = [&](const CellResult& c) { return 0.0193 + (r - std::sqrt(c.normal_n[2] / k)); };
   const CellResult& eq15 = one_->cell(0, 0);
   const CellResult& eq16 = one_->cell(0, 1);
@@ -225,7 +232,8 @@ TEST_F(TinyComparison, TwoThreadsGiveTheSameFiles) {
   test::TempDir a, b;
   write_comparison(*one_, a.path());
   write_comparison(two, b.path());
-  for (const char* file : {"cells.csv", "psi.csv", "epsilon.csv", "kept.csv", "kept_vs_error.csv", "curves.csv"}) {
+  for (const char* file :
+       {"cells.csv", "psi.csv", "epsilon.csv", "kept.csv", "kept_vs_error.csv", "curves.csv"}) {
     const std::string text = read(a.path() / file);
     EXPECT_GT(text.size(), 50u) << file;
     EXPECT_EQ(text, read(b.path() / file)) << file;
@@ -295,7 +303,8 @@ TEST(ComparisonRun, SimulatedPoseErrorsAreSeededAndBounded) {
 }
 
 TEST(ComparisonStats, QuantilesAndCorrelations) {
-  // numpy.percentile([4, 1, 3, 2, nan-free]) with linear interpolation: q1 1.75, median 2.5, q3 3.25.
+  // numpy.percentile([4, 1, 3, 2, nan-free]) with linear interpolation: q1 1.75, median 2.5,
+  // q3 3.25.
   const Summary s = summarize({4, 1, 3, std::nan(""), 2});
   EXPECT_EQ(s.count, 4u);
   EXPECT_DOUBLE_EQ(s.median, 2.5);

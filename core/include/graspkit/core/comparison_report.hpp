@@ -30,9 +30,11 @@ Correlation correlate(const std::vector<std::vector<double>>& x,
 
 // [problem][variant] of a measure's primary scalar (NaN where missing), of the simulated hold
 // rate, and of a stage's median time.
-std::vector<std::vector<double>> primary_values(const ComparisonResult& result, std::size_t measure);
+std::vector<std::vector<double>> primary_values(const ComparisonResult& result,
+                                                std::size_t measure);
 std::vector<std::vector<double>> hold_rates(const ComparisonResult& result);
-std::vector<std::vector<double>> stage_times(const ComparisonResult& result, const std::string& stage);
+std::vector<std::vector<double>> stage_times(const ComparisonResult& result,
+                                             const std::string& stage);
 
 // The measure whose primary scalar is `primary` (e.g. "psi", "kept_fraction"), if any.
 std::optional<std::size_t> measure_with_primary(const ComparisonResult& result,

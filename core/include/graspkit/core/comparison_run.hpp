@@ -25,14 +25,15 @@ struct MeasureValue {
 
 struct CellResult {
   bool done = false;
-  std::string error;     // the cell's pipeline could not be built or a plugin threw
-  bool planned = false;  // contacts and forces succeeded: the measures apply
-  bool feasible = false; // the whole pipeline succeeded (IK and collision too, with a hand)
-  std::string reason;    // why not feasible
+  std::string error;      // the cell's pipeline could not be built or a plugin threw
+  bool planned = false;   // contacts and forces succeeded: the measures apply
+  bool feasible = false;  // the whole pipeline succeeded (IK and collision too, with a hand)
+  std::string reason;     // why not feasible
   std::string method_used;
   std::vector<double> normal_n, tangential_n;
   std::vector<MeasureValue> measures;  // per spec measure (empty when not planned)
   std::vector<double> kept_sweep;      // per sweep level (empty when not planned)
+  double sweep_phi_rad = 0.0;          // the sweep's rotation bound for this problem
   // Median over the repeats of each stage's time in s, in the pipeline's order; "total" is the
   // whole plan; "measure.<name>" each measure (timed once).
   std::vector<std::pair<std::string, double>> time_s;

@@ -1,8 +1,8 @@
 #pragma once
 // What `graspkit compare` runs: variants (pipeline config overrides) x problems (pipeline configs,
 // possibly generated), judged by measures (index plugins every variant's plan is evaluated with),
-// optionally simulated under sampled pose errors. Read from a comparison config (docs/comparison.md)
-// or made from one pipeline config plus --variant flags.
+// optionally simulated under sampled pose errors. Read from a comparison config
+// (docs/comparison.md) or made from one pipeline config plus --variant flags.
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
@@ -55,15 +55,15 @@ struct SimulationTrials {
 };
 
 struct ComparisonSpec {
-  std::string name;                  // the comparison config's stem
-  std::filesystem::path file;        // the comparison (or pipeline) config
+  std::string name;            // the comparison config's stem
+  std::filesystem::path file;  // the comparison (or pipeline) config
   std::vector<ComparisonVariant> variants;
   std::vector<ComparisonProblem> problems;
   std::vector<ComparisonMeasure> measures;
   ErrorSweep sweep;
   SimulationTrials simulate;
-  std::int64_t repeats = 1;         // plans per cell; times are medians over them
-  std::string curves_problem;       // Fig. 5-style curves are kept for this problem ("" none)
+  std::int64_t repeats = 1;    // plans per cell; times are medians over them
+  std::string curves_problem;  // Fig. 5-style curves are kept for this problem ("" none)
 };
 
 // The measures used when a config names none: contact_margin (psi), ferrari_canny (epsilon),

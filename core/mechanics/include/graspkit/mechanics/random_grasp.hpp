@@ -23,6 +23,6 @@ struct RandomPlanarGrasp {
 // Draws until `count` grasps are in force closure under friction `mu`; the same (count, seed, mu)
 // gives the same grasps.
 [[nodiscard]] std::vector<RandomPlanarGrasp> random_force_closure_grasps(std::size_t count,
-                                                                        unsigned seed, double mu);
+                                                                         unsigned seed, double mu);
 
 }  // namespace graspkit::mechanics
