@@ -2,7 +2,10 @@
 // the error sweep, the curves), the JSON summary and the OMPL benchmark log.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 
 #include "graspkit/core/atomic_file.hpp"
 #include "graspkit/core/comparison_report.hpp"
@@ -41,26 +44,32 @@ std::string wide_csv(const ComparisonResult& r, const std::vector<std::vector<do
 }
 
 // One row per done cell with every value but the times (so it is the same for any thread count).
+// A measure's values as columns: its scalars, and each per-contact list as key_1, key_2, ...
+std::map<std::string, double> measure_columns(const MeasureValue& m) {
+  std::map<std::string, double> columns(m.scalars.begin(), m.scalars.end());
+  for (const auto& [key, values] : m.per_contact) {
+    for (std::size_t i = 0; i < values.size(); ++i)
+      columns[fmt::format("{}_{}", key, i + 1)] = values[i];
+  }
+  return columns;
+}
+
 std::string cells_csv(const ComparisonResult& r) {
   std::size_t forces = 0;
-  std::vector<std::vector<std::string>> scalars(r.spec.measures.size());
+  std::vector<std::set<std::string>> names(r.spec.measures.size());  // sorted, every cell's
   for (const CellResult& c : r.cells) {
     forces = std::max(forces, c.normal_n.size());
     for (std::size_t m = 0; m < c.measures.size(); ++m) {
-      for (const auto& [name, value] : c.measures[m].scalars) {
-        if (std::find(scalars[m].begin(), scalars[m].end(), name) == scalars[m].end())
-          scalars[m].push_back(name);
-      }
+      for (const auto& [name, value] : measure_columns(c.measures[m])) names[m].insert(name);
     }
   }
-  for (auto& s : scalars) std::sort(s.begin(), s.end());
   std::vector<std::string> header{"problem",  "variant", "planned",
                                   "feasible", "reason",  "method_used"};
   for (std::size_t i = 0; i < forces; ++i) header.push_back(fmt::format("n{}_N", i + 1));
   for (std::size_t i = 0; i < forces; ++i) header.push_back(fmt::format("t{}_N", i + 1));
-  for (std::size_t m = 0; m < scalars.size(); ++m) {
+  for (std::size_t m = 0; m < names.size(); ++m) {
     header.push_back(r.spec.measures[m].name + ".status");
-    for (const auto& s : scalars[m]) header.push_back(r.spec.measures[m].name + "." + s);
+    for (const auto& name : names[m]) header.push_back(r.spec.measures[m].name + "." + name);
   }
   for (double t : r.spec.sweep.translations_m) header.push_back(fmt::format("kept_at_{:g}_m", t));
   const bool sim = r.spec.simulate.samples > 0;
@@ -73,17 +82,19 @@ std::string cells_csv(const ComparisonResult& r) {
       std::vector<std::string> row{r.spec.problems[p].name, r.spec.variants[v].name,
                                    c.planned ? "1" : "0",   c.feasible ? "1" : "0",
                                    field(c.reason),         field(c.method_used)};
-      for (std::size_t i = 0; i < forces; ++i)
+      for (std::size_t i = 0; i < forces; ++i) {
         row.push_back(i < c.normal_n.size() ? num(c.normal_n[i]) : "");
-      for (std::size_t i = 0; i < forces; ++i)
+      }
+      for (std::size_t i = 0; i < forces; ++i) {
         row.push_back(i < c.tangential_n.size() ? num(c.tangential_n[i]) : "");
-      for (std::size_t m = 0; m < scalars.size(); ++m) {
-        const MeasureValue* mv = m < c.measures.size() ? &c.measures[m] : nullptr;
-        row.push_back(mv ? to_string(mv->status) : "");
-        for (const auto& s : scalars[m]) {
-          const auto it =
-              mv ? mv->scalars.find(s) : std::map<std::string, double>::const_iterator{};
-          row.push_back(mv && it != mv->scalars.end() ? num(it->second) : "");
+      }
+      for (std::size_t m = 0; m < names.size(); ++m) {
+        const bool has = m < c.measures.size();
+        row.push_back(has ? to_string(c.measures[m].status) : "");
+        const auto columns = has ? measure_columns(c.measures[m]) : std::map<std::string, double>{};
+        for (const auto& name : names[m]) {
+          const auto it = columns.find(name);
+          row.push_back(it != columns.end() ? num(it->second) : "");
         }
       }
       for (std::size_t k = 0; k < r.spec.sweep.translations_m.size(); ++k) {

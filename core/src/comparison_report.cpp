@@ -84,7 +84,8 @@ json cell_json(const ComparisonResult& r, std::size_t p, std::size_t v) {
     measures[r.spec.measures[m].name] = {{"status", to_string(c.measures[m].status)},
                                          {"reason", c.measures[m].reason},
                                          {"primary", c.measures[m].primary},
-                                         {"scalars", c.measures[m].scalars}};
+                                         {"scalars", c.measures[m].scalars},
+                                         {"per_contact", c.measures[m].per_contact}};
   }
   json times = json::object();
   for (const auto& [stage, s] : c.time_s) times[stage] = s;

@@ -195,7 +195,8 @@ CellResult run_cell(const ComparisonSpec& spec, const PluginLoader& loader, Work
       cell.time_s.emplace_back(
           "measure." + spec.measures[m].name,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-      cell.measures.push_back({report.status, report.reason, report.primary, report.scalars});
+      cell.measures.push_back(
+          {report.status, report.reason, report.primary, report.scalars, report.per_contact});
       if (p.name == spec.curves_problem && !cell.curve &&
           spec.measures[m].plugin == "contact_margin" && !report.curves.empty()) {
         cell.curve = report.curves.front();
@@ -331,7 +332,9 @@ ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& 
       if (!failure) failure = std::current_exception();
     }
   };
-  {
+  if (threads == 1) {
+    worker();  // on the caller's thread: its CPU time is the comparison's (benchmarks)
+  } else {
     std::vector<std::jthread> pool;
     for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
   }

@@ -33,3 +33,12 @@ target_link_libraries(bench_sim PRIVATE graspkit::core benchmark::benchmark gras
 add_dependencies(bench_sim graspkit_actuator_sim graspkit_fixed graspkit_pinv_polygon
                  graspkit_contact_margin graspkit_ik_analytic)
 add_test(NAME bench.sim_smoke COMMAND bench_sim --benchmark_min_time=0.001)
+
+# graspkit compare (issue 9): one cell of the headline experiment per planner.
+add_executable(bench_compare bench_compare.cpp)
+target_compile_definitions(bench_compare PRIVATE GRASPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_compare PRIVATE graspkit::core benchmark::benchmark graspkit_warnings)
+add_dependencies(bench_compare graspkit_fixed graspkit_pinv_polygon graspkit_exact_max_psi
+                 graspkit_ipopt_max_psi graspkit_nlopt_max_psi graspkit_contact_margin
+                 graspkit_ferrari_canny graspkit_monte_carlo_contact graspkit_ik_analytic)
+add_test(NAME bench.compare_smoke COMMAND bench_compare --benchmark_min_time=0.001)

@@ -21,6 +21,7 @@ struct MeasureValue {
   std::string reason;
   std::string primary;
   std::map<std::string, double> scalars;
+  std::map<std::string, std::vector<double>> per_contact;  // e.g. contact_margin's phi per finger
 };
 
 struct CellResult {
