@@ -1,6 +1,7 @@
 // The results folder of a comparison: CSVs (one per measure, per stage time, the long cell table,
 // the error sweep, the curves), the JSON summary and the OMPL benchmark log.
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -146,26 +147,61 @@ std::string curves_csv(const ComparisonResult& r) {
 
 std::string comparison_ompl_log(const ComparisonResult& result);  // comparison_ompl.cpp
 
+void check_results_dir(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) {
+    const fs::path parent = fs::absolute(dir).parent_path();
+    fs::create_directories(parent, ec);
+    if (ec)
+      throw std::runtime_error("--output " + dir.string() + ": cannot create " + parent.string() +
+                               ": " + ec.message());
+    return;
+  }
+  if (!fs::is_directory(dir))
+    throw std::runtime_error("--output " + dir.string() + ": exists and is not a folder");
+  if (!fs::is_empty(dir) && !fs::exists(dir / "summary.json")) {
+    throw std::runtime_error(
+        "--output " + dir.string() +
+        ": exists and is not a graspkit compare results folder (no summary.json); "
+        "give a new or empty folder");
+  }
+}
+
 std::vector<std::filesystem::path> write_comparison(const ComparisonResult& r,
                                                     const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
-  std::vector<std::filesystem::path> written;
-  auto write = [&](const std::string& name, const std::string& text) {
-    write_file_atomically(dir / name, text);
-    written.push_back(dir / name);
-  };
-  write("cells.csv", cells_csv(r));
-  for (std::size_t m = 0; m < r.spec.measures.size(); ++m) {
-    write(r.spec.measures[m].name + ".csv", wide_csv(r, primary_values(r, m)));
+  namespace fs = std::filesystem;
+  check_results_dir(dir);
+  // The files go to a sibling folder first, which then replaces `dir` in one rename: a reader
+  // never sees a mix of this run's files and an older run's.
+  const fs::path staging = fs::path(dir.string() + ".partial-" + std::to_string(::getpid()));
+  fs::remove_all(staging);
+  fs::create_directories(staging);
+  std::vector<fs::path> written;
+  try {
+    auto write = [&](const std::string& name, const std::string& text) {
+      write_file_atomically(staging / name, text);
+      written.push_back(dir / name);
+    };
+    write("cells.csv", cells_csv(r));
+    for (std::size_t m = 0; m < r.spec.measures.size(); ++m) {
+      write(r.spec.measures[m].name + ".csv", wide_csv(r, primary_values(r, m)));
+    }
+    if (r.spec.simulate.samples > 0) write("sim_hold_rate.csv", wide_csv(r, hold_rates(r)));
+    for (const std::string& stage : r.timed_stages()) {
+      write("time_" + stage + ".csv", wide_csv(r, stage_times(r, stage)));
+    }
+    if (!r.spec.sweep.translations_m.empty()) write("kept_vs_error.csv", sweep_csv(r));
+    if (!r.spec.curves_problem.empty()) write("curves.csv", curves_csv(r));
+    if (const std::string log = comparison_ompl_log(r); !log.empty()) write("benchmark.log", log);
+    write("summary.json", comparison_json(r));
+    if (fs::exists(dir)) fs::remove_all(dir);  // empty, or an older results folder
+    fs::rename(staging, dir);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(staging, ignored);
+    throw;
   }
-  if (r.spec.simulate.samples > 0) write("sim_hold_rate.csv", wide_csv(r, hold_rates(r)));
-  for (const std::string& stage : r.timed_stages()) {
-    write("time_" + stage + ".csv", wide_csv(r, stage_times(r, stage)));
-  }
-  if (!r.spec.sweep.translations_m.empty()) write("kept_vs_error.csv", sweep_csv(r));
-  if (!r.spec.curves_problem.empty()) write("curves.csv", curves_csv(r));
-  if (const std::string log = comparison_ompl_log(r); !log.empty()) write("benchmark.log", log);
-  write("summary.json", comparison_json(r));
   return written;
 }
 

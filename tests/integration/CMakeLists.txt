@@ -117,3 +117,7 @@ add_test(NAME scripts.plot_compare
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/plot_compare.sh" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(scripts.plot_compare PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77
                      PASS_REGULAR_EXPRESSION "6 PNGs, optional plots skipped")
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/compare/not_results")
+file(TOUCH "${CMAKE_CURRENT_BINARY_DIR}/compare/not_results/notes.txt")
+graspkit_cli_test(compare_output_not_results 3 "--output .*not_results: exists and is not a graspkit compare results folder"
+                  compare ${cfg}/compare_tiny.yaml --output ${CMAKE_CURRENT_BINARY_DIR}/compare/not_results)

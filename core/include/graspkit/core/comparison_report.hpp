@@ -43,7 +43,12 @@ std::optional<std::size_t> measure_with_primary(const ComparisonResult& result,
 std::string comparison_table(const ComparisonResult& result);
 std::string comparison_json(const ComparisonResult& result);
 
-// Writes every file into `dir` (created), each atomically; returns the paths written.
+// Throws std::runtime_error (naming --output) unless `dir` can take a results folder: it does not
+// exist (its parent is created), is empty, or holds an older one (it has a summary.json).
+void check_results_dir(const std::filesystem::path& dir);
+
+// Writes every file into a sibling staging folder, then renames it to `dir`, replacing an older
+// results folder there; returns the paths written (in `dir`).
 std::vector<std::filesystem::path> write_comparison(const ComparisonResult& result,
                                                     const std::filesystem::path& dir);
 
