@@ -117,7 +117,10 @@ add_test(NAME scripts.plot_compare
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/plot_compare.sh" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(scripts.plot_compare PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77
                      PASS_REGULAR_EXPRESSION "6 PNGs, optional plots skipped")
-file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/compare/not_results")
-file(TOUCH "${CMAKE_CURRENT_BINARY_DIR}/compare/not_results/notes.txt")
-graspkit_cli_test(compare_output_not_results 3 "--output .*not_results: exists and is not a graspkit compare results folder"
-                  compare ${cfg}/compare_tiny.yaml --output ${CMAKE_CURRENT_BINARY_DIR}/compare/not_results)
+# A folder with other files in it is refused before any work (made by the test itself).
+set(not_results "${CMAKE_CURRENT_BINARY_DIR}/compare_not_results")
+add_test(NAME cli.compare_output_not_results
+         COMMAND sh -c "mkdir -p '${not_results}' && touch '${not_results}/notes.txt' && exec \"$0\" \"$@\""
+                 "${expect}" 3 "--output .*compare_not_results: exists and is not a graspkit compare results folder"
+                 -- $<TARGET_FILE:graspkit_app> compare ${cfg}/compare_tiny.yaml --output ${not_results})
+set_tests_properties(cli.compare_output_not_results PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH=")
