@@ -1,5 +1,6 @@
 #include "graspkit/herkulex/codec.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -49,8 +50,13 @@ Bytes encode(std::uint8_t id, std::uint8_t cmd, std::span<const std::uint8_t> da
                                 " bytes is longer than " + std::to_string(kMaxPacketSize));
   }
   const auto [cs1, cs2] = checksums(static_cast<std::uint8_t>(size), id, cmd, data);
-  Bytes out{kHeader, kHeader, static_cast<std::uint8_t>(size), id, cmd, cs1, cs2};
-  out.insert(out.end(), data.begin(), data.end());
+  // Sized once and filled in place: growing a 7-byte vector by insert() trips a false
+  // -Warray-bounds in GCC 12 at -O3 (the release preset).
+  Bytes out(size);
+  const std::uint8_t head[kMinPacketSize] = {
+      kHeader, kHeader, static_cast<std::uint8_t>(size), id, cmd, cs1, cs2};
+  std::copy(std::begin(head), std::end(head), out.begin());
+  std::copy(data.begin(), data.end(), out.begin() + kMinPacketSize);
   return out;
 }
 
