@@ -18,7 +18,7 @@ namespace graspkit::cli {
 namespace {
 
 // On a terminal one line redrawn in place; otherwise a line every tenth of the work, so logs stay
-// short.
+// short. Called after each cell, one call at a time.
 class ProgressBar {
  public:
   ProgressBar(std::size_t variants, bool enabled)
@@ -34,6 +34,9 @@ class ProgressBar {
     last_tenth_ = tenth;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    // A terminal is redrawn at most ten times a second.
+    if (tty_ && done != total && elapsed - last_draw_s_ < 0.1) return;
+    last_draw_s_ = elapsed;
     const double eta =
         done ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
     constexpr std::size_t kWidth = 30;
@@ -54,6 +57,7 @@ class ProgressBar {
   std::size_t variants_;
   bool enabled_, tty_;
   std::size_t last_tenth_ = 0;
+  double last_draw_s_ = -1.0;
   std::chrono::steady_clock::time_point start_;
 };
 
