@@ -7,8 +7,8 @@
 #include "graspkit/core/did_you_mean.hpp"
 #include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/plugin_error.hpp"
-#include "graspkit/core/stage_guard.hpp"
 #include "graspkit/core/problem_config.hpp"
+#include "graspkit/core/stage_guard.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/kinematics/forward.hpp"
 #include "graspkit/kinematics/hand_loader.hpp"
@@ -32,26 +32,55 @@ constexpr StageSpec kStages[] = {
 };
 
 constexpr ParamDecl kHandKeys[] = {
-    {.name = "model", .type = ParamType::kString, .default_yaml = nullptr,
+    {.name = "model",
+     .type = ParamType::kString,
+     .default_yaml = nullptr,
      .doc = "hand YAML (names the URDF, the finger chains, fingertips, servos), relative to the "
             "config"},
-    {.name = "palm_pose", .type = ParamType::kString, .default_yaml = "fixed",
+    {.name = "palm_pose",
+     .type = ParamType::kString,
+     .default_yaml = "fixed",
      .choices = "fixed|auto",
      .doc = "fixed: palm_xyz and palm_rpy; auto: search palm yaw and height (docs/hand.md)"},
-    {.name = "palm_xyz", .type = ParamType::kVector, .default_yaml = "[]", .unit = "m",
+    {.name = "palm_xyz",
+     .type = ParamType::kVector,
+     .default_yaml = "[]",
+     .unit = "m",
      .doc = "position of the palm frame H in the object frame O (palm_pose: fixed)"},
-    {.name = "palm_rpy", .type = ParamType::kVector, .default_yaml = "[0, 0, 0]", .unit = "rad",
+    {.name = "palm_rpy",
+     .type = ParamType::kVector,
+     .default_yaml = "[0, 0, 0]",
+     .unit = "rad",
      .doc = "roll, pitch, yaw of H in O (fixed axes x, y, z): R_OH = Rz(yaw) Ry(pitch) Rx(roll)"},
-    {.name = "search_yaw_step", .type = ParamType::kDouble, .default_yaml = "0.0872664626",
-     .unit = "rad", .min = 1e-3, .max = 6.2832, .doc = "palm_pose auto: yaw grid step over [-pi, pi)"},
-    {.name = "search_height", .type = ParamType::kVector, .default_yaml = "[0.05, 0.25]",
-     .unit = "m", .doc = "palm_pose auto: [lowest, highest] palm origin above z = 0 of O"},
-    {.name = "search_height_step", .type = ParamType::kDouble, .default_yaml = "0.0025",
-     .unit = "m", .min = 1e-4, .max = 1.0, .doc = "palm_pose auto: height grid step"},
-    {.name = "clearance", .type = ParamType::kDouble, .default_yaml = "0.0005", .unit = "m",
-     .min = 0.0, .max = 0.1,
+    {.name = "search_yaw_step",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.0872664626",
+     .unit = "rad",
+     .min = 1e-3,
+     .max = 6.2832,
+     .doc = "palm_pose auto: yaw grid step over [-pi, pi)"},
+    {.name = "search_height",
+     .type = ParamType::kVector,
+     .default_yaml = "[0.05, 0.25]",
+     .unit = "m",
+     .doc = "palm_pose auto: [lowest, highest] palm origin above z = 0 of O"},
+    {.name = "search_height_step",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.0025",
+     .unit = "m",
+     .min = 1e-4,
+     .max = 1.0,
+     .doc = "palm_pose auto: height grid step"},
+    {.name = "clearance",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.0005",
+     .unit = "m",
+     .min = 0.0,
+     .max = 0.1,
      .doc = "smallest gap between the object and any link but the fingertips"},
-    {.name = "support_plane", .type = ParamType::kBool, .default_yaml = "true",
+    {.name = "support_plane",
+     .type = ParamType::kBool,
+     .default_yaml = "true",
      .doc = "the object stands on a table at z = 0 of O: no link may go below it"},
 };
 
@@ -80,8 +109,8 @@ std::shared_ptr<Interface> make_stage(const Config& config, const PluginLoader& 
   }
   const YAML::Node plugin_node = node["plugin"];
   if (!plugin_node.IsDefined() || !plugin_node.IsScalar()) {
-    config.fail(node, path + ".plugin", "missing: the name of a " +
-                                            std::string(spec.interface_name) + " plugin");
+    config.fail(node, path + ".plugin",
+                "missing: the name of a " + std::string(spec.interface_name) + " plugin");
   }
   const std::string name = plugin_node.Scalar();
   const std::string at = config.where(plugin_node, path + ".plugin") + ": " + path + ".plugin: ";
@@ -136,8 +165,8 @@ class StageClock {
   explicit StageClock(std::vector<StageTiming>& out, std::string stage)
       : out_(out), stage_(std::move(stage)), start_(std::chrono::steady_clock::now()) {}
   ~StageClock() {
-    out_.push_back({stage_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
-                                .count()});
+    out_.push_back(
+        {stage_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count()});
   }
 
  private:
@@ -167,7 +196,8 @@ std::shared_ptr<const RankingStages> make_ranking(const Config& config, const Pl
 
 }  // namespace
 
-std::vector<Eigen::Vector3d> fingertip_targets(const FingertipModel& tip, const ContactSet& contacts,
+std::vector<Eigen::Vector3d> fingertip_targets(const FingertipModel& tip,
+                                               const ContactSet& contacts,
                                                const std::vector<double>& normal_n,
                                                std::vector<double>* deformation_m) {
   std::vector<Eigen::Vector3d> targets;
@@ -222,7 +252,8 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
       contacts_ = make_stage<ContactSelector>(config, loader, spec, node, stages_);
       ranking_ = make_ranking(config, loader, node, stages_);
     }
-    if (name == "forces") forces_ = make_stage<ForceDistributor>(config, loader, spec, node, stages_);
+    if (name == "forces")
+      forces_ = make_stage<ForceDistributor>(config, loader, spec, node, stages_);
     if (name == "index") index_ = make_stage<IndexEvaluator>(config, loader, spec, node, stages_);
     if (name == "ik") ik_ = make_stage<IkSolver>(config, loader, spec, node, stages_);
     if (name == "actuator") actuator_ = make_stage<Actuator>(config, loader, spec, node, stages_);
@@ -246,11 +277,13 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
     if (palm_auto_) {
       if (!ik_) config.fail(hand["palm_pose"], "hand.palm_pose", "auto needs an ik stage");
       if (hand["palm_xyz"].IsDefined() && !hand["palm_xyz"].IsNull()) {
-        config.fail(hand["palm_xyz"], "hand.palm_xyz", "is searched with palm_pose: auto; remove it");
+        config.fail(hand["palm_xyz"], "hand.palm_xyz",
+                    "is searched with palm_pose: auto; remove it");
       }
       const std::vector<double>& h = params.get_vector("search_height");
       if (h.size() != 2 || !(h[0] < h[1])) {
-        config.fail(hand["search_height"], "hand.search_height", "needs [lowest, highest], lowest < highest");
+        config.fail(hand["search_height"], "hand.search_height",
+                    "needs [lowest, highest], lowest < highest");
       }
       palm_search_.yaw_step_rad = params.get_double("search_yaw_step");
       palm_search_.height_min_m = h[0];
@@ -270,8 +303,8 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
     HandCollisionOptions collision;
     collision.clearance_m = params.get_double("clearance");
     collision.support_plane = params.get_bool("support_plane");
-    collision_ = std::make_shared<const HandCollisionChecker>(*loaded, object_surface(problem_),
-                                                              collision);
+    collision_ =
+        std::make_shared<const HandCollisionChecker>(*loaded, object_surface(problem_), collision);
   }
 }
 
@@ -305,13 +338,14 @@ PlanResult Pipeline::plan() const {
   }
   if (result.selection.status != StageStatus::kOk || result.selection.candidates.empty()) {
     result.reason = "contacts: " + (result.selection.reason.empty() ? std::string("no candidates")
-                                                                     : result.selection.reason);
+                                                                    : result.selection.reason);
     return result;
   }
   result.contacts = result.selection.candidates.front();
   {
     StageClock clock(result.timing, "forces");
-    result.forces = guarded(stage("forces"), [&] { return forces_->distribute(problem_, result.contacts); });
+    result.forces =
+        guarded(stage("forces"), [&] { return forces_->distribute(problem_, result.contacts); });
   }
   if (result.forces.status != StageStatus::kOk) {
     result.reason = "forces: " + result.forces.reason;
@@ -324,8 +358,8 @@ PlanResult Pipeline::plan() const {
   }
   if (index_) {
     StageClock clock(result.timing, "index");
-    result.index = guarded(stage("index"),
-                           [&] { return index_->evaluate(problem_, result.contacts, result.forces); });
+    result.index = guarded(
+        stage("index"), [&] { return index_->evaluate(problem_, result.contacts, result.forces); });
   }
   if (hand_) {
     result.hand_name = hand_->name;
@@ -355,7 +389,8 @@ PlanResult Pipeline::plan() const {
       IkRequest request;
       request.hand = hand_;
       const Eigen::Isometry3d X_HO = X_OH_.inverse();
-      for (const Eigen::Vector3d& p_OF : result.fingertip_targets_O) request.p_HF_targets.push_back(X_HO * p_OF);
+      for (const Eigen::Vector3d& p_OF : result.fingertip_targets_O)
+        request.p_HF_targets.push_back(X_HO * p_OF);
       result.ik = guarded(stage("ik"), [&] { return ik_->solve(request); });
     }
     if (result.ik->status != StageStatus::kOk) {
@@ -376,7 +411,8 @@ PlanResult Pipeline::plan() const {
           finger, std::span<const double>(result.ik->q_rad)
                       .subspan(kinematics::joint_offset(*hand_, f), finger.joints.size()));
       std::vector<Eigen::Vector3d> points;
-      for (const Eigen::Isometry3d& X_HJ : pose.X_HJ) points.push_back(result.X_OH * X_HJ.translation());
+      for (const Eigen::Isometry3d& X_HJ : pose.X_HJ)
+        points.push_back(result.X_OH * X_HJ.translation());
       points.push_back(result.X_OH * pose.p_HF);
       result.finger_points_O.push_back(std::move(points));
     }

@@ -37,10 +37,10 @@ struct ParamDecl {
   ParamType type = ParamType::kDouble;
   // The default as YAML text ("true", "0.5", "balance", "[]"); nullptr means required.
   const char* default_yaml = nullptr;
-  const char* unit = "";      // SI unit, "" for dimensionless
-  double min = -kNoLimit;     // inclusive; applies to every number of a kInt/kDouble/kVector/kMatrix
-  double max = kNoLimit;      // inclusive
-  const char* choices = "";   // kString only: "none|balance"; "" means any string
+  const char* unit = "";     // SI unit, "" for dimensionless
+  double min = -kNoLimit;    // inclusive; applies to every number of a kInt/kDouble/kVector/kMatrix
+  double max = kNoLimit;     // inclusive
+  const char* choices = "";  // kString only: "none|balance"; "" means any string
   const char* doc = "";
 };
 

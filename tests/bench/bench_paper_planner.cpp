@@ -12,8 +12,8 @@
 #include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/pipeline.hpp"
 #include "graspkit/mechanics/contact_margin.hpp"
-#include "graspkit/mechanics/max_psi_exact.hpp"
 #include "graspkit/mechanics/equilibrium.hpp"
+#include "graspkit/mechanics/max_psi_exact.hpp"
 #include "graspkit/mechanics/pinv_polygon.hpp"
 
 namespace gm = graspkit::mechanics;
@@ -140,13 +140,15 @@ void register_planner_benchmarks(const graspkit::PluginLoader& loader) {
       std::fprintf(stderr, "skipping planner %s: %s\n", name, e.what());
       continue;
     }
+    benchmark::RegisterBenchmark((std::string("BM_Planner/") + name + "/paper").c_str(),
+                                 [planner](benchmark::State& state) {
+                                   const graspkit::ContactSet set = contact_set(paper_contacts());
+                                   for (auto _ : state)
+                                     benchmark::DoNotOptimize(planner->distribute(problem, set));
+                                 });
     benchmark::RegisterBenchmark(
-        (std::string("BM_Planner/") + name + "/paper").c_str(), [planner](benchmark::State& state) {
-          const graspkit::ContactSet set = contact_set(paper_contacts());
-          for (auto _ : state) benchmark::DoNotOptimize(planner->distribute(problem, set));
-        });
-    benchmark::RegisterBenchmark(
-        (std::string("BM_Planner/") + name + "/random").c_str(), [planner](benchmark::State& state) {
+        (std::string("BM_Planner/") + name + "/random").c_str(),
+        [planner](benchmark::State& state) {
           std::vector<graspkit::ContactSet> sets;
           for (const auto& c : random_set()) sets.push_back(contact_set(c));
           std::size_t i = 0;

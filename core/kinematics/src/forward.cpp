@@ -36,11 +36,11 @@ FingerPose forward_kinematics(const FingerModel& finger, std::span<const double>
   check_size(finger, q);
   FingerPose pose;
   pose.X_HJ.resize(finger.joints.size());
-  pose.p_HF = walk(finger, q, [&](std::size_t k, const Eigen::Matrix3d& R,
-                                  const Eigen::Vector3d& t) {
-    pose.X_HJ[k].linear() = R;
-    pose.X_HJ[k].translation() = t;
-  });
+  pose.p_HF =
+      walk(finger, q, [&](std::size_t k, const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
+        pose.X_HJ[k].linear() = R;
+        pose.X_HJ[k].translation() = t;
+      });
   return pose;
 }
 
@@ -148,7 +148,8 @@ double descend_within_limits(const FingerModel& finger, const Eigen::Vector3d& p
       const double c_trial = r_trial.squaredNorm();
       if (c_trial < cost) {
         double moved = 0;
-        for (std::size_t k = 0; k < q.size(); ++k) moved = std::max(moved, std::abs(trial[k] - q[k]));
+        for (std::size_t k = 0; k < q.size(); ++k)
+          moved = std::max(moved, std::abs(trial[k] - q[k]));
         std::copy(trial.begin(), trial.end(), q.begin());
         cost = c_trial;
         lambda = std::max(lambda / 4, 1e-12);

@@ -43,7 +43,7 @@ using Cplx = std::complex<double>;
 using Q3 = std::array<double, 3>;
 
 struct PlanarFinger {
-  Eigen::Isometry3d X_AH;  // H -> A
+  Eigen::Isometry3d X_AH;   // H -> A
   Eigen::Vector3d x, y, z;  // basis of A
   double e = 0;             // lateral offset along y
   Cplx o2, c23, c3t;        // planar geometry at q2 = q3 = 0
@@ -163,15 +163,25 @@ double dist2(const Q3& a, const double* b) {
 class AnalyticIk final : public IkSolver {
  public:
   static constexpr ParamDecl kParams[] = {
-      {.name = "reach_tolerance", .type = ParamType::kDouble, .default_yaml = "1e-6", .unit = "m",
-       .min = 0.0, .max = 1.0,
+      {.name = "reach_tolerance",
+       .type = ParamType::kDouble,
+       .default_yaml = "1e-6",
+       .unit = "m",
+       .min = 0.0,
+       .max = 1.0,
        .doc = "a finger is reachable when |FK(q) - target| is at most this"},
-      {.name = "structure_tolerance", .type = ParamType::kDouble, .default_yaml = "1e-9",
-       .min = 0.0, .max = 0.1,
+      {.name = "structure_tolerance",
+       .type = ParamType::kDouble,
+       .default_yaml = "1e-9",
+       .min = 0.0,
+       .max = 0.1,
        .doc = "largest |a1.a2| and |a2 x a3| (unit axes) accepted as abduction + 2-link planar; "
               "the closed form treats the axes as exactly perpendicular/parallel, so a tolerance "
               "t costs up to ~t times the finger length in position"},
-      {.name = "refine_iterations", .type = ParamType::kInt, .default_yaml = "100", .min = 0.0,
+      {.name = "refine_iterations",
+       .type = ParamType::kInt,
+       .default_yaml = "100",
+       .min = 0.0,
        .max = 10000.0,
        .doc = "descent steps per start when a target is not reachable within the limits (to "
               "find the residual)"},
@@ -207,10 +217,10 @@ class AnalyticIk final : public IkSolver {
     for (std::size_t i = 0; i < nf; ++i) {
       const FingerModel& f = hand.fingers[i];
       const std::size_t off = kinematics::joint_offset(hand, i);
-      const double* ref = request.q_seed_rad.empty() ? preferred(hand, i)
-                                                     : request.q_seed_rad.data() + off;
-      const FingerSolution s = solve_finger(planar[i], f, request.p_HF_targets[i], ref,
-                                            !request.stop_at_unreachable);
+      const double* ref =
+          request.q_seed_rad.empty() ? preferred(hand, i) : request.q_seed_rad.data() + off;
+      const FingerSolution s =
+          solve_finger(planar[i], f, request.p_HF_targets[i], ref, !request.stop_at_unreachable);
       std::copy(s.q.begin(), s.q.end(), result.q_rad.begin() + static_cast<std::ptrdiff_t>(off));
       result.residual_m[i] = s.residual;
       result.reachable[i] = s.residual <= reach_tol_;
@@ -306,8 +316,8 @@ class AnalyticIk final : public IkSolver {
       }
       result.q_rad.insert(result.q_rad.end(), q.begin(), q.end());
       result.reachable.push_back(false);
-      result.residual_m.push_back((kinematics::fingertip_position(f, q) -
-                                   request.p_HF_targets[i]).norm());
+      result.residual_m.push_back(
+          (kinematics::fingertip_position(f, q) - request.p_HF_targets[i]).norm());
     }
   }
 

@@ -86,21 +86,43 @@ constexpr unsigned kPrimes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 
 class NloptIk final : public IkSolver {
  public:
   static constexpr ParamDecl kParams[] = {
-      {.name = "algorithm", .type = ParamType::kString, .default_yaml = "slsqp",
+      {.name = "algorithm",
+       .type = ParamType::kString,
+       .default_yaml = "slsqp",
        .choices = "slsqp|lbfgs",
        .doc = "NLopt local gradient algorithm: LD_SLSQP or LD_LBFGS (both bound-constrained)"},
-      {.name = "tolerance", .type = ParamType::kDouble, .default_yaml = "1e-12", .unit = "rad",
-       .min = 0.0, .max = 1.0, .doc = "NLopt xtol_abs: stop when a step moves every joint less"},
-      {.name = "max_eval", .type = ParamType::kInt, .default_yaml = "200", .min = 1.0,
-       .max = 1e6, .doc = "objective evaluations per NLopt run (2 runs per start)"},
-      {.name = "posture_weight", .type = ParamType::kDouble, .default_yaml = "1e-4",
-       .unit = "m^2/rad^2", .min = 0.0, .max = 1.0,
+      {.name = "tolerance",
+       .type = ParamType::kDouble,
+       .default_yaml = "1e-12",
+       .unit = "rad",
+       .min = 0.0,
+       .max = 1.0,
+       .doc = "NLopt xtol_abs: stop when a step moves every joint less"},
+      {.name = "max_eval",
+       .type = ParamType::kInt,
+       .default_yaml = "200",
+       .min = 1.0,
+       .max = 1e6,
+       .doc = "objective evaluations per NLopt run (2 runs per start)"},
+      {.name = "posture_weight",
+       .type = ParamType::kDouble,
+       .default_yaml = "1e-4",
+       .unit = "m^2/rad^2",
+       .min = 0.0,
+       .max = 1.0,
        .doc = "w in |FK(q) - t|^2 + w |q - q_ref|^2 of the first run of each start; 1e-4 weighs "
               "1 rad of posture like 10 mm of position, enough to pick the basin near q_ref"},
-      {.name = "reach_tolerance", .type = ParamType::kDouble, .default_yaml = "1e-6", .unit = "m",
-       .min = 0.0, .max = 1.0,
+      {.name = "reach_tolerance",
+       .type = ParamType::kDouble,
+       .default_yaml = "1e-6",
+       .unit = "m",
+       .min = 0.0,
+       .max = 1.0,
        .doc = "a finger is reachable when |FK(q) - target| is at most this"},
-      {.name = "extra_starts", .type = ParamType::kInt, .default_yaml = "6", .min = 0.0,
+      {.name = "extra_starts",
+       .type = ParamType::kInt,
+       .default_yaml = "6",
+       .min = 0.0,
        .max = 1000.0,
        .doc = "deterministic starts (Halton points of the joint box) after the seed/preferred "
               "posture, tried until one reaches the target"},
@@ -148,9 +170,8 @@ class NloptIk final : public IkSolver {
         clamp(f, q_ref);
       }
       double residual = 0;
-      const std::vector<double> q =
-          solve_finger(f, request.p_HF_targets[i], q_ref, q_pref, !request.q_seed_rad.empty(),
-                       residual);
+      const std::vector<double> q = solve_finger(f, request.p_HF_targets[i], q_ref, q_pref,
+                                                 !request.q_seed_rad.empty(), residual);
       std::copy(q.begin(), q.end(), result.q_rad.begin() + static_cast<std::ptrdiff_t>(off));
       result.residual_m[i] = residual;
       result.reachable[i] = residual <= reach_tol_;

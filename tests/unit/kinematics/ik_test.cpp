@@ -231,8 +231,8 @@ TEST(IkPlugins, AgreeWhereBothSucceed) {
         EXPECT_LT((pa[i] - pb[i]).norm(), kAnalyticTol + kNloptTol) << n;
       } else if (a.reachable[i] != b.reachable[i]) {
         ++only_one;
-        ADD_FAILURE() << "sample " << n << " finger " << i << ": analytic "
-                      << a.residual_m[i] << " m, nlopt " << b.residual_m[i] << " m";
+        ADD_FAILURE() << "sample " << n << " finger " << i << ": analytic " << a.residual_m[i]
+                      << " m, nlopt " << b.residual_m[i] << " m";
       } else {
         // Both unreachable: each residual is a local distance to the same set; compare both
         // with the dense search.
@@ -285,7 +285,8 @@ TEST(IkPlugins, UnreachableTargetsAreDetected) {
       EXPECT_TRUE(r.reachable[1] && r.reachable[2]) << what;
       expect_within_limits(*hand, r, what);
       // The residual is what it says: the distance actually left.
-      const double left = (kin::fingertip_position(f1, finger_q(*hand, r.q_rad, 0)) - c.target).norm();
+      const double left =
+          (kin::fingertip_position(f1, finger_q(*hand, r.q_rad, 0)) - c.target).norm();
       EXPECT_NEAR(r.residual_m[0], left, 1e-12) << what;
       const double searched = searched_distance(f1, c.target);
       EXPECT_GT(r.residual_m[0], 0.01) << what;
@@ -293,8 +294,8 @@ TEST(IkPlugins, UnreachableTargetsAreDetected) {
       if (c.known > 0) {
         EXPECT_NEAR(r.residual_m[0], c.known, 1e-7) << what;
       }
-      std::cout << "[ residual ] " << what << ": " << r.residual_m[0] << " m (search "
-                << searched << " m)\n";
+      std::cout << "[ residual ] " << what << ": " << r.residual_m[0] << " m (search " << searched
+                << " m)\n";
     }
   }
 }
@@ -312,9 +313,8 @@ Eigen::Isometry3d paper_palm_pose() {
   return X_OH;
 }
 
-const Eigen::Vector3d kEq16_O[] = {{0.01769, -0.02443, 0.028},
-                                   {-0.02225, -0.0013, 0.028},
-                                   {0.00172, 0.02788, 0.028}};
+const Eigen::Vector3d kEq16_O[] = {
+    {0.01769, -0.02443, 0.028}, {-0.02225, -0.0013, 0.028}, {0.00172, 0.02788, 0.028}};
 
 // The pentagon of configs/paper_pentagon.yaml (counter-clockwise), height 0.100 m.
 const double kPentagon[][2] = {{-0.0137, 0.0193},
@@ -439,7 +439,8 @@ TEST(NloptIk, SolvesAFourJointFinger) {
     expect_within_limits(*hand, r, "four joints");
   }
   // The analytic plugin refuses it.
-  const IkResult a = make("analytic")->solve(IkRequest{hand, fk_all(*hand, std::vector<double>(4, 0.1)), {}});
+  const IkResult a =
+      make("analytic")->solve(IkRequest{hand, fk_all(*hand, std::vector<double>(4, 0.1)), {}});
   EXPECT_EQ(a.status, StageStatus::kFailed);
   EXPECT_THAT(a.reason, HasSubstr("4 joints, not 3"));
 }
@@ -468,7 +469,8 @@ TEST(IkPlugins, Timing) {
     const auto t0 = std::chrono::steady_clock::now();
     double sink = 0;
     for (int rep = 0; rep < reps; ++rep) {
-      for (const auto& targets : requests) sink += solver->solve(IkRequest{hand, targets, {}}).q_rad[0];
+      for (const auto& targets : requests)
+        sink += solver->solve(IkRequest{hand, targets, {}}).q_rad[0];
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cout << "[ timing   ] " << plugin << ": " << 1e6 * s / (reps * requests.size() * 3.0)

@@ -42,8 +42,8 @@ const char* single_solve(const char* solver) {
 
 // Sec. 6 of the paper: finger 2 (p.n = -0.0137 m) at f_max = 5 N binds, so
 // Psi* = 2 sin(phi) sqrt(f_max / k_e) + 2 (phi - sin phi)(r + 0.0137).
-const double kPaperPsi = 2 * std::sin(0.25) * std::sqrt(5 / 4.2e5) +
-                         2 * (0.25 - std::sin(0.25)) * (0.012 + 0.0137);
+const double kPaperPsi =
+    2 * std::sin(0.25) * std::sqrt(5 / 4.2e5) + 2 * (0.25 - std::sin(0.25)) * (0.012 + 0.0137);
 
 // Constraint acceptance, relative (to f_max for forces): what fill_force_plan enforces, and
 // three orders of magnitude above the solvers' own tolerances (1e-10 N Ipopt, 1e-12 N NLopt).
@@ -154,9 +154,9 @@ PlanResult plan_paper_config(const std::vector<std::string>& overrides) {
 TEST(MaxPsiSolvers, PaperConfigReachesTheClosedFormOptimum) {
   for (const char* solver : kSolvers) {
     // One solve (tie_break none / central): the max-Psi solve alone must be optimal to 1e-9.
-    const PlanResult none = plan_paper_config({std::string("stages.forces.plugin=") + solver,
-                                               std::string("stages.forces.with.tie_break=") +
-                                                   single_solve(solver)});
+    const PlanResult none =
+        plan_paper_config({std::string("stages.forces.plugin=") + solver,
+                           std::string("stages.forces.with.tie_break=") + single_solve(solver)});
     ASSERT_TRUE(none.feasible) << solver << ": " << none.reason;
     EXPECT_EQ(none.forces.method_used, solver);
     EXPECT_GE(psi(none.forces), kPaperPsi * (1 - 1e-9)) << solver;
@@ -234,17 +234,17 @@ TEST(MaxPsiSolvers, AgreeOnRandomForceClosureTriples) {
       EXPECT_LE(rel, kAgreeRel) << what << ": ipopt " << psi(a) << ", nlopt " << psi(b);
     } else if (ok_a || ok_b) {
       (ok_a ? ipopt_only : nlopt_only) += 1;
-      std::cout << "feasibility disagreement, " << what << ": ipopt " << to_string(a.status)
-                << " (" << a.solver_status << ") " << a.reason << "; nlopt " << to_string(b.status)
-                << " (" << b.solver_status << ") " << b.reason << "\n";
+      std::cout << "feasibility disagreement, " << what << ": ipopt " << to_string(a.status) << " ("
+                << a.solver_status << ") " << a.reason << "; nlopt " << to_string(b.status) << " ("
+                << b.solver_status << ") " << b.reason << "\n";
     } else {
       ++neither;
     }
   }
   std::cout << "random triples: both feasible " << both << ", neither " << neither
             << ", only ipopt " << ipopt_only << ", only nlopt " << nlopt_only
-            << ", Psi disagreements " << disagree_psi << ", worst relative Psi difference "
-            << worst << "\n";
+            << ", Psi disagreements " << disagree_psi << ", worst relative Psi difference " << worst
+            << "\n";
   RecordProperty("both_feasible", both);
   RecordProperty("feasibility_disagreements", ipopt_only + nlopt_only);
   // Enough force-closure cases to mean something, and no feasibility disagreement: both

@@ -22,8 +22,9 @@ constexpr int kPinv = 0, kExact = 1;
 // 2 (0.25 - sin 0.25)(0.012 + 0.0137).
 constexpr double kPaperPsi = 0.0018406860095823748;
 
-std::shared_ptr<ForceDistributor> make(const PluginLoader& loader, const std::string& name,
-                                       const std::vector<std::pair<std::string, ParamValue>>& set = {}) {
+std::shared_ptr<ForceDistributor> make(
+    const PluginLoader& loader, const std::string& name,
+    const std::vector<std::pair<std::string, ParamValue>>& set = {}) {
   Params params;
   for (const ParamInfo& p : loader.load_class(name).params) params.set(p.name, parse_default(p));
   for (const auto& [key, value] : set) params.set(key, value);
@@ -124,10 +125,11 @@ TEST_F(PlannerComparison, RandomGraspsAgreeAndNeverLoseToThePapersMethod) {
     std::printf("  %-14s solves %3d / 200 (%.0f %% of the force-closure ones)\n", kPlanners[k],
                 solved[k], 100.0 * solved[k] / force_closure);
   }
-  std::printf("  Psi gain of the optimum over pinv_polygon (defaults): median %.1f %%, min %.2g %%, "
-              "max %.1f %% (n = %zu)\n",
-              100 * gain_over_pinv[gain_over_pinv.size() / 2], 100 * gain_over_pinv.front(),
-              100 * gain_over_pinv.back(), gain_over_pinv.size());
+  std::printf(
+      "  Psi gain of the optimum over pinv_polygon (defaults): median %.1f %%, min %.2g %%, "
+      "max %.1f %% (n = %zu)\n",
+      100 * gain_over_pinv[gain_over_pinv.size() / 2], 100 * gain_over_pinv.front(),
+      100 * gain_over_pinv.back(), gain_over_pinv.size());
   std::printf("  Eq. 14 infeasible (pinv_polygon, fallback none) but an optimum exists: %d\n",
               eq14_infeasible_but_optimal);
   RecordProperty("force_closure", force_closure);

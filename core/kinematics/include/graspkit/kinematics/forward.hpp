@@ -23,7 +23,7 @@
 namespace graspkit::kinematics {
 
 struct FingerPose {
-  std::vector<Eigen::Isometry3d> X_HJ;  // one per joint, after its own rotation
+  std::vector<Eigen::Isometry3d> X_HJ;             // one per joint, after its own rotation
   Eigen::Vector3d p_HF = Eigen::Vector3d::Zero();  // the fingertip centre in H
 };
 
