@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -180,6 +181,16 @@ std::string check_ik_request(const IkRequest& request) {
            " values, the hand has " + std::to_string(dof) + " joints";
   }
   return "";
+}
+
+IkResult& stop_at_unreachable_finger(const HandModel& hand, std::size_t finger, IkResult& result) {
+  for (std::size_t k = finger + 1; k < hand.fingers.size() && k < result.residual_m.size(); ++k) {
+    result.residual_m[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+  result.status = StageStatus::kInfeasible;
+  result.reason =
+      "finger " + hand.fingers[finger].name + " cannot reach its target (search stopped there)";
+  return result;
 }
 
 }  // namespace graspkit::kinematics

@@ -225,15 +225,12 @@ class AnalyticIk final : public IkSolver {
       result.residual_m[i] = s.residual;
       result.reachable[i] = s.residual <= reach_tol_;
       if (!result.reachable[i] && request.stop_at_unreachable) {
-        for (std::size_t k = i + 1; k < nf; ++k) {
-          result.residual_m[k] = std::numeric_limits<double>::quiet_NaN();
+        for (std::size_t k = i + 1; k < nf; ++k) {  // not solved: the preferred posture
           const std::size_t o = kinematics::joint_offset(hand, k);
           const double* p = preferred(hand, k);
           std::copy(p, p + 3, result.q_rad.begin() + static_cast<std::ptrdiff_t>(o));
         }
-        result.status = StageStatus::kInfeasible;
-        result.reason = "finger " + f.name + " cannot reach its target (search stopped there)";
-        return result;
+        return kinematics::stop_at_unreachable_finger(hand, i, result);
       }
       if (!result.reachable[i]) {
         std::ostringstream msg;

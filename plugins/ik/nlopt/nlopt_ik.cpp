@@ -176,12 +176,7 @@ class NloptIk final : public IkSolver {
       result.residual_m[i] = residual;
       result.reachable[i] = residual <= reach_tol_;
       if (!result.reachable[i] && request.stop_at_unreachable) {
-        for (std::size_t k = i + 1; k < nf; ++k) {
-          result.residual_m[k] = std::numeric_limits<double>::quiet_NaN();
-        }
-        result.status = StageStatus::kInfeasible;
-        result.reason = "finger " + f.name + " cannot reach its target (search stopped there)";
-        return result;
+        return kinematics::stop_at_unreachable_finger(hand, i, result);
       }
       if (!result.reachable[i]) {
         std::ostringstream msg;

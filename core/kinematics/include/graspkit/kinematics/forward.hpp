@@ -44,11 +44,17 @@ void fingertip_and_jacobian(const FingerModel& finger, std::span<const double> q
 // Total joint count of a hand, and the offset of finger i's first joint in the flat q vector
 // (IkRequest::q_seed_rad, IkResult::q_rad).
 [[nodiscard]] std::size_t joint_count(const HandModel& hand) noexcept;
+[[nodiscard]] std::size_t joint_offset(const HandModel& hand, std::size_t finger) noexcept;
 
 // Why an IkRequest cannot be served (no hand, one target per finger missing, a seed of the
 // wrong length), or "" when it is well-formed. Shared by the IK plugins.
 [[nodiscard]] std::string check_ik_request(const IkRequest& request);
-[[nodiscard]] std::size_t joint_offset(const HandModel& hand, std::size_t finger) noexcept;
+
+// The early exit of IkRequest::stop_at_unreachable, shared by the IK plugins: finger `finger`
+// cannot reach its target, so the fingers after it are not solved. Sets their residual_m to NaN
+// (residual_m must already hold one entry per finger), status kInfeasible and the reason naming
+// the finger; q_rad and reachable are left as the solver filled them. Returns result.
+IkResult& stop_at_unreachable_finger(const HandModel& hand, std::size_t finger, IkResult& result);
 
 // True when lower - tol <= q_k <= upper + tol for every joint.
 [[nodiscard]] bool within_limits(const FingerModel& finger, std::span<const double> q,
