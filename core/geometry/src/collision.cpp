@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 #include "graspkit/geometry/collision.hpp"
 
@@ -147,6 +148,29 @@ fcl::Transform3d segment_frame(const V3& s0, const V3& s1) {
       Eigen::Quaterniond::FromTwoVectors(V3::UnitZ(), (s1 - s0).normalized()).toRotationMatrix();
   X.translation() = 0.5 * (s0 + s1);
   return X;
+}
+
+// The axis of a capsule or cylinder query mapped into O: its end points, its length and, when
+// the length is positive, its segment_frame (else the identity).
+struct SegmentInO {
+  V3 s0, s1;
+  double length = 0.0;
+  fcl::Transform3d X = fcl::Transform3d::Identity();
+};
+
+// The input checks of distance_capsule and distance_cylinder (radius_m >= 0 and finite, both end
+// points finite) and the mapping of the end points from W into O; nullopt when a check fails
+// (the query then returns !ok).
+std::optional<SegmentInO> segment_in_O(const Eigen::Isometry3d& X_OW, const V3& p_WS0,
+                                       const V3& p_WS1, double radius_m) {
+  if (!(radius_m >= 0.0) || !std::isfinite(radius_m) || !p_WS0.allFinite() || !p_WS1.allFinite())
+    return std::nullopt;
+  SegmentInO seg;
+  seg.s0 = X_OW * p_WS0;
+  seg.s1 = X_OW * p_WS1;
+  seg.length = (seg.s1 - seg.s0).norm();
+  if (seg.length > 0.0) seg.X = segment_frame(seg.s0, seg.s1);
+  return seg;
 }
 
 }  // namespace
@@ -333,22 +357,19 @@ ShapeDistance CollisionObject::distance_sphere(const V3& p_WS, double radius_m) 
 ShapeDistance CollisionObject::distance_capsule(const V3& p_WS0, const V3& p_WS1,
                                                 double radius_m) const {
   ShapeDistance out;
-  if (empty() || !(radius_m >= 0.0) || !std::isfinite(radius_m) || !p_WS0.allFinite() ||
-      !p_WS1.allFinite())
-    return out;
+  if (empty()) return out;
   const Impl& m = *impl_;
-  const V3 s0 = m.X_OW * p_WS0, s1 = m.X_OW * p_WS1;
-  const double length = (s1 - s0).norm();
-  if (length == 0.0) return distance_sphere(p_WS0, radius_m);
+  const std::optional<SegmentInO> seg = segment_in_O(m.X_OW, p_WS0, p_WS1, radius_m);
+  if (!seg) return out;
+  if (seg->length == 0.0) return distance_sphere(p_WS0, radius_m);
   // The bare axis (radius 0) through FCL: its GJK picks the nearest triangle (to ~1e-6 of GJK's
   // tolerance when two triangles are almost equally near), the exact points are computed below.
-  const fcl::Capsuled segment(0.0, length);
-  const fcl::Transform3d X = segment_frame(s0, s1);
-  const int tri = m.nearest_triangle(segment, X);
+  const fcl::Capsuled segment(0.0, seg->length);
+  const int tri = m.nearest_triangle(segment, seg->X);
   if (tri < 0) return out;
   const auto& t = m.triangles[static_cast<std::size_t>(tri)];
   const SegTriResult st = closest_segment_triangle(
-      s0, s1, m.vertices[static_cast<std::size_t>(t[0])],
+      seg->s0, seg->s1, m.vertices[static_cast<std::size_t>(t[0])],
       m.vertices[static_cast<std::size_t>(t[1])], m.vertices[static_cast<std::size_t>(t[2])]);
   m.finish(out, st.q, st.p, tri, radius_m, st.d == 0.0);
   return out;
@@ -357,15 +378,13 @@ ShapeDistance CollisionObject::distance_capsule(const V3& p_WS0, const V3& p_WS1
 ShapeDistance CollisionObject::distance_cylinder(const V3& p_WS0, const V3& p_WS1,
                                                  double radius_m) const {
   ShapeDistance out;
-  if (empty() || !(radius_m >= 0.0) || !std::isfinite(radius_m) || !p_WS0.allFinite() ||
-      !p_WS1.allFinite())
-    return out;
+  if (empty()) return out;
   const Impl& m = *impl_;
-  const V3 s0 = m.X_OW * p_WS0, s1 = m.X_OW * p_WS1;
-  const double length = (s1 - s0).norm();
-  if (length == 0.0) return out;
+  const std::optional<SegmentInO> seg = segment_in_O(m.X_OW, p_WS0, p_WS1, radius_m);
+  if (!seg || seg->length == 0.0) return out;
+  const double length = seg->length;
   const fcl::Cylinderd cylinder(radius_m, length);
-  const fcl::Transform3d X = segment_frame(s0, s1);
+  const fcl::Transform3d& X = seg->X;
   // Touching: FCL's collision test (its distance query alone reported contact for a disk
   // parallel to a face 5 mm away when the cylinder's axis pointed down). Inside a closed solid
   // without touching: the centre tells.

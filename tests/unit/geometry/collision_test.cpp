@@ -195,6 +195,35 @@ TEST(Collision, InvalidQueries) {
               kPosed);
 }
 
+// Capsule and cylinder share their input checks and the mapping into O (segment_in_O in
+// collision.cpp): each bad input is refused by both, and equal end points make the capsule a
+// sphere and the cylinder invalid.
+TEST(Collision, InvalidCapsuleAndCylinderQueries) {
+  CollisionObject obj(cube());
+  obj.set_pose(some_pose());
+  const V3 a = some_pose() * V3(kA + 0.01, 0.01, 0.02), b = some_pose() * V3(kA + 0.01, 0.03, 0.02);
+  const V3 nan(NAN, 0, 0), inf(0, INFINITY, 0);
+  for (const double radius : {-1e-3, double(NAN), double(INFINITY)}) {
+    EXPECT_FALSE(obj.distance_capsule(a, b, radius).ok) << radius;
+    EXPECT_FALSE(obj.distance_cylinder(a, b, radius).ok) << radius;
+  }
+  for (const V3& bad : {nan, inf}) {
+    EXPECT_FALSE(obj.distance_capsule(bad, b, 0.002).ok);
+    EXPECT_FALSE(obj.distance_capsule(a, bad, 0.002).ok);
+    EXPECT_FALSE(obj.distance_cylinder(bad, b, 0.002).ok);
+    EXPECT_FALSE(obj.distance_cylinder(a, bad, 0.002).ok);
+  }
+  const CollisionObject empty{TriangleMesh{}};
+  EXPECT_FALSE(empty.distance_cylinder(V3::Zero(), V3::UnitX(), 0.01).ok);
+  // Valid inputs, for contrast: 10 mm from the x = a face, less the radius.
+  EXPECT_NEAR(obj.distance_capsule(a, b, 0.002).distance_m, 0.008, kPosed);
+  EXPECT_NEAR(obj.distance_cylinder(a, b, 0.002).distance_m, 0.008, 1e-6);  // GJK's tolerance
+  const ShapeDistance point = obj.distance_capsule(a, a, 0.002);
+  ASSERT_TRUE(point.ok);
+  EXPECT_EQ(point.distance_m, obj.distance_sphere(a, 0.002).distance_m);
+  EXPECT_FALSE(obj.distance_cylinder(a, a, 0.002).ok);
+}
+
 // Accuracy on a fine mesh (the speed is in tests/bench/bench_hand.cpp).
 TEST(Collision, DistancesOnATenThousandTriangleCylinder) {
   std::vector<V2> circle;
@@ -249,8 +278,9 @@ TEST(Collision, CylinderAboveBesideAndInsideTheCube) {
   // The same answers after moving the cube.
   CollisionObject posed(cube());
   posed.set_pose(some_pose());
-  EXPECT_NEAR(posed.distance_cylinder(some_pose() * V3(0.02, 0.02, kA + 0.005),
-                                      some_pose() * V3(0.02, 0.02, kA + 0.009), 0.03)
+  EXPECT_NEAR(posed
+                  .distance_cylinder(some_pose() * V3(0.02, 0.02, kA + 0.005),
+                                     some_pose() * V3(0.02, 0.02, kA + 0.009), 0.03)
                   .distance_m,
               0.005, kGjk);
   EXPECT_FALSE(obj.distance_cylinder(V3::Zero(), V3::Zero(), 0.01).ok);  // no axis
