@@ -6,6 +6,8 @@
 // the table (unknown key, wrong type, out of range, missing required value) before the plugin is
 // constructed, and hands the plugin a Params holding exactly the declared names, with defaults
 // filled in. A plugin therefore never sees an unchecked or misspelt key.
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -43,6 +45,56 @@ struct ParamDecl {
   const char* choices = "";  // kString only: "none|balance"; "" means any string
   const char* doc = "";
 };
+
+// Parameter tables joined at compile time, for plugins that share part of their table (the
+// triple-based ContactSelectors extend kTripleSelectionParams, graspkit/core/triple_selection.hpp):
+//   static constexpr auto kParams = concat_params(kOwnFirst, kShared, kOwnLast);
+// Each argument is a C array or a std::array of ParamDecl, copied in order; the result is a
+// std::array, which GRASPKIT_CLASS takes like a C array.
+namespace param_detail {
+template <class Table>
+struct TableSize;
+template <std::size_t N>
+struct TableSize<ParamDecl[N]> {
+  static constexpr std::size_t value = N;
+};
+template <std::size_t N>
+struct TableSize<std::array<ParamDecl, N>> {
+  static constexpr std::size_t value = N;
+};
+template <class Table>
+constexpr std::size_t append(ParamDecl* out, const Table& table) {
+  std::size_t n = 0;
+  for (const ParamDecl& decl : table) out[n++] = decl;
+  return n;
+}
+}  // namespace param_detail
+
+template <class... Tables>
+constexpr std::array<ParamDecl, (param_detail::TableSize<Tables>::value + ...)> concat_params(
+    const Tables&... tables) {
+  std::array<ParamDecl, (param_detail::TableSize<Tables>::value + ...)> out{};
+  std::size_t at = 0;
+  ((at += param_detail::append(out.data() + at, tables)), ...);
+  return out;
+}
+
+// A copy of `table` in which parameter `name` has the description `doc` (a shared parameter
+// that one plugin explains in its own words). An unknown name throws, which in a constant
+// expression is a compile error.
+template <std::size_t N>
+constexpr std::array<ParamDecl, N> with_doc(std::array<ParamDecl, N> table, std::string_view name,
+                                            const char* doc) {
+  bool found = false;
+  for (ParamDecl& decl : table) {
+    if (std::string_view(decl.name) == name) {
+      decl.doc = doc;
+      found = true;
+    }
+  }
+  if (!found) throw std::invalid_argument("with_doc: no parameter of that name");
+  return table;
+}
 
 using ParamMatrix = std::vector<std::vector<double>>;
 using ParamValue =

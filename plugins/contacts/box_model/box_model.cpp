@@ -14,67 +14,28 @@
 namespace graspkit::plugins {
 namespace {
 
+// Before the shared parameters: which triples fit the box.
+constexpr ParamDecl kBoxModelParams[] = {
+    {.name = "patterns",
+     .type = ParamType::kString,
+     .default_yaml = "both",
+     .choices = "both|one_versus_two|opposing_plus_side",
+     .doc = "face patterns: one_versus_two = one contact on a face and two on the opposite "
+            "one; opposing_plus_side = one on each of two opposite faces and one between"},
+    {.name = "normal_tolerance",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.35",
+     .unit = "rad",
+     .min = 0.0,
+     .max = 0.785,
+     .doc = "a candidate is on a box face when its normal is within this of the face's"},
+};
+
 class BoxModelSelector final : public ContactSelector {
  public:
-  static constexpr ParamDecl kParams[] = {
-      {.name = "patterns",
-       .type = ParamType::kString,
-       .default_yaml = "both",
-       .choices = "both|one_versus_two|opposing_plus_side",
-       .doc = "face patterns: one_versus_two = one contact on a face and two on the opposite "
-              "one; opposing_plus_side = one on each of two opposite faces and one between"},
-      {.name = "normal_tolerance",
-       .type = ParamType::kDouble,
-       .default_yaml = "0.35",
-       .unit = "rad",
-       .min = 0.0,
-       .max = 0.785,
-       .doc = "a candidate is on a box face when its normal is within this of the face's"},
-      {.name = "spacing",
-       .type = ParamType::kDouble,
-       .default_yaml = "0.002",
-       .unit = "m",
-       .min = 1e-4,
-       .max = 1.0,
-       .doc = "distance between candidate contacts along an edge"},
-      {.name = "edge_margin",
-       .type = ParamType::kDouble,
-       .default_yaml = "0.001",
-       .unit = "m",
-       .min = 0.0,
-       .max = 1.0,
-       .doc = "distance kept from both ends of every edge"},
-      {.name = "corner_angle",
-       .type = ParamType::kDouble,
-       .default_yaml = "0.35",
-       .unit = "rad",
-       .min = 0.0,
-       .max = 3.2,
-       .doc = "turning angle above which a vertex is a corner"},
-      {.name = "respect_fingertip",
-       .type = ParamType::kBool,
-       .default_yaml = "true",
-       .doc = "keep the contact disc half-width sqrt(dr_max (2 r - dr_max)) from corners"},
-      {.name = "top_k",
-       .type = ParamType::kInt,
-       .default_yaml = "10",
-       .min = 1,
-       .max = 100000,
-       .doc = "candidates returned, best first"},
-      {.name = "min_separation",
-       .type = ParamType::kDouble,
-       .default_yaml = "0.005",
-       .unit = "m",
-       .min = 0.0,
-       .max = 1.0,
-       .doc = "drop a candidate whose every contact is this close to a better kept one (0: off)"},
-      {.name = "assignments_tried",
-       .type = ParamType::kInt,
-       .default_yaml = "2",
-       .min = 1,
-       .max = 6,
-       .doc = "finger orders tried for reachability, best angular match first"},
-  };
+  static constexpr auto kParams =
+      concat_params(kBoxModelParams, with_doc(kTripleSelectionParams, "corner_angle",
+                                              "turning angle above which a vertex is a corner"));
 
   explicit BoxModelSelector(const Params& params)
       : respect_fingertip_(params.get_bool("respect_fingertip")),

@@ -11,71 +11,29 @@
 namespace graspkit::plugins {
 namespace {
 
+// After the shared parameters: the triples considered.
+constexpr ParamDecl kForceClosureParams[] = {
+    {.name = "distinct_edges",
+     .type = ParamType::kBool,
+     .default_yaml = "true",
+     .doc = "one contact per edge (the paper's grasp; the paper's planner cannot distribute "
+            "forces on two contacts of one straight edge)"},
+    {.name = "max_triples",
+     .type = ParamType::kInt,
+     .default_yaml = "0",
+     .min = 0,
+     .max = 100000000,
+     .doc = "0: every triple; else a random subset of this many (seeded)"},
+    {.name = "seed",
+     .type = ParamType::kInt,
+     .default_yaml = "1",
+     .min = 0,
+     .doc = "seed of the max_triples subset"},
+};
+
 class ForceClosureSelector final : public ContactSelector {
  public:
-  static constexpr ParamDecl kParams[] = {
-      {.name = "spacing",
-       .type = ParamType::kDouble,
-       .default_yaml = "0.002",
-       .unit = "m",
-       .min = 1e-4,
-       .max = 1.0,
-       .doc = "distance between candidate contacts along an edge"},
-      {.name = "edge_margin",
-       .type = ParamType::kDouble,
-       .default_yaml = "0.001",
-       .unit = "m",
-       .min = 0.0,
-       .max = 1.0,
-       .doc = "distance kept from both ends of every edge"},
-      {.name = "corner_angle",
-       .type = ParamType::kDouble,
-       .default_yaml = "0.35",
-       .unit = "rad",
-       .min = 0.0,
-       .max = 3.2,
-       .doc = "a vertex where the outline turns by more than this is a corner: the fingertip's "
-              "contact disc must stay clear of it"},
-      {.name = "respect_fingertip",
-       .type = ParamType::kBool,
-       .default_yaml = "true",
-       .doc = "keep the contact disc half-width sqrt(dr_max (2 r - dr_max)) from corners"},
-      {.name = "top_k",
-       .type = ParamType::kInt,
-       .default_yaml = "10",
-       .min = 1,
-       .max = 100000,
-       .doc = "candidates returned, best first"},
-      {.name = "min_separation",
-       .type = ParamType::kDouble,
-       .default_yaml = "0.005",
-       .unit = "m",
-       .min = 0.0,
-       .max = 1.0,
-       .doc = "drop a candidate whose every contact is this close to a better kept one (0: off)"},
-      {.name = "assignments_tried",
-       .type = ParamType::kInt,
-       .default_yaml = "2",
-       .min = 1,
-       .max = 6,
-       .doc = "finger orders tried for reachability, best angular match first"},
-      {.name = "distinct_edges",
-       .type = ParamType::kBool,
-       .default_yaml = "true",
-       .doc = "one contact per edge (the paper's grasp; the paper's planner cannot distribute "
-              "forces on two contacts of one straight edge)"},
-      {.name = "max_triples",
-       .type = ParamType::kInt,
-       .default_yaml = "0",
-       .min = 0,
-       .max = 100000000,
-       .doc = "0: every triple; else a random subset of this many (seeded)"},
-      {.name = "seed",
-       .type = ParamType::kInt,
-       .default_yaml = "1",
-       .min = 0,
-       .doc = "seed of the max_triples subset"},
-  };
+  static constexpr auto kParams = concat_params(kTripleSelectionParams, kForceClosureParams);
 
   explicit ForceClosureSelector(const Params& params)
       : respect_fingertip_(params.get_bool("respect_fingertip")) {

@@ -12,7 +12,11 @@ using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
 constexpr ParamDecl kDecls[] = {
-    {.name = "gain", .type = ParamType::kDouble, .default_yaml = "1.0", .unit = "N", .min = 0.0,
+    {.name = "gain",
+     .type = ParamType::kDouble,
+     .default_yaml = "1.0",
+     .unit = "N",
+     .min = 0.0,
      .max = 10.0},
     {.name = "mode", .type = ParamType::kString, .default_yaml = "plain", .choices = "plain|fancy"},
     {.name = "verbose", .type = ParamType::kBool, .default_yaml = "false"},
@@ -48,13 +52,15 @@ TEST(ParamBinding, DefaultsFillWhatIsNotGiven) {
 
 TEST(ParamBinding, UnknownKeySuggestsTheCloseName) {
   const std::string message = error_of("with:\n  label: a\n  gian: 2\n");
-  EXPECT_THAT(message, StartsWith("p.yaml:3:3: stages.x.with.gian: unknown key (did you mean 'gain'?)"));
+  EXPECT_THAT(message,
+              StartsWith("p.yaml:3:3: stages.x.with.gian: unknown key (did you mean 'gain'?)"));
   EXPECT_THAT(message, HasSubstr("known: gain, mode, verbose, repeat, points, label"));
 }
 
 TEST(ParamBinding, WrongTypeNamesTheValue) {
-  EXPECT_THAT(error_of("with:\n  label: a\n  verbose: maybe\n"),
-              StartsWith("p.yaml:3:12: stages.x.with.verbose: expected true or false, got 'maybe'"));
+  EXPECT_THAT(
+      error_of("with:\n  label: a\n  verbose: maybe\n"),
+      StartsWith("p.yaml:3:12: stages.x.with.verbose: expected true or false, got 'maybe'"));
   EXPECT_THAT(error_of("with:\n  label: a\n  gain: [1]\n"),
               StartsWith("p.yaml:3:9: stages.x.with.gain: expected a number, got a list"));
   EXPECT_THAT(error_of("with:\n  label: a\n  repeat: 2.5\n"),
@@ -80,13 +86,15 @@ TEST(ParamBinding, MatrixElementsAreLocatedExactly) {
 }
 
 TEST(ParamBinding, MissingRequiredPointsAtTheBlock) {
-  EXPECT_THAT(error_of("with:\n  gain: 1\n"),
-              StartsWith("p.yaml:2:3: stages.x.with.label: missing required string parameter (a name)"));
+  EXPECT_THAT(
+      error_of("with:\n  gain: 1\n"),
+      StartsWith("p.yaml:2:3: stages.x.with.label: missing required string parameter (a name)"));
 }
 
 TEST(ParamBinding, WithMustBeAMapping) {
-  EXPECT_THAT(error_of("with: [1, 2]\n"),
-              StartsWith("p.yaml:1:7: stages.x.with: expected a mapping of parameters, got a list"));
+  EXPECT_THAT(
+      error_of("with: [1, 2]\n"),
+      StartsWith("p.yaml:1:7: stages.x.with: expected a mapping of parameters, got a list"));
 }
 
 TEST(ParamBinding, DefaultsOfDeclarationsParse) {
@@ -98,6 +106,26 @@ TEST(ParamBinding, DefaultsOfDeclarationsParse) {
   ParamInfo broken = ParamInfo::from_decl(kDecls[0]);
   broken.default_yaml = "eleven";
   EXPECT_THROW(parse_default(broken), std::invalid_argument);
+}
+
+// concat_params and with_doc (graspkit/params.hpp) join tables in order and change one doc only,
+// at compile time (the triple-based selectors' tables are built this way).
+constexpr ParamDecl kFirst[] = {{.name = "a", .doc = "first"}};
+constexpr auto kJoined = concat_params(
+    kFirst, with_doc(std::to_array<ParamDecl>({{.name = "b"}, {.name = "c"}}), "c", "third"));
+static_assert(kJoined.size() == 3);
+static_assert(std::string_view(kJoined[0].name) == "a" &&
+              std::string_view(kJoined[0].doc) == "first");
+static_assert(std::string_view(kJoined[1].name) == "b" && std::string_view(kJoined[1].doc).empty());
+static_assert(std::string_view(kJoined[2].name) == "c" &&
+              std::string_view(kJoined[2].doc) == "third");
+
+TEST(ParamBinding, JoinedTablesBindLikeOne) {
+  const std::vector<ParamInfo> infos = param_infos(kJoined);
+  ASSERT_EQ(infos.size(), 3u);
+  EXPECT_EQ(infos[2].doc, "third");
+  EXPECT_THROW((void)with_doc(std::to_array<ParamDecl>({{.name = "b"}}), "x", ""),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -23,8 +23,61 @@
 
 #include "graspkit/interfaces.hpp"
 #include "graspkit/mechanics/edge_candidates.hpp"
+#include "graspkit/params.hpp"
 
 namespace graspkit {
+
+// The parameters every triple-based selector declares, in this order (the candidate sampling
+// of mechanics::EdgeSampling, the fingertip's corner clearance, and TripleSearchOptions' top_k,
+// min_separation and assignments_tried); each selector's kParams extends this table with
+// concat_params (graspkit/params.hpp).
+inline constexpr auto kTripleSelectionParams = std::to_array<ParamDecl>({
+    {.name = "spacing",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.002",
+     .unit = "m",
+     .min = 1e-4,
+     .max = 1.0,
+     .doc = "distance between candidate contacts along an edge"},
+    {.name = "edge_margin",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.001",
+     .unit = "m",
+     .min = 0.0,
+     .max = 1.0,
+     .doc = "distance kept from both ends of every edge"},
+    {.name = "corner_angle",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.35",
+     .unit = "rad",
+     .min = 0.0,
+     .max = 3.2,
+     .doc = "a vertex where the outline turns by more than this is a corner: the fingertip's "
+            "contact disc must stay clear of it"},
+    {.name = "respect_fingertip",
+     .type = ParamType::kBool,
+     .default_yaml = "true",
+     .doc = "keep the contact disc half-width sqrt(dr_max (2 r - dr_max)) from corners"},
+    {.name = "top_k",
+     .type = ParamType::kInt,
+     .default_yaml = "10",
+     .min = 1,
+     .max = 100000,
+     .doc = "candidates returned, best first"},
+    {.name = "min_separation",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.005",
+     .unit = "m",
+     .min = 0.0,
+     .max = 1.0,
+     .doc = "drop a candidate whose every contact is this close to a better kept one (0: off)"},
+    {.name = "assignments_tried",
+     .type = ParamType::kInt,
+     .default_yaml = "2",
+     .min = 1,
+     .max = 6,
+     .doc = "finger orders tried for reachability, best angular match first"},
+});
 
 struct TripleSearchOptions {
   std::size_t top_k = 10;
