@@ -9,9 +9,9 @@
 #include <random>
 
 #include "../support/paper_example.hpp"
+#include "../support/plugin_defaults.hpp"
 #include "../support/random_grasps.hpp"
 #include "graspkit/core/contact_ranking.hpp"
-#include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/triple_selection.hpp"
 #include "graspkit/mechanics/contact_margin.hpp"
 #include "graspkit/mechanics/epsilon_quality.hpp"
@@ -137,18 +137,11 @@ RankingCase ranking_case() {
 void register_ranking(const graspkit::PluginLoader& loader) {
   auto ranking = std::make_shared<graspkit::RankingStages>();
   try {
-    auto make = [&](const char* name, std::map<std::string, graspkit::ParamValue> set) {
-      const graspkit::ClassInfo info = loader.load_class(name);
-      graspkit::Params params;
-      for (const auto& p : info.params) params.set(p.name, graspkit::parse_default(p));
-      for (const auto& [k, v] : set) params.set(k, v);
-      return params;
-    };
     ranking->forces =
-        loader.create<graspkit::ForceDistributor>("pinv_polygon", make("pinv_polygon", {}));
+        graspkit::test::make_plugin<graspkit::ForceDistributor>(loader, "pinv_polygon");
     ranking->forces_stage.plugin = "pinv_polygon";
-    ranking->index = loader.create<graspkit::IndexEvaluator>(
-        "contact_margin", make("contact_margin", {{"samples", std::int64_t{0}}}));
+    ranking->index = graspkit::test::make_plugin<graspkit::IndexEvaluator>(
+        loader, "contact_margin", {{"samples", std::int64_t{0}}});
     ranking->index_stage.plugin = "contact_margin";
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skipping the ranking benchmark: %s\n", e.what());

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "../support/plugin_defaults.hpp"
 #include "graspkit/core/hand_collision.hpp"
 #include "graspkit/core/palm_placement.hpp"
-#include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/pipeline.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/geometry/slice.hpp"
@@ -43,10 +43,7 @@ const graspkit::PlanResult& paper_plan() {
 
 std::shared_ptr<graspkit::IkSolver> ik(const char* name) {
   static const graspkit::PluginLoader loader{graspkit::LoaderOptions{}};
-  const graspkit::ClassInfo info = loader.load_class(name);
-  graspkit::Params params;
-  for (const auto& p : info.params) params.set(p.name, graspkit::parse_default(p));
-  return loader.create<graspkit::IkSolver>(name, params);
+  return graspkit::test::make_plugin<graspkit::IkSolver>(loader, name);
 }
 
 void BM_Baseline_FingertipPosition(benchmark::State& state) {

@@ -8,8 +8,8 @@
 #include <random>
 
 #include "../support/paper_example.hpp"
+#include "../support/plugin_defaults.hpp"
 #include "../support/random_grasps.hpp"
-#include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/pipeline.hpp"
 #include "graspkit/mechanics/contact_margin.hpp"
 #include "graspkit/mechanics/equilibrium.hpp"
@@ -132,10 +132,7 @@ void register_planner_benchmarks(const graspkit::PluginLoader& loader) {
   for (const char* name : {"pinv_polygon", "exact_max_psi", "nlopt_max_psi", "ipopt_max_psi"}) {
     std::shared_ptr<graspkit::ForceDistributor> planner;
     try {
-      const graspkit::ClassInfo info = loader.load_class(name);
-      graspkit::Params params;
-      for (const auto& p : info.params) params.set(p.name, graspkit::parse_default(p));
-      planner = loader.create<graspkit::ForceDistributor>(name, params);
+      planner = graspkit::test::make_plugin<graspkit::ForceDistributor>(loader, name);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "skipping planner %s: %s\n", name, e.what());
       continue;

@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "graspkit/core/param_binding.hpp"
+#include "../../support/plugin_defaults.hpp"
 #include "graspkit/core/plugin_loader.hpp"
 #include "graspkit/kinematics/forward.hpp"
 #include "graspkit/kinematics/hand_loader.hpp"
@@ -52,11 +52,7 @@ const PluginLoader& loader() {
 
 std::shared_ptr<IkSolver> make(const std::string& name,
                                const std::map<std::string, ParamValue>& with = {}) {
-  const ClassInfo info = loader().load_class(name);
-  Params params;
-  for (const ParamInfo& p : info.params) params.set(p.name, parse_default(p));
-  for (const auto& [key, value] : with) params.set(key, value);
-  return loader().create<IkSolver>(name, params);
+  return test::make_plugin<IkSolver>(loader(), name, with);
 }
 
 std::shared_ptr<const HandModel> reference_hand() {
