@@ -7,7 +7,7 @@ graspkit_add_gtest(contacts_pose_error_test
   SOURCES pose_error_contact_test.cpp
   LIBS graspkit_mechanics)
 graspkit_add_gtest(contacts_selection_test
-  SOURCES selection_test.cpp index_plugins_test.cpp
+  SOURCES selection_test.cpp index_plugins_test.cpp contact_ranking_test.cpp
   LIBS graspkit::core)
 add_dependencies(contacts_selection_test graspkit_fixed graspkit_pinv_polygon
                  graspkit_contact_margin graspkit_ik_analytic graspkit_force_closure
