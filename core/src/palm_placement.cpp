@@ -40,6 +40,35 @@ PalmSearchResult search_palm_pose(const std::shared_ptr<const HandModel>& hand, 
   for (const Eigen::Vector3d& p : targets_O) centroid += p;
   centroid /= static_cast<double>(targets_O.size());
 
+  // The reach prefilter (PalmSearchOptions::reach_slack_m): per finger, its base in H and the
+  // largest distance of its fingertip centre from there, plus the slack. Without one target per
+  // finger there is none (the IK stage reports the mismatch).
+  struct Reach {
+    Eigen::Vector3d base_H;
+    double max_m;
+  };
+  std::vector<Reach> reach;
+  if (targets_O.size() == hand->fingers.size()) {
+    for (const FingerModel& f : hand->fingers) {
+      Reach r{Eigen::Vector3d::Zero(), f.p_LF.norm() + options.reach_slack_m};
+      for (std::size_t k = 0; k < f.joints.size(); ++k) {
+        const Eigen::Vector3d t = f.joints[k].X_PJ.translation();
+        if (k == 0) {
+          r.base_H = t;
+        } else {
+          r.max_m += t.norm();
+        }
+      }
+      reach.push_back(r);
+    }
+  }
+  const auto out_of_reach = [&reach](const std::vector<Eigen::Vector3d>& p_HF) {
+    for (std::size_t i = 0; i < reach.size(); ++i) {
+      if ((p_HF[i] - reach[i].base_H).norm() > reach[i].max_m) return true;
+    }
+    return false;
+  };
+
   struct Candidate {
     double yaw, height, margin;
     IkResult ik;
@@ -63,6 +92,10 @@ PalmSearchResult search_palm_pose(const std::shared_ptr<const HandModel>& hand, 
           palm_down_pose({centroid.x(), centroid.y(), height}, yaw).inverse();
       request.p_HF_targets.clear();
       for (const Eigen::Vector3d& p : targets_O) request.p_HF_targets.push_back(X_HO * p);
+      if (out_of_reach(request.p_HF_targets)) {
+        ++result.out_of_reach_poses;
+        continue;
+      }
       IkResult solved = ik.solve(request);
       if (solved.status != StageStatus::kOk) continue;
       ++result.reachable_poses;

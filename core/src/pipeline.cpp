@@ -1,7 +1,9 @@
 #include "graspkit/core/pipeline.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <variant>
 
 #include "graspkit/core/contact_ranking.hpp"
 #include "graspkit/core/did_you_mean.hpp"
@@ -289,6 +291,15 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
       palm_search_.height_min_m = h[0];
       palm_search_.height_max_m = h[1];
       palm_search_.height_step_m = params.get_double("search_height_step");
+      // The search's reach prefilter must not skip a pose the IK stage accepts: its slack is at
+      // least the IK stage's reach_tolerance (declared by both shipped IK plugins).
+      for (const StageInfo& s : stages_) {
+        const auto tolerance = s.params.values().find("reach_tolerance");
+        if (s.stage != "ik" || tolerance == s.params.values().end()) continue;
+        if (const double* t = std::get_if<double>(&tolerance->second)) {
+          palm_search_.reach_slack_m = std::max(palm_search_.reach_slack_m, *t);
+        }
+      }
     } else {
       if (!hand["palm_xyz"].IsDefined() || hand["palm_xyz"].IsNull()) {
         config.fail(hand, "hand.palm_xyz", "missing: the palm position (or palm_pose: auto)");

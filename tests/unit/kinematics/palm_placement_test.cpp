@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
+#include "../../support/plugin_defaults.hpp"
 #include "../../support/temp_dir.hpp"
 #include "graspkit/core/hand_collision.hpp"
 #include "graspkit/core/palm_placement.hpp"
@@ -130,6 +132,66 @@ TEST(PalmAuto, UnreachableTargetsAreAResultWithAReason) {
   EXPECT_FALSE(r.found);
   EXPECT_THAT(r.reason, HasSubstr("no palm pose in the search reaches every target"));
   EXPECT_EQ(r.reachable_poses, 0u);
+}
+
+// The reach prefilter (PalmSearchOptions::reach_slack_m) skips only poses that IK would reject:
+// with it and without it (slack +inf) the search finds the same pose and joint angles to the
+// last bit, and counts the same reachable poses, for both IK plugins, on the paper's targets and
+// on seeded random ones; it does skip poses.
+TEST(PalmAuto, ReachPrefilterSkipsOnlyPosesIkRejects) {
+  const PlanResult paper = plan({});
+  ASSERT_TRUE(paper.feasible) << paper.reason;
+  const HandCollisionChecker checker(hand_data(), paper_prism(paper));
+  const auto hand = std::make_shared<const HandModel>(hand_data().hand);
+  const PluginLoader loader{LoaderOptions{}};
+  PalmSearchOptions coarse;  // 24 x 21 poses
+  coarse.yaw_step_rad = std::numbers::pi / 12;
+  coarse.height_step_m = 0.01;
+  std::vector<std::vector<Eigen::Vector3d>> target_sets = {paper.fingertip_targets_O};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.06, 0.06), z(0.0, 0.06);
+  for (int n = 0; n < 3; ++n) {
+    target_sets.push_back(
+        {{u(rng), u(rng), z(rng)}, {u(rng), u(rng), z(rng)}, {u(rng), u(rng), z(rng)}});
+  }
+  for (const char* name : {"analytic", "nlopt"}) {
+    const auto ik = test::make_plugin<IkSolver>(loader, name);
+    // nlopt: the paper's targets only (each unreachable pose costs it every start).
+    const std::size_t sets = std::string(name) == "nlopt" ? 1 : target_sets.size();
+    for (std::size_t t = 0; t < sets; ++t) {
+      PalmSearchOptions all = coarse;
+      all.reach_slack_m = std::numeric_limits<double>::infinity();
+      const PalmSearchResult a =
+          search_palm_pose(hand, *ik, checker, target_sets[t], paper.deformation_m, coarse);
+      const PalmSearchResult b =
+          search_palm_pose(hand, *ik, checker, target_sets[t], paper.deformation_m, all);
+      const std::string what = std::string(name) + " target set " + std::to_string(t);
+      EXPECT_EQ(b.out_of_reach_poses, 0u) << what;
+      EXPECT_GT(a.out_of_reach_poses, 0u) << what;
+      EXPECT_EQ(a.poses, b.poses) << what;
+      EXPECT_EQ(a.reachable_poses, b.reachable_poses) << what;
+      EXPECT_EQ(a.found, b.found) << what;
+      EXPECT_EQ(a.reason, b.reason) << what;
+      EXPECT_EQ(a.collision_checked, b.collision_checked) << what;
+      EXPECT_TRUE(a.X_OH.matrix() == b.X_OH.matrix()) << what;
+      EXPECT_EQ(a.ik.q_rad, b.ik.q_rad) << what;
+      if (t == 0) {
+        EXPECT_TRUE(a.found) << what << ": " << a.reason;
+      }
+    }
+  }
+}
+
+// The pipeline gives the prefilter at least the IK stage's reach_tolerance as slack: a looser
+// IK skips fewer poses.
+TEST(PalmAuto, ReachPrefilterSlackFollowsTheIkTolerance) {
+  const PlanResult strict = plan(kAuto);
+  std::vector<std::string> loose_overrides = kAuto;
+  loose_overrides.push_back("stages.ik.with.reach_tolerance=0.02");
+  const PlanResult loose = plan(loose_overrides);
+  ASSERT_TRUE(strict.palm_search && loose.palm_search);
+  EXPECT_GT(strict.palm_search->out_of_reach_poses, 0u);
+  EXPECT_LT(loose.palm_search->out_of_reach_poses, strict.palm_search->out_of_reach_poses);
 }
 
 // Fingertips overlap the object by dr by design (Eq. 9): shrunk by dr + tip_tolerance they
