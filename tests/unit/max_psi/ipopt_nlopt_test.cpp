@@ -5,7 +5,8 @@
 // - the paper case reaches the closed-form optimum (finger 2 at f_max binds);
 // - every feasible plan satisfies the constraints to 1e-9 (fill_force_plan's diagnostics);
 // - the two solvers agree on Psi to 1e-6 relative on 200 seeded random planar triples, and
-//   cases where only one of them finds a feasible plan are counted and printed;
+//   cases where only one of them finds a feasible plan are counted and printed (fewer random
+//   cases under AddressSanitizer: see kRandomCases);
 // - problems without force closure end as kInfeasible/kFailed with a reason, in bounded time;
 // - tie_break least_force presses no harder than none at the same Psi; warm_start pinv_polygon
 //   reaches the same Psi.
@@ -23,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "../../support/sanitizer.hpp"
 #include "graspkit/core/max_psi_plan.hpp"
 #include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/pipeline.hpp"
@@ -61,6 +63,19 @@ const PluginLoader& loader() {
 }
 
 using With = std::map<std::string, ParamValue>;
+
+// Random cases per test, fewer from the same seeded generators under AddressSanitizer: Ipopt
+// takes about 5 ms a solve (ten times that under ASan, mostly MUMPS's large allocations going
+// through ASan's allocator), which made these tests the longest of the asan run with
+// PlannerComparison. ASan looks for memory errors, which a quarter to a third of the cases
+// exercise as all of them do; the statistics (agreement, feasibility, counts printed) come from
+// the default build's full counts. The count thresholds scale with the counts: agree >= 1/4 both
+// feasible (108 of 200 are), least_force >= 1/4 compared, warm_start >= 1/8 warm-started.
+struct RandomCases {
+  int agree, least_force, warm_start;
+};
+constexpr RandomCases kRandomCases =
+    test::kSanitized ? RandomCases{50, 20, 16} : RandomCases{200, 60, 40};
 
 std::shared_ptr<ForceDistributor> make(const std::string& name, const With& with = {}) {
   const ClassInfo info = loader().load_class(name);
@@ -212,7 +227,7 @@ TEST(MaxPsiSolvers, AgreeOnRandomForceClosureTriples) {
   std::mt19937_64 rng(20240611);
   int both = 0, neither = 0, ipopt_only = 0, nlopt_only = 0, disagree_psi = 0;
   double worst = 0;
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < kRandomCases.agree; ++trial) {
     const Case c = random_case(rng);
     const ForcePlan a = ipopt->distribute(c.problem, c.contacts);
     const ForcePlan b = nlopt->distribute(c.problem, c.contacts);
@@ -249,7 +264,7 @@ TEST(MaxPsiSolvers, AgreeOnRandomForceClosureTriples) {
   RecordProperty("feasibility_disagreements", ipopt_only + nlopt_only);
   // Enough force-closure cases to mean something, and no feasibility disagreement: both
   // solvers see the same convex feasible set.
-  EXPECT_GE(both, 50);
+  EXPECT_GE(both, kRandomCases.agree / 4);
   EXPECT_EQ(ipopt_only + nlopt_only, 0);
 }
 
@@ -259,7 +274,7 @@ TEST(MaxPsiSolvers, LeastForceTieBreakPressesNoHarder) {
     const auto least = make(solver, {{"tie_break", text("least_force")}});
     const auto none = make(solver, {{"tie_break", text(single_solve(solver))}});
     int compared = 0;
-    for (int trial = 0; trial < 60; ++trial) {
+    for (int trial = 0; trial < kRandomCases.least_force; ++trial) {
       const Case c = trial == 0 ? paper_case() : random_case(rng);
       const ForcePlan a = least->distribute(c.problem, c.contacts);
       const ForcePlan b = none->distribute(c.problem, c.contacts);
@@ -271,7 +286,7 @@ TEST(MaxPsiSolvers, LeastForceTieBreakPressesNoHarder) {
       EXPECT_EQ(a.diagnostics.at("solves"), 2.0) << what;
       EXPECT_TRUE(a.reason.empty()) << what << ": " << a.reason;  // the tie-break solve worked
     }
-    EXPECT_GE(compared, 15) << solver;
+    EXPECT_GE(compared, kRandomCases.least_force / 4) << solver;
   }
 }
 
@@ -281,7 +296,7 @@ TEST(MaxPsiSolvers, PinvPolygonWarmStartReachesTheSamePsi) {
     const auto cold = make(solver);
     const auto warm = make(solver, {{"warm_start", text("pinv_polygon")}});
     int warm_started = 0;
-    for (int trial = 0; trial < 40; ++trial) {
+    for (int trial = 0; trial < kRandomCases.warm_start; ++trial) {
       const Case c = trial == 0 ? paper_case() : random_case(rng);
       const ForcePlan a = cold->distribute(c.problem, c.contacts);
       const ForcePlan b = warm->distribute(c.problem, c.contacts);
@@ -295,7 +310,7 @@ TEST(MaxPsiSolvers, PinvPolygonWarmStartReachesTheSamePsi) {
       }
       EXPECT_NEAR(psi(a), psi(b), kAgreeRel * std::abs(psi(a))) << what;
     }
-    EXPECT_GE(warm_started, 5) << solver;
+    EXPECT_GE(warm_started, kRandomCases.warm_start / 8) << solver;
   }
 }
 

@@ -1,5 +1,6 @@
 // All four force planners on the same problems, through their plugin interfaces with default
-// parameters: the paper's example, 200 seeded random grasps, and grasps without force closure.
+// parameters: the paper's example, 200 seeded random grasps (50 under AddressSanitizer), and
+// grasps without force closure.
 // Prints the Psi-gain table of docs/planners.md.
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 
 #include "../../support/paper_example.hpp"
 #include "../../support/random_grasps.hpp"
+#include "../../support/sanitizer.hpp"
 #include "graspkit/core/max_psi_plan.hpp"
 #include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/plugin_loader.hpp"
@@ -17,6 +19,14 @@ namespace {
 
 const char* const kPlanners[] = {"pinv_polygon", "exact_max_psi", "nlopt_max_psi", "ipopt_max_psi"};
 constexpr int kPinv = 0, kExact = 1;
+
+// Random grasps: 200, the first 50 of the same seeded sequence under AddressSanitizer. Each grasp
+// runs all four planners (Ipopt about 5 ms of it, ten times that under ASan), which made this the
+// longest test of the asan run; ASan looks for memory errors, which 50 grasps exercise as 200 do,
+// while the agreement statistics (and the printed Psi-gain table of docs/planners.md) come from the
+// default build's 200. The force-closure threshold scales with the count (more than a quarter; 90
+// of 200 are).
+constexpr int kGrasps = test::kSanitized ? 50 : 200;
 
 // The paper's closed-form optimum (finger 2 at f_max binds): 2 sin(0.25) sqrt(5 / 4.2e5) +
 // 2 (0.25 - sin 0.25)(0.012 + 0.0137).
@@ -74,7 +84,7 @@ TEST_F(PlannerComparison, PaperExampleEveryMaxPsiPlannerReachesEq16) {
 }
 
 TEST_F(PlannerComparison, RandomGraspsAgreeAndNeverLoseToThePapersMethod) {
-  const auto grasps = test::random_grasps(200, 424242);
+  const auto grasps = test::random_grasps(kGrasps, 424242);
   auto pinv_eq14_only = make(*loader_, "pinv_polygon", {{"fallback", std::string("none")}});
   std::vector<int> solved(planners_.size(), 0);
   int force_closure = 0, eq14_infeasible_but_optimal = 0;
@@ -120,10 +130,10 @@ TEST_F(PlannerComparison, RandomGraspsAgreeAndNeverLoseToThePapersMethod) {
   }
   std::sort(gain_over_pinv.begin(), gain_over_pinv.end());
   ASSERT_FALSE(gain_over_pinv.empty());
-  std::printf("random grasps: 200, with force closure: %d\n", force_closure);
+  std::printf("random grasps: %d, with force closure: %d\n", kGrasps, force_closure);
   for (std::size_t k = 0; k < planners_.size(); ++k) {
-    std::printf("  %-14s solves %3d / 200 (%.0f %% of the force-closure ones)\n", kPlanners[k],
-                solved[k], 100.0 * solved[k] / force_closure);
+    std::printf("  %-14s solves %3d / %d (%.0f %% of the force-closure ones)\n", kPlanners[k],
+                solved[k], kGrasps, 100.0 * solved[k] / force_closure);
   }
   std::printf(
       "  Psi gain of the optimum over pinv_polygon (defaults): median %.1f %%, min %.2g %%, "
@@ -135,7 +145,7 @@ TEST_F(PlannerComparison, RandomGraspsAgreeAndNeverLoseToThePapersMethod) {
   RecordProperty("force_closure", force_closure);
   RecordProperty("eq14_infeasible_but_optimal", eq14_infeasible_but_optimal);
   EXPECT_GT(eq14_infeasible_but_optimal, 0);
-  EXPECT_GT(force_closure, 50);
+  EXPECT_GT(force_closure, kGrasps / 4);
 }
 
 TEST_F(PlannerComparison, NoForceClosureIsInfeasibleForAll) {
