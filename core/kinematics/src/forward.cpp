@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -36,11 +37,11 @@ FingerPose forward_kinematics(const FingerModel& finger, std::span<const double>
   check_size(finger, q);
   FingerPose pose;
   pose.X_HJ.resize(finger.joints.size());
-  pose.p_HF = walk(finger, q, [&](std::size_t k, const Eigen::Matrix3d& R,
-                                  const Eigen::Vector3d& t) {
-    pose.X_HJ[k].linear() = R;
-    pose.X_HJ[k].translation() = t;
-  });
+  pose.p_HF =
+      walk(finger, q, [&](std::size_t k, const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
+        pose.X_HJ[k].linear() = R;
+        pose.X_HJ[k].translation() = t;
+      });
   return pose;
 }
 
@@ -148,7 +149,8 @@ double descend_within_limits(const FingerModel& finger, const Eigen::Vector3d& p
       const double c_trial = r_trial.squaredNorm();
       if (c_trial < cost) {
         double moved = 0;
-        for (std::size_t k = 0; k < q.size(); ++k) moved = std::max(moved, std::abs(trial[k] - q[k]));
+        for (std::size_t k = 0; k < q.size(); ++k)
+          moved = std::max(moved, std::abs(trial[k] - q[k]));
         std::copy(trial.begin(), trial.end(), q.begin());
         cost = c_trial;
         lambda = std::max(lambda / 4, 1e-12);
@@ -179,6 +181,16 @@ std::string check_ik_request(const IkRequest& request) {
            " values, the hand has " + std::to_string(dof) + " joints";
   }
   return "";
+}
+
+IkResult& stop_at_unreachable_finger(const HandModel& hand, std::size_t finger, IkResult& result) {
+  for (std::size_t k = finger + 1; k < hand.fingers.size() && k < result.residual_m.size(); ++k) {
+    result.residual_m[k] = std::numeric_limits<double>::quiet_NaN();
+  }
+  result.status = StageStatus::kInfeasible;
+  result.reason =
+      "finger " + hand.fingers[finger].name + " cannot reach its target (search stopped there)";
+  return result;
 }
 
 }  // namespace graspkit::kinematics
