@@ -1,7 +1,7 @@
 // graspkit: plan grasps for multi-fingered hands with soft fingertips.
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -12,11 +12,13 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("graspkit"));
   spdlog::set_pattern("graspkit: %l: %v");
 
-  CLI::App app{"graspkit: grasp planning for multi-fingered hands with soft fingertips", "graspkit"};
+  CLI::App app{"graspkit: grasp planning for multi-fingered hands with soft fingertips",
+               "graspkit"};
   app.set_version_flag("--version", std::string("graspkit ") + graspkit::kVersion);
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 ok (an infeasible grasp is a result), 1 usage or config error, "
-             "2 plugin error, 3 runtime error, 130 interrupted (run, compare). Docs: docs/cli.md");
+  app.footer(
+      "Exit codes: 0 ok (an infeasible grasp is a result), 1 usage or config error, "
+      "2 plugin error, 3 runtime error, 130 interrupted (run, compare). Docs: docs/cli.md");
   int exit_code = graspkit::cli::kOk;
   graspkit::cli::add_plan_command(app, exit_code);
   graspkit::cli::add_run_command(app, exit_code);
