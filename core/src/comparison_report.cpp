@@ -140,10 +140,7 @@ std::string comparison_table(const ComparisonResult& r) {
   t.rows.push_back(planned);
   t.rows.push_back(feasible);
   for (std::size_t m = 0; m < spec.measures.size(); ++m) {
-    std::string primary;
-    for (const CellResult& c : r.cells) {
-      if (m < c.measures.size()) primary = c.measures[m].primary;
-    }
+    const std::string primary = measure_primary(r, m);
     add_summary_rows(t, spec.measures[m].name + (primary.empty() ? "" : "." + primary),
                      primary_values(r, m), V, ranges);
   }
@@ -206,10 +203,7 @@ std::string comparison_json(const ComparisonResult& r) {
   const auto psi = measure_with_primary(r, "psi");
   const auto kept = measure_with_primary(r, "kept_fraction");
   for (std::size_t m = 0; m < spec.measures.size(); ++m) {
-    std::string primary;
-    for (const CellResult& c : r.cells) {
-      if (m < c.measures.size()) primary = c.measures[m].primary;
-    }
+    const std::string primary = measure_primary(r, m);
     json per_variant = json::object();
     const auto values = primary_values(r, m);
     for (std::size_t v = 0; v < V; ++v)
@@ -226,6 +220,9 @@ std::string comparison_json(const ComparisonResult& r) {
                         {"summary", per_variant}});
   }
   json stats = json::object();
+  std::vector<std::pair<std::string, std::vector<std::vector<double>>>> times_by_stage;
+  for (const std::string& stage : r.timed_stages())
+    times_by_stage.emplace_back(stage, stage_times(r, stage));
   for (std::size_t v = 0; v < V; ++v) {
     std::size_t n_planned = 0, n_feasible = 0, n_done = 0;
     std::int64_t runs = 0, held = 0;
@@ -238,8 +235,8 @@ std::string comparison_json(const ComparisonResult& r) {
       held += c.sim_held;
     }
     json times = json::object();
-    for (const std::string& stage : r.timed_stages()) {
-      times[stage] = summary_json(summarize(column(stage_times(r, stage), v)));
+    for (const auto& [stage, values] : times_by_stage) {
+      times[stage] = summary_json(summarize(column(values, v)));
     }
     stats[spec.variants[v].name] = {{"done", n_done},         {"planned", n_planned},
                                     {"feasible", n_feasible}, {"sim_runs", runs},

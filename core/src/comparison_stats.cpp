@@ -137,13 +137,20 @@ std::vector<std::vector<double>> stage_times(const ComparisonResult& result,
   return out;
 }
 
+std::string measure_primary(const ComparisonResult& result, std::size_t measure) {
+  // The primary a plugin reports is known from any cell that evaluated it.
+  for (const CellResult& c : result.cells) {
+    if (measure < c.measures.size() && !c.measures[measure].primary.empty()) {
+      return c.measures[measure].primary;
+    }
+  }
+  return "";
+}
+
 std::optional<std::size_t> measure_with_primary(const ComparisonResult& result,
                                                 const std::string& primary) {
-  // The primary a plugin reports is known from any evaluated cell; fall back to the plugin name.
   for (std::size_t m = 0; m < result.spec.measures.size(); ++m) {
-    for (const CellResult& c : result.cells) {
-      if (m < c.measures.size() && c.measures[m].primary == primary) return m;
-    }
+    if (measure_primary(result, m) == primary) return m;
   }
   return std::nullopt;
 }

@@ -292,9 +292,9 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
       palm_search_.height_max_m = h[1];
       palm_search_.height_step_m = params.get_double("search_height_step");
       // The search's reach prefilter must not skip a pose the IK stage accepts: its slack is at
-      // least the IK stage's reach_tolerance (declared by both shipped IK plugins).
+      // least the IK stage's reach_tolerance (kinematics::kReachToleranceParam).
       for (const StageInfo& s : stages_) {
-        const auto tolerance = s.params.values().find("reach_tolerance");
+        const auto tolerance = s.params.values().find(kinematics::kReachToleranceParam.name);
         if (s.stage != "ik" || tolerance == s.params.values().end()) continue;
         if (const double* t = std::get_if<double>(&tolerance->second)) {
           palm_search_.reach_slack_m = std::max(palm_search_.reach_slack_m, *t);

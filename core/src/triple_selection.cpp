@@ -246,4 +246,42 @@ TripleSearchResult search_triples(const GraspProblem& problem, const SelectionCo
   return out;
 }
 
+TripleSelectionSettings triple_selection_settings(const Params& params) {
+  TripleSelectionSettings s;
+  s.sampling.spacing_m = params.get_double("spacing");
+  s.sampling.edge_margin_m = params.get_double("edge_margin");
+  s.sampling.corner_angle_rad = params.get_double("corner_angle");
+  s.respect_fingertip = params.get_bool("respect_fingertip");
+  s.options.top_k = static_cast<std::size_t>(params.get_int("top_k"));
+  s.options.min_separation_m = params.get_double("min_separation");
+  s.options.assignments_tried = static_cast<int>(params.get_int("assignments_tried"));
+  return s;
+}
+
+SampledCandidates sample_candidates(const char* selector, const GraspProblem& problem,
+                                    const TripleSelectionSettings& settings) {
+  SampledCandidates out;
+  auto fail = [&](const std::string& reason) {
+    ContactSelection empty;
+    empty.status = StageStatus::kInfeasible;
+    empty.reason = reason;
+    out.failed = std::move(empty);
+    return out;
+  };
+  if (problem.finger_count != 3) {
+    return fail(fmt::format("{} chooses three contacts; the problem has {} fingers", selector,
+                            problem.finger_count));
+  }
+  mechanics::EdgeSampling sampling = settings.sampling;
+  if (settings.respect_fingertip) {
+    const double dr_max = std::sqrt(problem.f_max_n / problem.fingertip.stiffness_n_per_m2);
+    sampling.corner_clearance_m =
+        mechanics::contact_disc_half_width(problem.fingertip.radius_m, dr_max);
+  }
+  std::string why;
+  out.candidates = mechanics::sample_edge_candidates(problem.prism.polygon_O_m, sampling, &why);
+  if (out.candidates.empty()) return fail("no candidate contacts: " + why);
+  return out;
+}
+
 }  // namespace graspkit

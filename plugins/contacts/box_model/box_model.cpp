@@ -3,7 +3,6 @@
 // assigned to the rectangle face whose inward normal it matches; only triples that fit the face
 // patterns are considered, then the same force-closure test, ranking and reachability filter
 // (docs/contacts.md: what is and is not from Harada et al. [5]).
-#include <cmath>
 #include <string>
 
 #include "graspkit/core/triple_selection.hpp"
@@ -38,42 +37,19 @@ class BoxModelSelector final : public ContactSelector {
                                               "turning angle above which a vertex is a corner"));
 
   explicit BoxModelSelector(const Params& params)
-      : respect_fingertip_(params.get_bool("respect_fingertip")),
+      : settings_(triple_selection_settings(params)),
         normal_tolerance_(params.get_double("normal_tolerance")) {
     const std::string patterns = params.get_string("patterns");
     one_versus_two_ = patterns != "opposing_plus_side";
     opposing_plus_side_ = patterns != "one_versus_two";
-    sampling_.spacing_m = params.get_double("spacing");
-    sampling_.edge_margin_m = params.get_double("edge_margin");
-    sampling_.corner_angle_rad = params.get_double("corner_angle");
-    options_.top_k = static_cast<std::size_t>(params.get_int("top_k"));
-    options_.min_separation_m = params.get_double("min_separation");
-    options_.assignments_tried = static_cast<int>(params.get_int("assignments_tried"));
-    options_.distinct_edges = false;  // the one_versus_two pattern puts two contacts on a face
+    settings_.options.distinct_edges = false;  // one_versus_two puts two contacts on a face
   }
 
   ContactSelection select(const GraspProblem& problem, const SelectionContext& context) override {
-    ContactSelection empty;
-    if (problem.finger_count != 3) {
-      empty.status = StageStatus::kInfeasible;
-      empty.reason = "box_model chooses three contacts; the problem has " +
-                     std::to_string(problem.finger_count) + " fingers";
-      return empty;
-    }
-    mechanics::EdgeSampling sampling = sampling_;
-    if (respect_fingertip_) {
-      const double dr_max = std::sqrt(problem.f_max_n / problem.fingertip.stiffness_n_per_m2);
-      sampling.corner_clearance_m =
-          mechanics::contact_disc_half_width(problem.fingertip.radius_m, dr_max);
-    }
-    std::string why;
+    SampledCandidates sampled = sample_candidates("box_model", problem, settings_);
+    if (sampled.failed) return std::move(*sampled.failed);
+    const auto& candidates = sampled.candidates;
     const auto& polygon = problem.prism.polygon_O_m;
-    const auto candidates = mechanics::sample_edge_candidates(polygon, sampling, &why);
-    if (candidates.empty()) {
-      empty.status = StageStatus::kInfeasible;
-      empty.reason = "no candidate contacts: " + why;
-      return empty;
-    }
     const mechanics::BoundingRectangle box = mechanics::min_area_rectangle(polygon);
     std::vector<int> face(candidates.size());
     std::size_t off_box = 0;
@@ -85,7 +61,8 @@ class BoxModelSelector final : public ContactSelector {
         mechanics::box_pattern_triples(face, one_versus_two_, opposing_plus_side_);
     std::vector<std::array<int, 3>> triples;
     for (const auto& t : pattern_triples) triples.push_back(t.candidate);
-    TripleSearchResult result = search_triples(problem, context, candidates, triples, options_);
+    TripleSearchResult result =
+        search_triples(problem, context, candidates, triples, settings_.options);
     ContactSelection& sel = result.selection;
     if (off_box > 0) sel.dropped["candidate contacts on no box face"] = off_box;
     sel.score_name = context.score ? context.score_name : "psi_bound (Eq. 11 at dr_max, geometric)";
@@ -106,12 +83,10 @@ class BoxModelSelector final : public ContactSelector {
   }
 
  private:
-  mechanics::EdgeSampling sampling_;
-  bool respect_fingertip_;
+  TripleSelectionSettings settings_;
   double normal_tolerance_;
   bool one_versus_two_ = true;
   bool opposing_plus_side_ = true;
-  TripleSearchOptions options_;
 };
 
 }  // namespace

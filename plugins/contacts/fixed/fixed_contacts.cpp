@@ -10,10 +10,15 @@ namespace {
 class FixedContacts final : public ContactSelector {
  public:
   static constexpr ParamDecl kParams[] = {
-      {.name = "points", .type = ParamType::kMatrix, .default_yaml = nullptr, .unit = "m",
+      {.name = "points",
+       .type = ParamType::kMatrix,
+       .default_yaml = nullptr,
+       .unit = "m",
        .doc = "contact points [[x, y], ...] or [[x, y, z], ...] in the object frame; a missing z "
               "is grasp.contact_height"},
-      {.name = "normals", .type = ParamType::kMatrix, .default_yaml = nullptr,
+      {.name = "normals",
+       .type = ParamType::kMatrix,
+       .default_yaml = nullptr,
        .doc = "normals into the object, one per point, any length (normalised)"},
   };
 
@@ -22,8 +27,8 @@ class FixedContacts final : public ContactSelector {
     const ParamMatrix& normals = params.get_matrix("normals");
     if (points.empty()) throw ParamError("points", "needs at least one contact point");
     if (normals.size() != points.size()) {
-      throw ParamError("normals", "has " + std::to_string(normals.size()) + " rows but points has " +
-                                      std::to_string(points.size()));
+      throw ParamError("normals", "has " + std::to_string(normals.size()) +
+                                      " rows but points has " + std::to_string(points.size()));
     }
     for (std::size_t i = 0; i < points.size(); ++i) {
       const auto& p = points[i];
@@ -33,7 +38,8 @@ class FixedContacts final : public ContactSelector {
                                        " numbers; a point is [x, y] or [x, y, z]");
       }
       if (n.size() != 2 && n.size() != 3) {
-        throw ParamError("normals", "row " + std::to_string(i) + " has " + std::to_string(n.size()) +
+        throw ParamError("normals", "row " + std::to_string(i) + " has " +
+                                        std::to_string(n.size()) +
                                         " numbers; a normal is [x, y] or [x, y, z]");
       }
       Eigen::Vector3d normal(n[0], n[1], n.size() == 3 ? n[2] : 0.0);
@@ -78,4 +84,5 @@ class FixedContacts final : public ContactSelector {
 }  // namespace graspkit::plugins
 
 GRASPKIT_PLUGIN_LIBRARY(GRASPKIT_CLASS(graspkit::plugins::FixedContacts, graspkit::ContactSelector,
-                                       "fixed", "Contacts given in the config (points and normals)"))
+                                       "fixed",
+                                       "Contacts given in the config (points and normals)"))

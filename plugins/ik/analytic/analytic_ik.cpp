@@ -163,13 +163,7 @@ double dist2(const Q3& a, const double* b) {
 class AnalyticIk final : public IkSolver {
  public:
   static constexpr ParamDecl kParams[] = {
-      {.name = "reach_tolerance",
-       .type = ParamType::kDouble,
-       .default_yaml = "1e-6",
-       .unit = "m",
-       .min = 0.0,
-       .max = 1.0,
-       .doc = "a finger is reachable when |FK(q) - target| is at most this"},
+      kinematics::kReachToleranceParam,
       {.name = "structure_tolerance",
        .type = ParamType::kDouble,
        .default_yaml = "1e-9",

@@ -36,6 +36,9 @@ std::vector<std::vector<double>> hold_rates(const ComparisonResult& result);
 std::vector<std::vector<double>> stage_times(const ComparisonResult& result,
                                              const std::string& stage);
 
+// The name of measure m's primary scalar as its plugin reports it ("" before any cell ran it).
+std::string measure_primary(const ComparisonResult& result, std::size_t measure);
+
 // The measure whose primary scalar is `primary` (e.g. "psi", "kept_fraction"), if any.
 std::optional<std::size_t> measure_with_primary(const ComparisonResult& result,
                                                 const std::string& primary);

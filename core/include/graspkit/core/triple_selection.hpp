@@ -17,6 +17,7 @@
 // which begin with the plugin's name) so that candidates failing alike count together.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -112,6 +113,26 @@ TripleSearchResult search_triples(const GraspProblem& problem, const SelectionCo
                                   std::span<const mechanics::EdgeCandidate> candidates,
                                   std::vector<std::array<int, 3>> triples,
                                   const TripleSearchOptions& options);
+
+// What the shared parameters (kTripleSelectionParams) say: the candidate sampling, whether the
+// fingertip's corner clearance applies, and the search options they cover (a selector sets the
+// rest of TripleSearchOptions itself).
+struct TripleSelectionSettings {
+  mechanics::EdgeSampling sampling;
+  bool respect_fingertip = true;
+  TripleSearchOptions options;
+};
+TripleSelectionSettings triple_selection_settings(const Params& params);
+
+// The candidate contacts on the problem's cross-section, or in `failed` the infeasible selection
+// that says why there are none (not three fingers, nothing sampled); `selector` names the plugin
+// in that reason.
+struct SampledCandidates {
+  std::vector<mechanics::EdgeCandidate> candidates;
+  std::optional<ContactSelection> failed;
+};
+SampledCandidates sample_candidates(const char* selector, const GraspProblem& problem,
+                                    const TripleSelectionSettings& settings);
 
 // "edge 2 at 13.0 mm": 1-based edge (from vertex k to k + 1) and the distance from its start.
 std::string candidate_label(const mechanics::EdgeCandidate& c);

@@ -19,6 +19,7 @@
 #include "graspkit/types.hpp"
 
 #include "graspkit/hand.hpp"
+#include "graspkit/params.hpp"
 
 namespace graspkit::kinematics {
 
@@ -45,6 +46,17 @@ void fingertip_and_jacobian(const FingerModel& finger, std::span<const double> q
 // (IkRequest::q_seed_rad, IkResult::q_rad).
 [[nodiscard]] std::size_t joint_count(const HandModel& hand) noexcept;
 [[nodiscard]] std::size_t joint_offset(const HandModel& hand, std::size_t finger) noexcept;
+
+// `reach_tolerance`, declared alike by the shipped IK plugins. The pipeline reads it from the ik
+// stage's parameters to size the palm search's reach prefilter, so its name and meaning are shared.
+inline constexpr ParamDecl kReachToleranceParam = {
+    .name = "reach_tolerance",
+    .type = ParamType::kDouble,
+    .default_yaml = "1e-6",
+    .unit = "m",
+    .min = 0.0,
+    .max = 1.0,
+    .doc = "a finger is reachable when |FK(q) - target| is at most this"};
 
 // Why an IkRequest cannot be served (no hand, one target per finger missing, a seed of the
 // wrong length), or "" when it is well-formed. Shared by the IK plugins.
