@@ -63,10 +63,9 @@ assert all(r["planned"] == "1" for r in rows)
 print(f"interrupted after {d['cells_done']} of {d['cells_total']} cells; all kept")
 PY
 
-if "$py" -c "import matplotlib" 2>/dev/null; then
-  "$src/scripts/plot" compare "$out/t2" > "$out/plot.txt"
-  for f in psi_per_problem kept_vs_error time_per_planner fig5_paper_pentagon psi_vs_kept; do
-    [ -s "$out/t2/plots/$f.png" ] || fail "plot $f.png not written"
-  done
-fi
+# matplotlib comes with scripts/setup (python3-matplotlib): its absence is a failure, not a skip.
+"$src/scripts/plot" compare "$out/t2" > "$out/plot.txt" || fail "scripts/plot compare failed"
+for f in psi_per_problem kept_vs_error time_per_planner fig5_paper_pentagon psi_vs_kept; do
+  [ -s "$out/t2/plots/$f.png" ] || fail "plot $f.png not written"
+done
 echo "compare: table, files, plan equality, threads, OMPL log, --variant, Ctrl-C and plots ok"
