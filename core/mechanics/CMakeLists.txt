@@ -19,7 +19,11 @@ add_library(graspkit_mechanics OBJECT
   src/edge_candidates.cpp
   src/box_model.cpp
   src/pose_error_contact.cpp
-  src/random_grasp.cpp)
+  src/random_grasp.cpp
+  src/spatial_contacts.cpp
+  src/spatial_margin.cpp
+  src/spatial_forces.cpp
+  src/spatial_torsion_loop.cpp)
 # The objects land in libgraspkit, whose API is exported whole; visibility is decided when the
 # objects are compiled, so a hidden preset at the top level must not apply here.
 set_target_properties(graspkit_mechanics PROPERTIES

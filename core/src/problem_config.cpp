@@ -12,6 +12,7 @@
 #include "graspkit/core/param_binding.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/geometry/slice.hpp"
+#include "graspkit/simulation/mass_properties.hpp"
 
 namespace graspkit {
 namespace {
@@ -34,7 +35,25 @@ constexpr ParamDecl kGraspKeys[] = {
      .doc = "object rotation error range [-phi, phi] the index integrates over (Eq. 11)"},
     {.name = "contact_height", .type = ParamType::kDouble, .default_yaml = "0.0", .unit = "m",
      .doc = "z of every contact above the object's base, for planar methods"},
+    {.name = "model", .type = ParamType::kString, .default_yaml = "planar",
+     .choices = "planar|spatial",
+     .doc = "planar: the paper's cross-section problem; spatial: contacts in 3-D, soft-finger "
+            "contacts, gravity (docs/spatial.md)"},
 };
+
+// Keys of grasp: that only a spatial problem reads (model: spatial). Bound separately so that a
+// planar config that sets one is told it has no effect there.
+constexpr ParamDecl kSpatialGraspKeys[] = {
+    {.name = "gravity", .type = ParamType::kVector, .default_yaml = "[0, 0, -9.81]",
+     .unit = "m/s^2",
+     .doc = "acceleration of gravity in the object frame; [0, 0, 0] plans internal forces only"},
+    {.name = "torsion", .type = ParamType::kString, .default_yaml = "soft", .choices = "none|soft",
+     .doc = "none: point contacts with friction; soft: each fingertip also resists a moment "
+            "about its normal, limited by its pressed disc"},
+};
+
+// grasp.rotation_axes is a list of axis names (x, y, z) or 3-vectors, so it is read by hand.
+constexpr const char* kRotationAxesKey = "rotation_axes";
 
 constexpr ParamDecl kObjectKeys[] = {
     {.name = "mass", .type = ParamType::kDouble, .default_yaml = "0.0", .unit = "kg", .min = 0.0,
@@ -61,6 +80,25 @@ constexpr ParamDecl kMeshKeys[] = {
      .unit = "m", .min = 0.0, .max = 0.01,
      .doc = "the slice's convex outline drops vertices closer than this to it"},
 };
+
+// The mesh whole, for spatial problems: closed (a solid has an inside), not sliced.
+void read_spatial_mesh(const Config& config, const YAML::Node& file_node,
+                       const geometry::TriangleMesh& mesh, const geometry::MeshReport& report,
+                       GraspProblem& problem) {
+  if (!report.watertight) {
+    config.fail(file_node, "object.mesh.file",
+                fmt::format("a spatial problem needs a closed mesh (a solid with an inside); this "
+                            "one has {} boundary edges",
+                            report.boundary_edges));
+  }
+  problem.mesh.vertices_O_m = mesh.vertices_m;
+  problem.mesh.triangles = mesh.triangles;
+  // Planar helpers (collision checks of the prism, plots) still read the outline: the slice at
+  // the centre height is the most representative one.
+  const double z = 0.5 * (report.bbox_min_m.z() + report.bbox_max_m.z());
+  problem.prism.polygon_O_m = geometry::planar_outline(geometry::slice_mesh(mesh, z), 0.0005);
+  problem.prism.height_m = report.bbox_max_m.z();
+}
 
 const std::vector<std::string> kTopLevelKeys = {"plugin_paths", "fingertip", "grasp", "object",
                                                 "hand", "stages", "execution"};
@@ -92,6 +130,9 @@ void read_mesh(const Config& config, const YAML::Node& mesh_node, GraspProblem& 
   const geometry::MeshLoadResult loaded = geometry::load_mesh(file, mesh.get_double("scale"), X_OM);
   if (!loaded.ok) config.fail(mesh_node["file"], path + ".file", loaded.message);
   const geometry::MeshReport report = geometry::check_mesh(loaded.mesh);
+  if (problem.model == GraspModel::kSpatial) {
+    return read_spatial_mesh(config, mesh_node["file"], loaded.mesh, report, problem);
+  }
   if (!report.watertight) {
     spdlog::warn("{}: {} is not closed ({} boundary edges): contacts may fall on holes",
                  config.where(mesh_node["file"], path + ".file"), file.string(),
@@ -164,6 +205,95 @@ void read_shape(const Config& config, const YAML::Node& node, GraspProblem& prob
 
 }  // namespace
 
+std::vector<Eigen::Vector3d> rotation_axes(const Config& config, const YAML::Node& node) {
+  const std::string path = std::string("grasp.") + kRotationAxesKey;
+  if (!node.IsSequence() || node.size() == 0) {
+    config.fail(node, path, "expected a non-empty list of axes: names (x, y, z) or [x, y, z]");
+  }
+  std::vector<Eigen::Vector3d> axes;
+  for (std::size_t k = 0; k < node.size(); ++k) {
+    const YAML::Node item = node[k];
+    const std::string at = path + "[" + std::to_string(k) + "]";
+    Eigen::Vector3d a = Eigen::Vector3d::Zero();
+    if (item.IsScalar() && (item.Scalar() == "x" || item.Scalar() == "y" || item.Scalar() == "z")) {
+      a(item.Scalar()[0] - 'x') = 1.0;
+    } else if (item.IsSequence() && item.size() == 3) {
+      for (int j = 0; j < 3; ++j) {
+        try {
+          a(j) = item[j].as<double>();
+        } catch (const YAML::Exception&) {
+          config.fail(item[j], at, "an axis is x, y, z or [x, y, z] (3 numbers)");
+        }
+      }
+      if (!a.allFinite() || a.norm() < 1e-9) config.fail(item, at, "needs a finite, non-zero axis");
+      a.normalize();
+    } else {
+      config.fail(item, at, "an axis is x, y, z or [x, y, z] (3 numbers)");
+    }
+    axes.push_back(a);
+  }
+  return axes;
+}
+
+bool is_spatial_grasp_key(const std::string& key) {
+  return key == kRotationAxesKey ||
+         std::any_of(std::begin(kSpatialGraspKeys), std::end(kSpatialGraspKeys),
+                     [&](const ParamDecl& d) { return key == d.name; });
+}
+
+// model: spatial reads gravity, torsion and rotation_axes; a planar config that sets one is
+// told so instead of having it ignored.
+void read_spatial_grasp(const Config& config, const YAML::Node& grasp, GraspProblem& problem) {
+  YAML::Node spatial_keys(YAML::NodeType::Map);
+  if (grasp.IsMap()) {
+    for (auto it = grasp.begin(); it != grasp.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (!is_spatial_grasp_key(key)) continue;
+      if (problem.model != GraspModel::kSpatial) {
+        config.fail(it->first, "grasp." + key,
+                    "applies to grasp.model: spatial only (planar methods plan in the "
+                    "cross-section, without gravity)");
+      }
+      if (key != kRotationAxesKey) spatial_keys[key] = it->second;
+    }
+  }
+  if (problem.model != GraspModel::kSpatial) return;
+  const Params params = bind_params(param_infos(kSpatialGraspKeys), spatial_keys, config, "grasp");
+  problem.gravity_O_m_s2 = vector3(params, "gravity", config, grasp, "grasp");
+  problem.torsion =
+      params.get_string("torsion") == "soft" ? TorsionModel::kSoft : TorsionModel::kNone;
+  if (grasp.IsMap() && grasp[kRotationAxesKey].IsDefined()) {
+    problem.rotation_axes_O = rotation_axes(config, grasp[kRotationAxesKey]);
+  }
+}
+
+YAML::Node without_spatial_keys(const YAML::Node& grasp) {
+  if (!grasp.IsMap()) return grasp;
+  YAML::Node planar(YAML::NodeType::Map);
+  for (auto it = grasp.begin(); it != grasp.end(); ++it) {
+    if (!is_spatial_grasp_key(it->first.Scalar())) planar[it->first] = it->second;
+  }
+  return planar;
+}
+
+// Centre of mass and inertia of the uniform solid (spatial problems): gravity acts at the centre
+// of mass. Without a mass the centre is still the solid's centroid.
+void fill_mass_properties(const Config& config, const YAML::Node& object, GraspProblem& problem) {
+  const double mass = problem.object_mass_kg > 0.0 ? problem.object_mass_kg : 1.0;
+  simulation::MassProperties props;
+  try {
+    props = problem.mesh.triangles.empty()
+                ? simulation::prism_mass_properties(problem.prism, mass)
+                : simulation::mesh_mass_properties(problem.mesh, mass);
+  } catch (const std::invalid_argument& e) {
+    config.fail(object, "object", std::string("a spatial problem needs a solid: ") + e.what());
+  }
+  problem.p_OBcm_m = props.p_OBcm;
+  problem.I_Bcm_O_kg_m2 = problem.object_mass_kg > 0.0 ? props.I_Bcm_O : Eigen::Matrix3d::Zero();
+}
+
+}  // namespace
+
 GraspProblem problem_from_config(const Config& config) {
   const YAML::Node& root = config.root();
   for (auto it = root.begin(); it != root.end(); ++it) {
@@ -178,7 +308,11 @@ GraspProblem problem_from_config(const Config& config) {
   const Params tip = bind_params(param_infos(kFingertipKeys), root["fingertip"], config, "fingertip");
   problem.fingertip.radius_m = tip.get_double("radius");
   problem.fingertip.stiffness_n_per_m2 = tip.get_double("stiffness");
-  const Params grasp = bind_params(param_infos(kGraspKeys), root["grasp"], config, "grasp");
+  const Params grasp =
+      bind_params(param_infos(kGraspKeys), without_spatial_keys(root["grasp"]), config, "grasp");
+  problem.model =
+      grasp.get_string("model") == "spatial" ? GraspModel::kSpatial : GraspModel::kPlanar;
+  read_spatial_grasp(config, root["grasp"], problem);
   problem.friction = grasp.get_double("friction");
   problem.f_max_n = grasp.get_double("f_max");
   problem.phi_rad = grasp.get_double("phi");
@@ -193,6 +327,12 @@ GraspProblem problem_from_config(const Config& config) {
   }
   const Params object_params = bind_params(param_infos(kObjectKeys), object_scalars, config, "object");
   problem.object_mass_kg = object_params.get_double("mass");
+  if (problem.model == GraspModel::kSpatial) {
+    if (problem.prism.polygon_O_m.empty() && problem.mesh.triangles.empty()) {
+      config.fail(object, "object", "a spatial problem needs a solid: object.prism or object.mesh");
+    }
+    fill_mass_properties(config, object, problem);
+  }
   return problem;
 }
 

@@ -32,30 +32,35 @@ struct SelectionContext {
 
 // 2.0: select() takes the SelectionContext; ContactSelection gained `dropped`, ContactSet gained
 // `scores` (both appended, so 1.x distributors and evaluators still read ContactSet correctly).
+// 2.1: GraspProblem gained the spatial fields (appended; plugins only read the problem).
 class GRASPKIT_EXPORT ContactSelector {
  public:
   static constexpr const char* kInterfaceName = "graspkit.ContactSelector";
   static constexpr unsigned kVersionMajor = 2;
-  static constexpr unsigned kVersionMinor = 0;
+  static constexpr unsigned kVersionMinor = 1;
   virtual ~ContactSelector();
   virtual ContactSelection select(const GraspProblem& problem,
                                   const SelectionContext& context) = 0;
 };
 
+// 2.0: ForcePlan gained the spatial fields. Appending to a struct the plugin *returns by value*
+// changes what the plugin must construct (an older plugin would leave the new members
+// unconstructed), so it is a major version, unlike appending to a struct it only reads.
 class GRASPKIT_EXPORT ForceDistributor {
  public:
   static constexpr const char* kInterfaceName = "graspkit.ForceDistributor";
-  static constexpr unsigned kVersionMajor = 1;
+  static constexpr unsigned kVersionMajor = 2;
   static constexpr unsigned kVersionMinor = 0;
   virtual ~ForceDistributor();
   virtual ForcePlan distribute(const GraspProblem& problem, const ContactSet& contacts) = 0;
 };
 
+// 1.1: GraspProblem and ForcePlan gained the spatial fields (read-only here).
 class GRASPKIT_EXPORT IndexEvaluator {
  public:
   static constexpr const char* kInterfaceName = "graspkit.IndexEvaluator";
   static constexpr unsigned kVersionMajor = 1;
-  static constexpr unsigned kVersionMinor = 0;
+  static constexpr unsigned kVersionMinor = 1;
   virtual ~IndexEvaluator();
   virtual IndexReport evaluate(const GraspProblem& problem, const ContactSet& contacts,
                                const ForcePlan& forces) = 0;

@@ -38,6 +38,17 @@ struct MeshShape {
   std::vector<std::array<int, 3>> triangles;
 };
 
+// Which mechanics a problem uses (grasp.model): the paper's planar problem (a cross-section,
+// rotations about z, no gravity: the paper plans internal forces only) or the spatial one
+// (contacts in 3-D, soft-finger contacts, gravity, rotations about several axes; docs/spatial.md).
+enum class GraspModel { kPlanar, kSpatial };
+GRASPKIT_EXPORT const char* to_string(GraspModel model);
+
+// The moment a soft fingertip resists about its contact normal (grasp.torsion): none (point
+// contact with friction) or soft (|m_i| limited by the pressed disc, docs/spatial.md).
+enum class TorsionModel { kNone, kSoft };
+GRASPKIT_EXPORT const char* to_string(TorsionModel torsion);
+
 // Everything a planner needs to know about one grasping problem.
 struct GraspProblem {
   FingertipModel fingertip;
@@ -49,6 +60,17 @@ struct GraspProblem {
   PrismShape prism;
   MeshShape mesh;
   std::size_t finger_count = 3;
+  // Appended for spatial problems (docs/spatial.md); planar problems leave the defaults, which
+  // planar methods ignore.
+  GraspModel model = GraspModel::kPlanar;
+  Eigen::Vector3d gravity_O_m_s2{0.0, 0.0, -9.81};  // acceleration of gravity in O
+  // Axes (unit, in O) of the rotation errors the spatial index averages over (grasp.rotation_axes).
+  std::vector<Eigen::Vector3d> rotation_axes_O{Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                               Eigen::Vector3d::UnitZ()};
+  TorsionModel torsion = TorsionModel::kSoft;
+  // Uniform-density mass properties of the closed solid (spatial problems with a mass).
+  Eigen::Vector3d p_OBcm_m = Eigen::Vector3d::Zero();         // centre of mass in O
+  Eigen::Matrix3d I_Bcm_O_kg_m2 = Eigen::Matrix3d::Zero();    // inertia about it, O's axes
 };
 
 struct Contact {
@@ -77,7 +99,10 @@ struct ContactSelection {
 };
 
 // Forces the fingertips apply to the object. For planar methods the tangential component is
-// along t_hat = z x n_hat (n_hat rotated +pi/2 in the contact plane).
+// along t_hat = z x n_hat (n_hat rotated +pi/2 in the contact plane). Spatial methods also fill
+// the appended fields: the tangential force as a 2-vector in the contact's tangent frame
+// (t1_hat, t2_hat; mechanics/spatial_contacts.hpp gives the convention), and the torsional moment
+// about n_hat_i; then tangential_n holds |t_i|.
 struct ForcePlan {
   StageStatus status = StageStatus::kOk;
   std::string reason;
@@ -88,6 +113,10 @@ struct ForcePlan {
   std::string solver_status;
   int iterations = 0;
   std::map<std::string, double> diagnostics;  // e.g. "equilibrium_residual_rel"
+  // Appended in ForceDistributor 2.0 (spatial methods; empty for planar ones).
+  std::vector<Eigen::Vector2d> tangential_2d_n;                // (t1, t2) per contact, N
+  std::vector<std::array<Eigen::Vector3d, 2>> tangent_frame_O;  // (t1_hat, t2_hat) per contact
+  std::vector<double> torsion_nm;                              // m_i about n_hat_i, N m
 };
 
 // A sampled curve family, e.g. dr_i(theta) for each finger.

@@ -11,4 +11,20 @@ const char* to_string(StageStatus status) {
   return "?";
 }
 
+const char* to_string(GraspModel model) {
+  switch (model) {
+    case GraspModel::kPlanar: return "planar";
+    case GraspModel::kSpatial: return "spatial";
+  }
+  return "?";
+}
+
+const char* to_string(TorsionModel torsion) {
+  switch (torsion) {
+    case TorsionModel::kNone: return "none";
+    case TorsionModel::kSoft: return "soft";
+  }
+  return "?";
+}
+
 }  // namespace graspkit

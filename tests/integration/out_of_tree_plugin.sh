@@ -16,7 +16,7 @@ test -f "$work/build/plugins/uniform_forces.plugin.yaml"
 
 graspkit="$work/prefix/bin/graspkit"
 export GRASPKIT_PLUGIN_PATH="$work/build/plugins"
-"$graspkit" plugins list | grep -E '^uniform_forces +graspkit.ForceDistributor +1.0 +Same normal force'
+"$graspkit" plugins list | grep -E '^uniform_forces +graspkit.ForceDistributor +2.0 +Same normal force'
 "$graspkit" plugins list | grep -E '^fixed +graspkit.ContactSelector'   # from the install prefix
 "$graspkit" plugins show fixed | grep -F "$work/prefix/lib"
 json=$("$graspkit" plan "$source_dir/docs/examples/out_of_tree_plugin/two_finger.yaml" --json)

@@ -120,10 +120,10 @@ TEST(LoaderLoad, NewerMajorOrMinorInterfaceVersionIsRefused) {
   const PluginLoader loader(only(dir));
   EXPECT_THAT(error_of(Kind::kInterfaceMismatch,
                        [&] { loader.create<ForceDistributor>("future_major", {}); }),
-              HasSubstr("implements graspkit.ForceDistributor 2.0, this graspkit provides 1.0"));
+              HasSubstr("implements graspkit.ForceDistributor 3.0, this graspkit provides 2.0"));
   EXPECT_THAT(error_of(Kind::kInterfaceMismatch,
                        [&] { loader.create<ContactSelector>("newer_minor", {}); }),
-              HasSubstr("implements graspkit.ContactSelector 2.7, this graspkit provides 2.0"));
+              HasSubstr("implements graspkit.ContactSelector 2.7, this graspkit provides 2.1"));
 }
 
 TEST(LoaderLoad, MissingLibraryFile) {

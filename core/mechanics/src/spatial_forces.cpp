@@ -1,0 +1,357 @@
+#include "graspkit/mechanics/spatial_forces.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <cstdio>
+#include <cstdlib>
+
+namespace graspkit::mechanics {
+namespace {
+
+constexpr int kMaxDim = kMaxSpatialForceVars + 1;
+using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDim, 1>;
+using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDim, kMaxDim>;
+using LocalJacobian = Eigen::Matrix<double, 5, Eigen::Dynamic, 0, 5, kMaxDim>;
+
+// The three problems the barrier method minimises: phase I (z = (y, u), find a strictly feasible
+// point by shifting every constraint by u), max-Psi (z = (y, s)) and min-force (z = y).
+enum class Stage { kPhaseOne, kMaxPsi, kMinForce };
+
+struct Barrier {
+  const SpatialForceProblem& p;
+  Stage stage;
+  int d;    // null-space dimension
+  int dim;  // d, or d + 1 with the extra variable (u or s)
+  double psi_ref;
+
+  [[nodiscard]] bool extra() const noexcept { return dim > d; }
+
+  SpatialForces forces(const Vec& z) const { return p.x_p + p.Z * z.head(d); }
+
+  // Barrier degree (the gap is degree / t): 2 for a second-order cone, 1 per half-space.
+  [[nodiscard]] double degree() const noexcept {
+    const int per_contact = 4 + (stage == Stage::kMinForce && !std::isfinite(p.psi_floor) ? 0 : 1);
+    return static_cast<double>(per_contact * p.grasp.contact_count);
+  }
+
+  // Objective (scaled to O(1) over the feasible set) and its gradient in z.
+  double objective(const Vec& z, Vec* grad) const {
+    if (grad) grad->setZero(dim);
+    switch (stage) {
+      case Stage::kPhaseOne:
+        if (grad) (*grad)(d) = 1.0 / p.limits.f_max;
+        return z(d) / p.limits.f_max;
+      case Stage::kMaxPsi:
+        if (grad) (*grad)(d) = -1.0 / psi_ref;
+        return -z(d) / psi_ref;
+      case Stage::kMinForce: {
+        const SpatialForces x = forces(z);
+        double sum = 0.0;
+        for (int i = 0; i < p.grasp.contact_count; ++i) {
+          const int v = p.grasp.normal_var(i);
+          sum += x(v);
+          if (grad) grad->head(d) += p.Z.row(v).transpose() / p.limits.f_max;
+        }
+        return sum / p.limits.f_max;
+      }
+    }
+    return 0.0;
+  }
+
+  // -sum log c_j, and (when grad is non-null) its gradient and Hessian in z. Returns +inf
+  // outside the strict interior.
+  double value(const Vec& z, Vec* grad, Mat* hess) const {
+    const SpatialForces x = forces(z);
+    const double shift = stage == Stage::kPhaseOne ? z(d) : 0.0;
+    const double k = p.limits.stiffness_N_per_m2;
+    const double mu = p.limits.mu;
+    if (grad) {
+      grad->setZero(dim);
+      hess->setZero(dim, dim);
+    }
+    double phi = 0.0;
+    LocalJacobian J(5, dim);
+    Eigen::Matrix<double, 5, 1> g_sum;
+    Eigen::Matrix<double, 5, 5> H_sum;
+    // Adds -log(c) for a constraint of one contact with local gradient gl and Hessian Hl over
+    // (n, t1, t2, m, extra); every constraint involves one contact only, so the Hessian in x is
+    // block diagonal and is mapped into z once per contact.
+    auto add = [&](double c, const Eigen::Matrix<double, 5, 1>& gl,
+                   const Eigen::Matrix<double, 5, 5>& Hl) {
+      phi -= std::log(c);
+      if (!grad) return;
+      g_sum -= gl / c;
+      H_sum.noalias() += gl * gl.transpose() / (c * c);
+      H_sum -= Hl / c;
+    };
+    for (int i = 0; i < p.grasp.contact_count; ++i) {
+      const int v = p.grasp.normal_var(i);
+      const double n = x(v), t1 = x(v + 1), t2 = x(v + 2);
+      const double m = p.grasp.torsion() ? x(v + 3) : 0.0;
+      const double inv_e2 = p.grasp.torsion() ? 1.0 / (p.lever_m[i] * p.lever_m[i]) : 0.0;
+      const double a = mu * n + shift;
+      const double h = a * a - t1 * t1 - t2 * t2 - m * m * inv_e2;
+      const double upper = p.limits.f_max - n + shift;
+      const double lower = n - p.n_lo[i] + shift;
+      if (!(a > 0.0 && h > 0.0 && upper > 0.0 && lower > 0.0)) return HUGE_VAL;
+      double psi_c = 1.0;
+      double dpsi = 0.0, d2psi = 0.0;
+      const bool psi_constraint =
+          stage == Stage::kMaxPsi || (stage == Stage::kMinForce && std::isfinite(p.psi_floor));
+      if (psi_constraint) {
+        const double floor = stage == Stage::kMaxPsi ? z(d) : p.psi_floor;
+        const double g = p.margin[i].gain;
+        psi_c = g * std::sqrt(n / k) + p.margin[i].offset - floor;
+        if (!(psi_c > 0.0)) return HUGE_VAL;
+        dpsi = g / (2.0 * std::sqrt(k * n));
+        d2psi = -g / (4.0 * std::sqrt(k) * n * std::sqrt(n));
+      }
+      g_sum.setZero();
+      H_sum.setZero();
+      Eigen::Matrix<double, 5, 1> gl = Eigen::Matrix<double, 5, 1>::Zero();
+      Eigen::Matrix<double, 5, 5> Hl = Eigen::Matrix<double, 5, 5>::Zero();
+      const bool shifted = stage == Stage::kPhaseOne;
+      // Second-order cone: h = (mu n + u)^2 - t1^2 - t2^2 - m^2 / e^2.
+      gl << 2.0 * a * mu, -2.0 * t1, -2.0 * t2, -2.0 * m * inv_e2, shifted ? 2.0 * a : 0.0;
+      Hl.diagonal() << 2.0 * mu * mu, -2.0, -2.0, -2.0 * inv_e2, shifted ? 2.0 : 0.0;
+      if (shifted) Hl(0, 4) = Hl(4, 0) = 2.0 * mu;
+      add(h, gl, Hl);
+      Hl.setZero();
+      gl << -1.0, 0.0, 0.0, 0.0, shifted ? 1.0 : 0.0;
+      add(upper, gl, Hl);
+      gl << 1.0, 0.0, 0.0, 0.0, shifted ? 1.0 : 0.0;
+      add(lower, gl, Hl);
+      if (psi_constraint) {
+        gl << dpsi, 0.0, 0.0, 0.0, stage == Stage::kMaxPsi ? -1.0 : 0.0;
+        Hl(0, 0) = d2psi;
+        add(psi_c, gl, Hl);
+      }
+      if (grad) {
+        J.setZero();
+        for (int j = 0; j < p.grasp.vars_per_contact; ++j) J.row(j).head(d) = p.Z.row(v + j);
+        if (extra()) J(4, d) = 1.0;
+        grad->noalias() += J.transpose() * g_sum;
+        hess->noalias() += J.transpose() * H_sum * J;
+      }
+    }
+    return phi;
+  }
+};
+
+struct CentreResult {
+  Vec z;
+  int steps = 0;
+  bool ok = true;  // false: the step limit was hit
+};
+
+// Damped Newton on t f0 + phi from a strictly feasible z. `stop` ends early (phase I: feasible).
+template <class Stop>
+CentreResult centre(const Barrier& b, Vec z, double t, int max_steps, Stop stop) {
+  CentreResult out;
+  Vec g0(b.dim), gb(b.dim);
+  Mat H(b.dim, b.dim);
+  for (;;) {
+    if (out.steps >= max_steps) {
+      out.ok = false;
+      break;
+    }
+    const double f = t * b.objective(z, &g0) + b.value(z, &gb, &H);
+    const Vec grad = t * g0 + gb;
+    const Eigen::LDLT<Mat> ldlt(H);
+    Vec step = -ldlt.solve(grad);
+    if (!step.allFinite()) step = -grad;  // a singular Hessian: fall back to steepest descent
+    const double decrement = -grad.dot(step);
+    ++out.steps;
+    if (getenv("DBG")) fprintf(stderr, "t=%g step=%d dec=%g f=%g\n", t, out.steps, decrement, f);
+    if (decrement < 1e-9 || stop(z)) break;
+    double alpha = 1.0;
+    Vec trial = z + step;
+    double ft = t * b.objective(trial, nullptr) + b.value(trial, nullptr, nullptr);
+    while (!(ft <= f - 0.25 * alpha * decrement) && alpha > 1e-12) {
+      alpha *= 0.5;
+      trial = z + alpha * step;
+      ft = t * b.objective(trial, nullptr) + b.value(trial, nullptr, nullptr);
+    }
+    if (alpha <= 1e-12) break;  // no progress possible at this precision
+    z = trial;
+    if (f - ft <= 1e-14 * std::abs(f)) break;  // converged to the precision of f
+  }
+  out.z = z;
+  return out;
+}
+
+}  // namespace
+
+SpatialForceProblemResult make_spatial_force_problem(const SpatialGrasp& grasp,
+                                                     const SpatialForceLimits& limits,
+                                                     double phi_rad,
+                                                     std::span<const Eigen::Vector3d> axes) {
+  SpatialForceProblemResult out;
+  const SpatialForceLimits& l = limits;
+  if (!(l.mu > 0.0) || !std::isfinite(l.mu) || !(l.f_max > 0.0) || !std::isfinite(l.f_max) ||
+      !(l.n_min > 0.0) || !(l.n_min < l.f_max) || !(l.stiffness_N_per_m2 > 0.0) ||
+      !(l.radius_m > 0.0) || !(phi_rad > 0.0) || axes.empty()) {
+    out.reason = fmt::format(
+        "needs mu > 0 (got {}), 0 < n_min < f_max (got {} and {} N), k_e > 0, r > 0, phi > 0 "
+        "and at least one rotation axis",
+        l.mu, l.n_min, l.f_max);
+    return out;
+  }
+  SpatialForceProblem& p = out.problem;
+  p.grasp = grasp;
+  p.limits = limits;
+  const int m = grasp.var_count();
+  double length = 1e-3;  // the moment rows in N m become N over the grasp's size
+  for (int i = 0; i < grasp.contact_count; ++i) {
+    length = std::max(length, grasp.contacts[i].p_OC.norm());
+  }
+  Eigen::Matrix<double, 6, 1> row_scale;
+  row_scale << 1.0, 1.0, 1.0, 1.0 / length, 1.0 / length, 1.0 / length;
+  const GraspMap G = row_scale.asDiagonal() * grasp.G;
+  const Wrench w = row_scale.asDiagonal() * grasp.w_ext;
+  using GT = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxSpatialForceVars, 6>;
+  Eigen::ColPivHouseholderQR<GT> qr(GT(G.transpose()));
+  qr.setThreshold(1e-10);
+  p.rank = static_cast<int>(qr.rank());
+  const NullSpaceBasis Q = qr.householderQ() * NullSpaceBasis::Identity(m, m);
+  p.Z = Q.rightCols(m - p.rank);
+  // Least-norm particular solution in the row space: x_p = Q1 c with (G Q1) c = -w.
+  const NullSpaceBasis Q1 = Q.leftCols(p.rank);
+  const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxSpatialForceVars> GQ1 = G * Q1;
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSpatialForceVars, 1> c =
+      GQ1.colPivHouseholderQr().solve(-w);
+  p.x_p = Q1 * c;
+  const double miss = (G * p.x_p + w).norm();
+  if (miss > 1e-9 * (w.norm() + 1e-12)) {
+    out.reason = fmt::format(
+        "the contacts cannot balance the external wrench with any forces (gravity's wrench lies "
+        "{:.3g} N outside the span of the contact wrenches: e.g. two point contacts cannot "
+        "resist a moment about the line through them)",
+        miss);
+    return out;
+  }
+  if (m - p.rank == 0) {
+    // No internal force: the only balanced set is x_p, still subject to the cones.
+    p.Z.resize(m, 0);
+  }
+  for (int i = 0; i < grasp.contact_count; ++i) {
+    p.margin[i] = spatial_margin_terms(grasp.contacts[i].p_OC, grasp.contacts[i].n_hat,
+                                       l.radius_m, phi_rad, axes);
+    p.n_lo[i] = l.n_min;
+    p.lever_m[i] = torsion_lever_m(l.radius_m, std::sqrt(l.n_min / l.stiffness_N_per_m2));
+  }
+  out.ok = true;
+  return out;
+}
+
+double spatial_phi(const SpatialForceProblem& p, int i, double n) noexcept {
+  return p.margin[i].gain * std::sqrt(std::max(0.0, n) / p.limits.stiffness_N_per_m2) +
+         p.margin[i].offset;
+}
+
+double spatial_psi(const SpatialForceProblem& p, const SpatialForces& x) noexcept {
+  double psi = HUGE_VAL;
+  for (int i = 0; i < p.grasp.contact_count; ++i) {
+    psi = std::min(psi, spatial_phi(p, i, x(p.grasp.normal_var(i))));
+  }
+  return psi;
+}
+
+SpatialSolveResult solve_spatial_barrier(const SpatialForceProblem& p, SpatialObjective objective,
+                                         const SpatialForces* start,
+                                         const SpatialSolveOptions& options) {
+  SpatialSolveResult out;
+  const int d = static_cast<int>(p.Z.cols());
+  const double f_max = p.limits.f_max;
+  double psi_ref = 0.0;
+  for (int i = 0; i < p.grasp.contact_count; ++i) {
+    psi_ref = std::max(psi_ref, p.margin[i].gain * std::sqrt(f_max / p.limits.stiffness_N_per_m2));
+  }
+  psi_ref = std::max(psi_ref, 1e-12);
+  constexpr double kGrowth = 50.0;  // t multiplies by this between centrings
+  int budget = options.max_newton_steps;
+
+  // A strictly feasible y: the caller's start, or phase I.
+  Vec y(d);
+  bool have_start = false;
+  if (start && start->size() == p.grasp.var_count()) {
+    y = p.Z.transpose() * (*start - p.x_p);
+    Barrier check{p, Stage::kPhaseOne, d, d + 1, psi_ref};
+    Vec z(d + 1);
+    z << y, 0.0;
+    have_start = std::isfinite(check.value(z, nullptr, nullptr));
+  }
+  if (!have_start) {
+    Barrier b{p, Stage::kPhaseOne, d, d + 1, psi_ref};
+    Vec z = Vec::Zero(d + 1);
+    const SpatialForces x = p.x_p;
+    double u = 0.0;
+    for (int i = 0; i < p.grasp.contact_count; ++i) {
+      const int v = p.grasp.normal_var(i);
+      const double e2 = p.grasp.torsion() ? p.lever_m[i] * p.lever_m[i] : 1.0;
+      const double m = p.grasp.torsion() ? x(v + 3) : 0.0;
+      const double tv = std::sqrt(x(v + 1) * x(v + 1) + x(v + 2) * x(v + 2) + m * m / e2);
+      u = std::max({u, tv - p.limits.mu * x(v), x(v) - f_max, p.n_lo[i] - x(v)});
+    }
+    z(d) = u + f_max;
+    bool feasible = false;
+    for (double t = 1.0;; t *= kGrowth) {
+      const CentreResult c = centre(b, z, t, budget, [&](const Vec& zz) {
+        return zz(d) < -1e-3 * f_max;
+      });
+      budget -= c.steps;
+      out.newton_steps += c.steps;
+      z = c.z;
+      if (z(d) < 0.0) {
+        feasible = true;
+        break;
+      }
+      if (b.degree() / t < 1e-12 || budget <= 0) break;
+    }
+    if (!feasible) {
+      out.reason = fmt::format(
+          "no balanced set of contact forces lies inside the friction cones (mu = {:g}) with "
+          "{:g} <= n_i <= f_max = {:g} N{}",
+          p.limits.mu, p.limits.n_min, f_max,
+          p.grasp.w_ext.head<3>().norm() > 0.0
+              ? fmt::format(" while holding the object's weight ({:.3g} N)",
+                            p.grasp.w_ext.head<3>().norm())
+              : std::string(" (the contacts are not in force closure)"));
+      return out;
+    }
+    y = z.head(d);
+  }
+
+  const Stage stage = objective == SpatialObjective::kMaxPsi ? Stage::kMaxPsi : Stage::kMinForce;
+  Barrier b{p, stage, d, stage == Stage::kMaxPsi ? d + 1 : d, psi_ref};
+  Vec z(b.dim);
+  z.head(d) = y;
+  if (stage == Stage::kMaxPsi) z(d) = spatial_psi(p, b.forces(z)) - psi_ref;
+  if (!std::isfinite(b.value(z, nullptr, nullptr))) {
+    out.reason = "the start is not strictly inside the Psi floor";
+    return out;
+  }
+  bool converged = false;
+  for (double t = 1.0;; t *= kGrowth) {
+    const CentreResult c = centre(b, z, t, budget, [](const Vec&) { return false; });
+    budget -= c.steps;
+    out.newton_steps += c.steps;
+    z = c.z;
+    if (b.degree() / t < options.gap_rel) {
+      converged = c.ok;
+      break;
+    }
+    if (budget <= 0) break;
+  }
+  out.feasible = true;
+  out.converged = converged;
+  out.x = b.forces(z);
+  out.psi_m_rad = spatial_psi(p, out.x);
+  if (!converged) out.reason = "the Newton step limit was reached before the gap closed";
+  return out;
+}
+
+}  // namespace graspkit::mechanics
