@@ -23,6 +23,8 @@ add_library(graspkit_core SHARED
   src/triple_selection.cpp
   src/max_psi_plan.cpp
   src/planar.cpp
+  src/spatial_plan.cpp
+  src/spatial_contact_check.cpp
   src/plan_report.cpp
   src/plugin_error.cpp
   src/plugin_loader.cpp

@@ -276,7 +276,8 @@ void validate_comparison(const ComparisonSpec& spec, const PluginLoader& loader)
   if (spec.problems.empty()) throw ConfigError(spec.file.string() + ": no problems");
   std::set<std::pair<std::string, std::string>> seen;  // (config, kind)
   for (const ComparisonProblem& p : spec.problems) {
-    if (!seen.insert({p.config.string(), p.kind}).second && p.kind == "random_planar") continue;
+    const bool generated = p.kind == "random_planar" || p.kind == "random_spatial";
+    if (!seen.insert({p.config.string(), p.kind}).second && generated) continue;
     for (const ComparisonVariant& v : spec.variants) {
       const Config config = cell_config(p, v);
       (void)cell_pipeline(config, loader, p, v);

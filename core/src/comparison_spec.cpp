@@ -13,6 +13,7 @@
 #include "graspkit/core/problem_config.hpp"
 #include "graspkit/interfaces.hpp"
 #include "graspkit/mechanics/random_grasp.hpp"
+#include "graspkit/mechanics/random_spatial_grasp.hpp"
 
 namespace graspkit {
 namespace {
@@ -177,7 +178,8 @@ std::vector<ComparisonProblem> read_problems(const Config& config,
   const std::string stem = base.stem().string();
   if (!node.IsDefined() || node.IsNull()) return {{stem, "config", base, {}}};
   if (!node.IsSequence()) {
-    config.fail(node, "problems", "expected a list of: base, {name, config}, {random_planar}");
+    config.fail(node, "problems",
+                "expected a list of: base, {name, config}, {random_planar}, {random_spatial}");
   }
   std::vector<ComparisonProblem> problems;
   for (std::size_t i = 0; i < node.size(); ++i) {
@@ -187,25 +189,33 @@ std::vector<ComparisonProblem> read_problems(const Config& config,
       problems.push_back({stem, "config", base, {}});
       continue;
     }
-    if (!p.IsMap()) config.fail(p, path, "expected base, {name, config} or {random_planar: ...}");
-    if (p["random_planar"].IsDefined()) {
-      check_keys(config, p, path, {"random_planar"});
-      const YAML::Node r = p["random_planar"];
-      check_keys(config, r, path + ".random_planar", {"count", "seed", "hand", "template"});
+    if (!p.IsMap())
+      config.fail(p, path,
+                  "expected base, {name, config}, {random_planar: ...} or {random_spatial: ...}");
+    const bool spatial = p["random_spatial"].IsDefined();
+    if (p["random_planar"].IsDefined() || spatial) {
+      const std::string kind = spatial ? "random_spatial" : "random_planar";
+      check_keys(config, p, path, {kind});
+      const YAML::Node r = p[kind];
+      if (spatial) {
+        check_keys(config, r, path + "." + kind, {"count", "seed", "template"});
+      } else {
+        check_keys(config, r, path + "." + kind, {"count", "seed", "hand", "template"});
+      }
       auto integer = [&](const char* key, long fallback, long lo) {
         if (!r[key].IsDefined()) return fallback;
         long v = 0;
         try {
           v = r[key].as<long>();
         } catch (const YAML::Exception&) {
-          config.fail(r[key], path + ".random_planar." + key, "expected an integer");
+          config.fail(r[key], path + "." + kind + "." + key, "expected an integer");
         }
         if (v < lo)
-          config.fail(r[key], path + ".random_planar." + key, fmt::format("must be >= {}", lo));
+          config.fail(r[key], path + "." + kind + "." + key, fmt::format("must be >= {}", lo));
         return v;
       };
       const long count = integer("count", 0, 1);
-      if (!r["count"].IsDefined()) config.fail(r, path + ".random_planar.count", "missing");
+      if (!r["count"].IsDefined()) config.fail(r, path + "." + kind + ".count", "missing");
       const long seed = integer("seed", 1, 0);
       bool hand = false;
       if (r["hand"].IsDefined()) {
@@ -217,6 +227,13 @@ std::vector<ComparisonProblem> read_problems(const Config& config,
       }
       const std::filesystem::path templ =
           r["template"].IsDefined() ? config.resolve_path(r["template"].Scalar()) : base;
+      if (spatial) {
+        for (ComparisonProblem& q : random_spatial_problems(
+                 templ, {}, static_cast<std::size_t>(count), static_cast<unsigned>(seed))) {
+          problems.push_back(std::move(q));
+        }
+        continue;
+      }
       for (ComparisonProblem& q : random_planar_problems(templ, {}, static_cast<std::size_t>(count),
                                                          static_cast<unsigned>(seed), hand)) {
         problems.push_back(std::move(q));
@@ -446,6 +463,56 @@ std::vector<ComparisonProblem> random_planar_problems(
       p.overrides.insert(p.overrides.end(),
                          {"hand=null", "stages.ik=null", "stages.actuator=null"});
     }
+    problems.push_back(std::move(p));
+  }
+  return problems;
+}
+
+std::vector<ComparisonProblem> random_spatial_problems(
+    const std::filesystem::path& template_config,
+    const std::vector<std::string>& template_overrides, std::size_t count, unsigned seed) {
+  std::vector<std::string> spatial_overrides = template_overrides;
+  spatial_overrides.push_back("grasp.model=spatial");
+  // The template's own object may not be a closed solid; each problem brings its prism.
+  spatial_overrides.push_back(
+      "object={mass: 0.1, prism: {height: 0.1, polygon: [[0, 0], [0.01, 0], [0, 0.01]]}}");
+  const GraspProblem base =
+      problem_from_config(Config::load_file(template_config, spatial_overrides));
+  mechanics::SpatialForceLimits limits;
+  limits.mu = base.friction;
+  limits.f_max = base.f_max_n;
+  limits.stiffness_N_per_m2 = base.fingertip.stiffness_n_per_m2;
+  limits.radius_m = base.fingertip.radius_m;
+  const auto grasps = mechanics::random_holdable_spatial_grasps(
+      count, seed, limits, base.gravity_O_m_s2, base.torsion == TorsionModel::kSoft);
+  const int digits = static_cast<int>(std::to_string(count).size());
+  auto triple = [](const Eigen::Vector3d& v) {
+    return fmt::format("[{}, {}, {}]", v.x(), v.y(), v.z());
+  };
+  std::vector<ComparisonProblem> problems;
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    const auto& g = grasps[i];
+    std::string polygon, points, normals;
+    for (const Eigen::Vector2d& v : g.polygon_O_m) {
+      polygon += fmt::format("{}[{}, {}]", polygon.empty() ? "" : ", ", v.x(), v.y());
+    }
+    for (std::size_t k = 0; k < g.p_OC.size(); ++k) {
+      points += (k ? ", " : "") + triple(g.p_OC[k]);
+      normals += (k ? ", " : "") + triple(g.n_hat[k]);
+    }
+    ComparisonProblem p;
+    p.name = fmt::format("spatial-s{}-{:0{}}", seed, i + 1, digits);
+    p.kind = "random_spatial";
+    p.config = template_config;
+    p.overrides = template_overrides;
+    p.overrides.insert(
+        p.overrides.end(),
+        {"grasp.model=spatial",
+         fmt::format("object={{mass: {}, prism: {{height: {}, polygon: [{}]}}}}", g.mass_kg,
+                     g.height_m, polygon),
+         fmt::format("stages.contacts={{plugin: fixed, with: {{points: [{}], normals: [{}]}}}}",
+                     points, normals),
+         "hand=null", "stages.ik=null", "stages.actuator=null"});
     problems.push_back(std::move(p));
   }
   return problems;

@@ -10,6 +10,7 @@
 #include "graspkit/core/param_binding.hpp"
 #include "graspkit/core/plugin_error.hpp"
 #include "graspkit/core/problem_config.hpp"
+#include "graspkit/core/spatial_contact_check.hpp"
 #include "graspkit/core/stage_guard.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/kinematics/forward.hpp"
@@ -353,6 +354,12 @@ PlanResult Pipeline::plan() const {
     return result;
   }
   result.contacts = result.selection.candidates.front();
+  if (problem_.model == GraspModel::kSpatial) {
+    if (const std::string bad = check_spatial_contacts(problem_, result.contacts); !bad.empty()) {
+      result.reason = "contacts: " + bad;
+      return result;
+    }
+  }
   {
     StageClock clock(result.timing, "forces");
     result.forces =

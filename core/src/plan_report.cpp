@@ -33,9 +33,8 @@ json selection_json(const ContactSelection& s) {
                           {"normals", normals},
                           {"labels", set.labels}});
   }
-  return {{"status", to_string(s.status)}, {"reason", s.reason},
-          {"considered", s.considered},    {"score_name", s.score_name},
-          {"candidates", candidates},      {"dropped", s.dropped}};
+  return {{"status", to_string(s.status)}, {"reason", s.reason},       {"considered", s.considered},
+          {"score_name", s.score_name},    {"candidates", candidates}, {"dropped", s.dropped}};
 }
 
 std::string selection_table(const ContactSelection& s) {
@@ -83,8 +82,11 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
     points.push_back(vec3(c.p_OC));
     normals.push_back(vec3(c.n_hat_O));
   }
-  doc["contacts"] = {{"points", points}, {"normals", normals}, {"score", r.contacts.score},
-                     {"scores", r.contacts.scores}, {"labels", r.contacts.labels}};
+  doc["contacts"] = {{"points", points},
+                     {"normals", normals},
+                     {"score", r.contacts.score},
+                     {"scores", r.contacts.scores},
+                     {"labels", r.contacts.labels}};
   doc["selection"] = selection_json(r.selection);
   json vectors = json::array();
   for (const auto& f : r.forces.force_O_n) vectors.push_back(vec3(f));
@@ -96,6 +98,15 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
                    {"solver_status", r.forces.solver_status},
                    {"iterations", r.forces.iterations},
                    {"diagnostics", r.forces.diagnostics}};
+  if (r.problem.model == GraspModel::kSpatial) {
+    // Spatial: the tangential force in the contact's frame (t1_hat, t2_hat) and the torsion.
+    json tangential = json::array(), frames = json::array();
+    for (const Eigen::Vector2d& t : r.forces.tangential_2d_n) tangential.push_back({t.x(), t.y()});
+    for (const auto& f : r.forces.tangent_frame_O) frames.push_back({vec3(f[0]), vec3(f[1])});
+    doc["forces"]["tangential"] = tangential;
+    doc["forces"]["tangent_frames"] = frames;
+    doc["forces"]["torsion"] = r.forces.torsion_nm;
+  }
   doc["deformation"] = r.deformation_m;
   json targets = json::array();
   for (const auto& t : r.fingertip_targets_O) targets.push_back(vec3(t));
@@ -123,7 +134,8 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
     std::size_t k = 0;
     for (std::size_t count : r.joints_per_finger) {
       json finger = json::array();
-      for (std::size_t j = 0; j < count && k < r.ik->q_rad.size(); ++j) finger.push_back(r.ik->q_rad[k++]);
+      for (std::size_t j = 0; j < count && k < r.ik->q_rad.size(); ++j)
+        finger.push_back(r.ik->q_rad[k++]);
       joints.push_back(finger);
     }
     doc["joint_targets"] = joints;
@@ -135,7 +147,8 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
       chains.push_back(chain);
     }
     doc["finger_points"] = chains;
-    doc["ik"] = {{"status", to_string(r.ik->status)}, {"reason", r.ik->reason},
+    doc["ik"] = {{"status", to_string(r.ik->status)},
+                 {"reason", r.ik->reason},
                  {"residual_m", r.ik->residual_m}};
   } else {
     doc["joint_targets"] = nullptr;
@@ -162,7 +175,9 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
     const HandCollisionReport& c = *r.collision;
     json shapes = json::array();
     for (const ShapeClearance& s : c.shapes) {
-      shapes.push_back({{"link", s.link}, {"fingertip", s.fingertip}, {"object_m", s.object_m},
+      shapes.push_back({{"link", s.link},
+                        {"fingertip", s.fingertip},
+                        {"object_m", s.object_m},
                         {"exact", s.exact},
                         {"table_m", s.table_m}});
     }
@@ -187,12 +202,25 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
   // The cross-section the planar planners used (the prism, or the mesh's slice), m.
   json polygon = json::array();
   for (const Eigen::Vector2d& v : p.prism.polygon_O_m) polygon.push_back({v.x(), v.y()});
-  doc["problem"] = {{"fingertip", {{"radius", p.fingertip.radius_m},
-                                   {"stiffness", p.fingertip.stiffness_n_per_m2}}},
-                    {"grasp", {{"friction", p.friction}, {"f_max", p.f_max_n}, {"phi", p.phi_rad},
-                               {"contact_height", p.contact_height_m}}},
-                    {"object", {{"mass", p.object_mass_kg}, {"polygon", polygon},
-                                {"height", p.prism.height_m}}}};
+  doc["problem"] = {
+      {"fingertip",
+       {{"radius", p.fingertip.radius_m}, {"stiffness", p.fingertip.stiffness_n_per_m2}}},
+      {"grasp",
+       {{"friction", p.friction},
+        {"f_max", p.f_max_n},
+        {"phi", p.phi_rad},
+        {"contact_height", p.contact_height_m}}},
+      {"object", {{"mass", p.object_mass_kg}, {"polygon", polygon}, {"height", p.prism.height_m}}}};
+  if (p.model == GraspModel::kSpatial) {
+    json axes = json::array();
+    for (const Eigen::Vector3d& a : p.rotation_axes_O) axes.push_back(vec3(a));
+    doc["problem"]["grasp"]["model"] = to_string(p.model);
+    doc["problem"]["grasp"]["gravity"] = vec3(p.gravity_O_m_s2);
+    doc["problem"]["grasp"]["torsion"] = to_string(p.torsion);
+    doc["problem"]["grasp"]["rotation_axes"] = axes;
+    doc["problem"]["object"]["center_of_mass"] = vec3(p.p_OBcm_m);
+    doc["problem"]["object"]["shape"] = p.mesh.triangles.empty() ? "prism" : "mesh";
+  }
   return doc.dump(2) + "\n";
 }
 
@@ -201,17 +229,19 @@ std::string plan_table(const PlanResult& r) {
   out += fmt::format("feasible     {}\n", r.feasible ? "yes" : "no");
   if (!r.reason.empty()) out += fmt::format("reason       {}\n", r.reason);
   if (!r.forces.method_used.empty()) out += fmt::format("method       {}\n", r.forces.method_used);
-  if (r.feasible && !r.forces.reason.empty()) out += fmt::format("note         {}\n", r.forces.reason);
+  if (r.feasible && !r.forces.reason.empty())
+    out += fmt::format("note         {}\n", r.forces.reason);
   if (r.feasible) {
     out += fmt::format("\n{:>6} {:>27} {:>9} {:>9} {:>8} {:>27}\n", "finger", "contact p [mm]",
                        "n [N]", "t [N]", "dr [mm]", "fingertip target [mm]");
     for (std::size_t i = 0; i < r.contacts.contacts.size(); ++i) {
       const auto& p = r.contacts.contacts[i].p_OC;
       const auto& t = r.fingertip_targets_O[i];
-      out += fmt::format("{:>6} {:>27} {:>9.4f} {:>9.4f} {:>8.4f} {:>27}\n", i + 1,
-                         fmt::format("({:.3f}, {:.3f}, {:.3f})", p.x() * 1e3, p.y() * 1e3, p.z() * 1e3),
-                         r.forces.normal_n[i], r.forces.tangential_n[i], r.deformation_m[i] * 1e3,
-                         fmt::format("({:.3f}, {:.3f}, {:.3f})", t.x() * 1e3, t.y() * 1e3, t.z() * 1e3));
+      out += fmt::format(
+          "{:>6} {:>27} {:>9.4f} {:>9.4f} {:>8.4f} {:>27}\n", i + 1,
+          fmt::format("({:.3f}, {:.3f}, {:.3f})", p.x() * 1e3, p.y() * 1e3, p.z() * 1e3),
+          r.forces.normal_n[i], r.forces.tangential_n[i], r.deformation_m[i] * 1e3,
+          fmt::format("({:.3f}, {:.3f}, {:.3f})", t.x() * 1e3, t.y() * 1e3, t.z() * 1e3));
     }
     if (r.ik) {
       out += "\njoint targets [rad]";
@@ -227,7 +257,8 @@ std::string plan_table(const PlanResult& r) {
     }
     if (r.index) {
       out += "\nindex [m rad]";
-      for (const auto& [name, value] : r.index->scalars) out += fmt::format("  {} = {:.6g}", name, value);
+      for (const auto& [name, value] : r.index->scalars)
+        out += fmt::format("  {} = {:.6g}", name, value);
       out += "\n";
       for (const auto& [name, values] : r.index->per_contact) {
         out += fmt::format("  {:<10}", name);
@@ -238,7 +269,8 @@ std::string plan_table(const PlanResult& r) {
   }
   out += selection_table(r.selection);
   out += "\ntiming      ";
-  for (const StageTiming& t : r.timing) out += fmt::format(" {} {:.1f} us", t.stage, t.seconds * 1e6);
+  for (const StageTiming& t : r.timing)
+    out += fmt::format(" {} {:.1f} us", t.stage, t.seconds * 1e6);
   out += "\n";
   return out;
 }

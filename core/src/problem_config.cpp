@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Geometry>
 #include <fmt/format.h>
+#include <Eigen/Geometry>
 
 #include <spdlog/spdlog.h>
 
@@ -19,23 +19,49 @@ namespace {
 
 // Defaults are the paper's (Sec. 6), so a config only states what differs from it.
 constexpr ParamDecl kFingertipKeys[] = {
-    {.name = "radius", .type = ParamType::kDouble, .default_yaml = "0.012", .unit = "m",
-     .min = 1e-4, .max = 1.0, .doc = "radius r of the hemispherical soft fingertip"},
-    {.name = "stiffness", .type = ParamType::kDouble, .default_yaml = "4.2e5", .unit = "N/m^2",
-     .min = 1e-9, .doc = "k_e of the lumped contact model f_n = k_e dr^2 (Eq. 1)"},
+    {.name = "radius",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.012",
+     .unit = "m",
+     .min = 1e-4,
+     .max = 1.0,
+     .doc = "radius r of the hemispherical soft fingertip"},
+    {.name = "stiffness",
+     .type = ParamType::kDouble,
+     .default_yaml = "4.2e5",
+     .unit = "N/m^2",
+     .min = 1e-9,
+     .doc = "k_e of the lumped contact model f_n = k_e dr^2 (Eq. 1)"},
 };
 
 constexpr ParamDecl kGraspKeys[] = {
-    {.name = "friction", .type = ParamType::kDouble, .default_yaml = "0.5", .min = 0.0,
-     .max = 10.0, .doc = "static friction coefficient mu_0 at the fingertips"},
-    {.name = "f_max", .type = ParamType::kDouble, .default_yaml = "5.0", .unit = "N",
-     .min = 1e-9, .doc = "largest normal force of one fingertip (servo torque limit)"},
-    {.name = "phi", .type = ParamType::kDouble, .default_yaml = "0.25", .unit = "rad",
-     .min = 1e-6, .max = std::numbers::pi / 2,
+    {.name = "friction",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.5",
+     .min = 0.0,
+     .max = 10.0,
+     .doc = "static friction coefficient mu_0 at the fingertips"},
+    {.name = "f_max",
+     .type = ParamType::kDouble,
+     .default_yaml = "5.0",
+     .unit = "N",
+     .min = 1e-9,
+     .doc = "largest normal force of one fingertip (servo torque limit)"},
+    {.name = "phi",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.25",
+     .unit = "rad",
+     .min = 1e-6,
+     .max = std::numbers::pi / 2,
      .doc = "object rotation error range [-phi, phi] the index integrates over (Eq. 11)"},
-    {.name = "contact_height", .type = ParamType::kDouble, .default_yaml = "0.0", .unit = "m",
+    {.name = "contact_height",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.0",
+     .unit = "m",
      .doc = "z of every contact above the object's base, for planar methods"},
-    {.name = "model", .type = ParamType::kString, .default_yaml = "planar",
+    {.name = "model",
+     .type = ParamType::kString,
+     .default_yaml = "planar",
      .choices = "planar|spatial",
      .doc = "planar: the paper's cross-section problem; spatial: contacts in 3-D, soft-finger "
             "contacts, gravity (docs/spatial.md)"},
@@ -44,10 +70,15 @@ constexpr ParamDecl kGraspKeys[] = {
 // Keys of grasp: that only a spatial problem reads (model: spatial). Bound separately so that a
 // planar config that sets one is told it has no effect there.
 constexpr ParamDecl kSpatialGraspKeys[] = {
-    {.name = "gravity", .type = ParamType::kVector, .default_yaml = "[0, 0, -9.81]",
+    {.name = "gravity",
+     .type = ParamType::kVector,
+     .default_yaml = "[0, 0, -9.81]",
      .unit = "m/s^2",
      .doc = "acceleration of gravity in the object frame; [0, 0, 0] plans internal forces only"},
-    {.name = "torsion", .type = ParamType::kString, .default_yaml = "soft", .choices = "none|soft",
+    {.name = "torsion",
+     .type = ParamType::kString,
+     .default_yaml = "soft",
+     .choices = "none|soft",
      .doc = "none: point contacts with friction; soft: each fingertip also resists a moment "
             "about its normal, limited by its pressed disc"},
 };
@@ -56,28 +87,54 @@ constexpr ParamDecl kSpatialGraspKeys[] = {
 constexpr const char* kRotationAxesKey = "rotation_axes";
 
 constexpr ParamDecl kObjectKeys[] = {
-    {.name = "mass", .type = ParamType::kDouble, .default_yaml = "0.0", .unit = "kg", .min = 0.0,
+    {.name = "mass",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.0",
+     .unit = "kg",
+     .min = 0.0,
      .doc = "object mass"},
 };
 
 constexpr ParamDecl kPrismKeys[] = {
-    {.name = "height", .type = ParamType::kDouble, .default_yaml = nullptr, .unit = "m",
-     .min = 1e-6, .doc = "prism height along +z from its base at z = 0"},
-    {.name = "polygon", .type = ParamType::kMatrix, .default_yaml = nullptr, .unit = "m",
+    {.name = "height",
+     .type = ParamType::kDouble,
+     .default_yaml = nullptr,
+     .unit = "m",
+     .min = 1e-6,
+     .doc = "prism height along +z from its base at z = 0"},
+    {.name = "polygon",
+     .type = ParamType::kMatrix,
+     .default_yaml = nullptr,
+     .unit = "m",
      .doc = "counter-clockwise convex cross-section vertices [[x, y], ...] in the object frame"},
 };
 
 constexpr ParamDecl kMeshKeys[] = {
-    {.name = "file", .type = ParamType::kString, .default_yaml = nullptr,
+    {.name = "file",
+     .type = ParamType::kString,
+     .default_yaml = nullptr,
      .doc = "mesh file (STL, OBJ, PLY, ... anything assimp reads), relative to the config"},
-    {.name = "scale", .type = ParamType::kDouble, .default_yaml = "1.0", .min = 1e-9,
+    {.name = "scale",
+     .type = ParamType::kDouble,
+     .default_yaml = "1.0",
+     .min = 1e-9,
      .doc = "factor from the file's units to metres"},
-    {.name = "xyz", .type = ParamType::kVector, .default_yaml = "[0, 0, 0]", .unit = "m",
+    {.name = "xyz",
+     .type = ParamType::kVector,
+     .default_yaml = "[0, 0, 0]",
+     .unit = "m",
      .doc = "position of the mesh frame in the object frame (after scaling)"},
-    {.name = "rpy", .type = ParamType::kVector, .default_yaml = "[0, 0, 0]", .unit = "rad",
+    {.name = "rpy",
+     .type = ParamType::kVector,
+     .default_yaml = "[0, 0, 0]",
+     .unit = "rad",
      .doc = "roll, pitch, yaw of the mesh frame in the object frame (fixed axes x, y, z)"},
-    {.name = "outline_tolerance", .type = ParamType::kDouble, .default_yaml = "0.0005",
-     .unit = "m", .min = 0.0, .max = 0.01,
+    {.name = "outline_tolerance",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.0005",
+     .unit = "m",
+     .min = 0.0,
+     .max = 0.01,
      .doc = "the slice's convex outline drops vertices closer than this to it"},
 };
 
@@ -100,8 +157,8 @@ void read_spatial_mesh(const Config& config, const YAML::Node& file_node,
   problem.prism.height_m = report.bbox_max_m.z();
 }
 
-const std::vector<std::string> kTopLevelKeys = {"plugin_paths", "fingertip", "grasp", "object",
-                                                "hand", "stages", "execution"};
+const std::vector<std::string> kTopLevelKeys = {"plugin_paths", "fingertip", "grasp",    "object",
+                                                "hand",         "stages",    "execution"};
 
 YAML::Node section(const YAML::Node& parent, const char* key) {
   return parent.IsMap() ? parent[key] : YAML::Node();
@@ -180,7 +237,8 @@ void read_shape(const Config& config, const YAML::Node& node, GraspProblem& prob
   problem.prism.height_m = prism.get_double("height");
   const YAML::Node polygon_node = prism_node["polygon"];
   const ParamMatrix& rows = prism.get_matrix("polygon");
-  if (rows.size() < 3) config.fail(polygon_node, "object.prism.polygon", "needs at least 3 vertices");
+  if (rows.size() < 3)
+    config.fail(polygon_node, "object.prism.polygon", "needs at least 3 vertices");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].size() != 2) {
       config.fail(polygon_node[i], "object.prism.polygon[" + std::to_string(i) + "]",
@@ -202,8 +260,6 @@ void read_shape(const Config& config, const YAML::Node& node, GraspProblem& prob
     }
   }
 }
-
-}  // namespace
 
 std::vector<Eigen::Vector3d> rotation_axes(const Config& config, const YAML::Node& node) {
   const std::string path = std::string("grasp.") + kRotationAxesKey;
@@ -245,7 +301,9 @@ bool is_spatial_grasp_key(const std::string& key) {
 // told so instead of having it ignored.
 void read_spatial_grasp(const Config& config, const YAML::Node& grasp, GraspProblem& problem) {
   YAML::Node spatial_keys(YAML::NodeType::Map);
-  if (grasp.IsMap()) {
+  // A missing section is an invalid node here (const lookup): IsMap() would throw on it.
+  const bool present = grasp.IsDefined() && grasp.IsMap();
+  if (present) {
     for (auto it = grasp.begin(); it != grasp.end(); ++it) {
       const std::string key = it->first.Scalar();
       if (!is_spatial_grasp_key(key)) continue;
@@ -262,13 +320,13 @@ void read_spatial_grasp(const Config& config, const YAML::Node& grasp, GraspProb
   problem.gravity_O_m_s2 = vector3(params, "gravity", config, grasp, "grasp");
   problem.torsion =
       params.get_string("torsion") == "soft" ? TorsionModel::kSoft : TorsionModel::kNone;
-  if (grasp.IsMap() && grasp[kRotationAxesKey].IsDefined()) {
+  if (present && grasp[kRotationAxesKey].IsDefined()) {
     problem.rotation_axes_O = rotation_axes(config, grasp[kRotationAxesKey]);
   }
 }
 
 YAML::Node without_spatial_keys(const YAML::Node& grasp) {
-  if (!grasp.IsMap()) return grasp;
+  if (!grasp.IsDefined() || !grasp.IsMap()) return grasp;
   YAML::Node planar(YAML::NodeType::Map);
   for (auto it = grasp.begin(); it != grasp.end(); ++it) {
     if (!is_spatial_grasp_key(it->first.Scalar())) planar[it->first] = it->second;
@@ -282,9 +340,8 @@ void fill_mass_properties(const Config& config, const YAML::Node& object, GraspP
   const double mass = problem.object_mass_kg > 0.0 ? problem.object_mass_kg : 1.0;
   simulation::MassProperties props;
   try {
-    props = problem.mesh.triangles.empty()
-                ? simulation::prism_mass_properties(problem.prism, mass)
-                : simulation::mesh_mass_properties(problem.mesh, mass);
+    props = problem.mesh.triangles.empty() ? simulation::prism_mass_properties(problem.prism, mass)
+                                           : simulation::mesh_mass_properties(problem.mesh, mass);
   } catch (const std::invalid_argument& e) {
     config.fail(object, "object", std::string("a spatial problem needs a solid: ") + e.what());
   }
@@ -305,7 +362,8 @@ GraspProblem problem_from_config(const Config& config) {
     }
   }
   GraspProblem problem;
-  const Params tip = bind_params(param_infos(kFingertipKeys), root["fingertip"], config, "fingertip");
+  const Params tip =
+      bind_params(param_infos(kFingertipKeys), root["fingertip"], config, "fingertip");
   problem.fingertip.radius_m = tip.get_double("radius");
   problem.fingertip.stiffness_n_per_m2 = tip.get_double("stiffness");
   const Params grasp =
@@ -325,7 +383,8 @@ GraspProblem problem_from_config(const Config& config) {
     if (object["mass"].IsDefined()) object_scalars["mass"] = object["mass"];
     read_shape(config, object, problem);
   }
-  const Params object_params = bind_params(param_infos(kObjectKeys), object_scalars, config, "object");
+  const Params object_params =
+      bind_params(param_infos(kObjectKeys), object_scalars, config, "object");
   problem.object_mass_kg = object_params.get_double("mass");
   if (problem.model == GraspModel::kSpatial) {
     if (problem.prism.polygon_O_m.empty() && problem.mesh.triangles.empty()) {

@@ -1,5 +1,7 @@
 #include "graspkit/core/triple_selection.hpp"
 
+#include "graspkit/core/planar.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -268,6 +270,7 @@ SampledCandidates sample_candidates(const char* selector, const GraspProblem& pr
     out.failed = std::move(empty);
     return out;
   };
+  if (const std::string why = planar_only(problem, selector); !why.empty()) return fail(why);
   if (problem.finger_count != 3) {
     return fail(fmt::format("{} chooses three contacts; the problem has {} fingers", selector,
                             problem.finger_count));

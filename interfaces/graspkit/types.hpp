@@ -69,8 +69,8 @@ struct GraspProblem {
                                                Eigen::Vector3d::UnitZ()};
   TorsionModel torsion = TorsionModel::kSoft;
   // Uniform-density mass properties of the closed solid (spatial problems with a mass).
-  Eigen::Vector3d p_OBcm_m = Eigen::Vector3d::Zero();         // centre of mass in O
-  Eigen::Matrix3d I_Bcm_O_kg_m2 = Eigen::Matrix3d::Zero();    // inertia about it, O's axes
+  Eigen::Vector3d p_OBcm_m = Eigen::Vector3d::Zero();       // centre of mass in O
+  Eigen::Matrix3d I_Bcm_O_kg_m2 = Eigen::Matrix3d::Zero();  // inertia about it, O's axes
 };
 
 struct Contact {
@@ -102,7 +102,8 @@ struct ContactSelection {
 // along t_hat = z x n_hat (n_hat rotated +pi/2 in the contact plane). Spatial methods also fill
 // the appended fields: the tangential force as a 2-vector in the contact's tangent frame
 // (t1_hat, t2_hat; mechanics/spatial_contacts.hpp gives the convention), and the torsional moment
-// about n_hat_i; then tangential_n holds |t_i|.
+// about n_hat_i; tangential_n then holds t1 (the planar tangent's component for a horizontal
+// normal).
 struct ForcePlan {
   StageStatus status = StageStatus::kOk;
   std::string reason;
@@ -114,9 +115,9 @@ struct ForcePlan {
   int iterations = 0;
   std::map<std::string, double> diagnostics;  // e.g. "equilibrium_residual_rel"
   // Appended in ForceDistributor 2.0 (spatial methods; empty for planar ones).
-  std::vector<Eigen::Vector2d> tangential_2d_n;                // (t1, t2) per contact, N
+  std::vector<Eigen::Vector2d> tangential_2d_n;                 // (t1, t2) per contact, N
   std::vector<std::array<Eigen::Vector3d, 2>> tangent_frame_O;  // (t1_hat, t2_hat) per contact
-  std::vector<double> torsion_nm;                              // m_i about n_hat_i, N m
+  std::vector<double> torsion_nm;                               // m_i about n_hat_i, N m
 };
 
 // A sampled curve family, e.g. dr_i(theta) for each finger.
@@ -166,8 +167,8 @@ struct JointCommand {
 struct JointState {
   std::vector<double> q_rad;
   std::vector<double> qdot_rad_s;
-  double stamp_s = 0.0;              // actuator time: wall clock for hardware, simulated for sim
-  bool busy = false;                 // still executing (moving, settling, a scripted phase)
+  double stamp_s = 0.0;             // actuator time: wall clock for hardware, simulated for sim
+  bool busy = false;                // still executing (moving, settling, a scripted phase)
   std::vector<std::string> faults;  // empty when healthy
 };
 

@@ -42,3 +42,8 @@ add_dependencies(bench_compare graspkit_fixed graspkit_pinv_polygon graspkit_exa
                  graspkit_ipopt_max_psi graspkit_nlopt_max_psi graspkit_contact_margin
                  graspkit_ferrari_canny graspkit_monte_carlo_contact graspkit_ik_analytic)
 add_test(NAME bench.compare_smoke COMMAND bench_compare --benchmark_min_time=0.001)
+
+# Spatial force planners (docs/spatial.md).
+add_executable(bench_spatial_forces bench_spatial_forces.cpp)
+target_link_libraries(bench_spatial_forces PRIVATE graspkit::core benchmark::benchmark graspkit_warnings)
+add_test(NAME bench.spatial_forces_smoke COMMAND bench_spatial_forces --benchmark_min_time=0.001)

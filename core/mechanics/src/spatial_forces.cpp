@@ -4,12 +4,18 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <cstdio>
-#include <cstdlib>
 
 namespace graspkit::mechanics {
 namespace {
+
+// The mechanics stay free of fmt (an OBJECT library linked into tests without it): printf-style.
+template <class... Args>
+std::string format(const char* pattern, Args... args) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, pattern, args...);
+  return buf;
+}
 
 constexpr int kMaxDim = kMaxSpatialForceVars + 1;
 using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDim, 1>;
@@ -165,7 +171,6 @@ CentreResult centre(const Barrier& b, Vec z, double t, int max_steps, Stop stop)
     if (!step.allFinite()) step = -grad;  // a singular Hessian: fall back to steepest descent
     const double decrement = -grad.dot(step);
     ++out.steps;
-    if (getenv("DBG")) fprintf(stderr, "t=%g step=%d dec=%g f=%g\n", t, out.steps, decrement, f);
     if (decrement < 1e-9 || stop(z)) break;
     double alpha = 1.0;
     Vec trial = z + step;
@@ -194,8 +199,8 @@ SpatialForceProblemResult make_spatial_force_problem(const SpatialGrasp& grasp,
   if (!(l.mu > 0.0) || !std::isfinite(l.mu) || !(l.f_max > 0.0) || !std::isfinite(l.f_max) ||
       !(l.n_min > 0.0) || !(l.n_min < l.f_max) || !(l.stiffness_N_per_m2 > 0.0) ||
       !(l.radius_m > 0.0) || !(phi_rad > 0.0) || axes.empty()) {
-    out.reason = fmt::format(
-        "needs mu > 0 (got {}), 0 < n_min < f_max (got {} and {} N), k_e > 0, r > 0, phi > 0 "
+    out.reason = format(
+        "needs mu > 0 (got %g), 0 < n_min < f_max (got %g and %g N), k_e > 0, r > 0, phi > 0 "
         "and at least one rotation axis",
         l.mu, l.n_min, l.f_max);
     return out;
@@ -226,9 +231,9 @@ SpatialForceProblemResult make_spatial_force_problem(const SpatialGrasp& grasp,
   p.x_p = Q1 * c;
   const double miss = (G * p.x_p + w).norm();
   if (miss > 1e-9 * (w.norm() + 1e-12)) {
-    out.reason = fmt::format(
+    out.reason = format(
         "the contacts cannot balance the external wrench with any forces (gravity's wrench lies "
-        "{:.3g} N outside the span of the contact wrenches: e.g. two point contacts cannot "
+        "%.3g N outside the span of the contact wrenches: e.g. two point contacts cannot "
         "resist a moment about the line through them)",
         miss);
     return out;
@@ -238,8 +243,8 @@ SpatialForceProblemResult make_spatial_force_problem(const SpatialGrasp& grasp,
     p.Z.resize(m, 0);
   }
   for (int i = 0; i < grasp.contact_count; ++i) {
-    p.margin[i] = spatial_margin_terms(grasp.contacts[i].p_OC, grasp.contacts[i].n_hat,
-                                       l.radius_m, phi_rad, axes);
+    p.margin[i] = spatial_margin_terms(grasp.contacts[i].p_OC, grasp.contacts[i].n_hat, l.radius_m,
+                                       phi_rad, axes);
     p.n_lo[i] = l.n_min;
     p.lever_m[i] = torsion_lever_m(l.radius_m, std::sqrt(l.n_min / l.stiffness_N_per_m2));
   }
@@ -299,9 +304,8 @@ SpatialSolveResult solve_spatial_barrier(const SpatialForceProblem& p, SpatialOb
     z(d) = u + f_max;
     bool feasible = false;
     for (double t = 1.0;; t *= kGrowth) {
-      const CentreResult c = centre(b, z, t, budget, [&](const Vec& zz) {
-        return zz(d) < -1e-3 * f_max;
-      });
+      const CentreResult c =
+          centre(b, z, t, budget, [&](const Vec& zz) { return zz(d) < -1e-3 * f_max; });
       budget -= c.steps;
       out.newton_steps += c.steps;
       z = c.z;
@@ -312,14 +316,14 @@ SpatialSolveResult solve_spatial_barrier(const SpatialForceProblem& p, SpatialOb
       if (b.degree() / t < 1e-12 || budget <= 0) break;
     }
     if (!feasible) {
-      out.reason = fmt::format(
-          "no balanced set of contact forces lies inside the friction cones (mu = {:g}) with "
-          "{:g} <= n_i <= f_max = {:g} N{}",
+      const double weight = p.grasp.w_ext.head<3>().norm();
+      out.reason = format(
+          "no balanced set of contact forces lies inside the friction cones (mu = %g) with "
+          "%g <= n_i <= f_max = %g N%s",
           p.limits.mu, p.limits.n_min, f_max,
-          p.grasp.w_ext.head<3>().norm() > 0.0
-              ? fmt::format(" while holding the object's weight ({:.3g} N)",
-                            p.grasp.w_ext.head<3>().norm())
-              : std::string(" (the contacts are not in force closure)"));
+          (weight > 0.0 ? format(" while holding the object's weight (%.3g N)", weight)
+                        : std::string(" (the contacts are not in force closure)"))
+              .c_str());
       return out;
     }
     y = z.head(d);

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "graspkit/core/max_psi_plan.hpp"
+#include "graspkit/core/planar.hpp"
 #include "graspkit/mechanics/max_psi_exact.hpp"
 #include "graspkit/plugin.hpp"
 
@@ -20,6 +21,7 @@ class ExactMaxPsi final : public ForceDistributor {
     const auto start = std::chrono::steady_clock::now();
     ForcePlan plan;
     plan.method_used = "exact_max_psi";
+    if (refuse_spatial(problem, "exact_max_psi", plan)) return plan;
     const MaxPsiSetup setup = max_psi_setup(problem, contacts, n_min_);
     if (!setup.ok) {
       plan.status = StageStatus::kInfeasible;

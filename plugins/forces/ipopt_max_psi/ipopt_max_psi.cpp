@@ -20,6 +20,7 @@
 #include <string>
 
 #include "graspkit/core/max_psi_plan.hpp"
+#include "graspkit/core/planar.hpp"
 #include "graspkit/mechanics/pinv_polygon.hpp"
 #include "graspkit/plugin.hpp"
 #include "max_psi_tnlp.hpp"
@@ -171,6 +172,7 @@ class IpoptMaxPsi final : public ForceDistributor {
   ForcePlan distribute(const GraspProblem& problem, const ContactSet& contacts) override {
     ForcePlan plan;
     plan.method_used = "ipopt_max_psi";
+    if (refuse_spatial(problem, "ipopt_max_psi", plan)) return plan;
     const MaxPsiSetup setup = max_psi_setup(problem, contacts, n_min_);
     if (!setup.ok) {
       plan.status = StageStatus::kInfeasible;

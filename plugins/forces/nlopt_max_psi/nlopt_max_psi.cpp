@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "graspkit/core/max_psi_plan.hpp"
+#include "graspkit/core/planar.hpp"
 #include "graspkit/mechanics/pinv_polygon.hpp"
 #include "graspkit/plugin.hpp"
 #include "nlopt_model.hpp"
@@ -72,20 +73,33 @@ class NloptMaxPsi final : public ForceDistributor {
  public:
   static constexpr ParamDecl kParams[] = {
       kMinNormalForceParam,
-      {.name = "tie_break", .type = ParamType::kString, .default_yaml = "least_force",
+      {.name = "tie_break",
+       .type = ParamType::kString,
+       .default_yaml = "least_force",
        .choices = "least_force|none",
        .doc = "secondary goal among the maximizers: least_force = a second solve minimizing "
               "sum n_i with Psi kept to 1e-10 relative; none = whatever the first solve returns"},
-      {.name = "algorithm", .type = ParamType::kString, .default_yaml = "slsqp",
+      {.name = "algorithm",
+       .type = ParamType::kString,
+       .default_yaml = "slsqp",
        .choices = "slsqp|cobyla",
        .doc = "NLopt algorithm: slsqp = LD_SLSQP; cobyla = LN_COBYLA (derivative-free, ~10x "
               "the evaluations)"},
-      {.name = "tolerance", .type = ParamType::kDouble, .default_yaml = "1e-12",
-       .min = 1e-300, .max = 1e-2,
+      {.name = "tolerance",
+       .type = ParamType::kDouble,
+       .default_yaml = "1e-12",
+       .min = 1e-300,
+       .max = 1e-2,
        .doc = "NLopt's xtol_rel (relative step size at which a solve stops)"},
-      {.name = "max_eval", .type = ParamType::kInt, .default_yaml = "2000", .min = 1,
-       .max = 1000000, .doc = "objective evaluations per solve"},
-      {.name = "warm_start", .type = ParamType::kString, .default_yaml = "none",
+      {.name = "max_eval",
+       .type = ParamType::kInt,
+       .default_yaml = "2000",
+       .min = 1,
+       .max = 1000000,
+       .doc = "objective evaluations per solve"},
+      {.name = "warm_start",
+       .type = ParamType::kString,
+       .default_yaml = "none",
        .choices = "none|pinv_polygon",
        .doc = "starting point: none = n_i = (n_min + f_max)/2, t_i = 0 projected onto "
               "equilibrium; pinv_polygon = the paper planner's forces (Eqs. 4-8) when they "
@@ -103,6 +117,7 @@ class NloptMaxPsi final : public ForceDistributor {
   ForcePlan distribute(const GraspProblem& problem, const ContactSet& contacts) override {
     ForcePlan plan;
     plan.method_used = "nlopt_max_psi";
+    if (refuse_spatial(problem, "nlopt_max_psi", plan)) return plan;
     const MaxPsiSetup setup = max_psi_setup(problem, contacts, n_min_);
     if (!setup.ok) {
       plan.status = StageStatus::kInfeasible;

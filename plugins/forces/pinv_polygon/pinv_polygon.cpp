@@ -13,9 +13,13 @@ namespace {
 class PinvPolygon final : public ForceDistributor {
  public:
   static constexpr ParamDecl kParams[] = {
-      {.name = "maximize_psi", .type = ParamType::kBool, .default_yaml = "true",
+      {.name = "maximize_psi",
+       .type = ParamType::kBool,
+       .default_yaml = "true",
        .doc = "add Eq. 14's four inequalities, which make the ray sum maximise Psi"},
-      {.name = "fallback", .type = ParamType::kString, .default_yaml = "balance",
+      {.name = "fallback",
+       .type = ParamType::kString,
+       .default_yaml = "balance",
        .choices = "none|balance",
        .doc = "when Eq. 14 leaves no solution: none = infeasible, balance = use the "
               "equilibrium-only (Eqs. 7-8) solution and say so"},
@@ -28,6 +32,7 @@ class PinvPolygon final : public ForceDistributor {
 
   ForcePlan distribute(const GraspProblem& problem, const ContactSet& contacts) override {
     ForcePlan plan;
+    if (refuse_spatial(problem, "pinv_polygon", plan)) return plan;
     const mechanics::PlanarizeResult planar = planar_contacts(contacts);
     if (!planar.ok) {
       plan.status = StageStatus::kInfeasible;
@@ -58,7 +63,8 @@ class PinvPolygon final : public ForceDistributor {
     for (int i = 0; i < mechanics::kContactCount; ++i) {
       plan.normal_n.push_back(result.n_N[i]);
       plan.tangential_n.push_back(result.t_N[i]);
-      plan.force_O_n.push_back(planar_force(planar.contacts.n_hat[i], result.n_N[i], result.t_N[i]));
+      plan.force_O_n.push_back(
+          planar_force(planar.contacts.n_hat[i], result.n_N[i], result.t_N[i]));
     }
     return plan;
   }

@@ -13,7 +13,11 @@ namespace {
 class ContactMargin final : public IndexEvaluator {
  public:
   static constexpr ParamDecl kParams[] = {
-      {.name = "samples", .type = ParamType::kInt, .default_yaml = "101", .min = 0, .max = 100000,
+      {.name = "samples",
+       .type = ParamType::kInt,
+       .default_yaml = "101",
+       .min = 0,
+       .max = 100000,
        .doc = "points of the dr_i(theta) curves over [-phi, phi] (0: no curves; odd includes 0)"},
   };
 
@@ -25,6 +29,7 @@ class ContactMargin final : public IndexEvaluator {
                        const ForcePlan& forces) override {
     IndexReport report;
     report.primary = "psi";
+    if (refuse_spatial(problem, "contact_margin", report)) return report;
     const mechanics::PlanarizeResult planar = planar_contacts(contacts);
     if (!planar.ok) {
       report.status = StageStatus::kInfeasible;
@@ -39,7 +44,8 @@ class ContactMargin final : public IndexEvaluator {
     const double r = problem.fingertip.radius_m;
     std::array<double, mechanics::kContactCount> depth{};
     for (int i = 0; i < mechanics::kContactCount; ++i) {
-      depth[i] = std::sqrt(std::max(0.0, forces.normal_n[i]) / problem.fingertip.stiffness_n_per_m2);
+      depth[i] =
+          std::sqrt(std::max(0.0, forces.normal_n[i]) / problem.fingertip.stiffness_n_per_m2);
     }
     const mechanics::ContactMargins margins =
         mechanics::contact_margins(planar.contacts, depth, r, problem.phi_rad);
@@ -54,9 +60,9 @@ class ContactMargin final : public IndexEvaluator {
       curve.x.resize(static_cast<std::size_t>(samples_));
       for (int i = 0; i < mechanics::kContactCount; ++i) {
         std::vector<double> dr(static_cast<std::size_t>(samples_));
-        (void)mechanics::sample_depth_margin(planar.contacts.p_OC[i], planar.contacts.n_hat[i], r,
-                                             depth[i], problem.phi_rad, dr,
-                                             i == 0 ? std::span<double>(curve.x) : std::span<double>());
+        (void)mechanics::sample_depth_margin(
+            planar.contacts.p_OC[i], planar.contacts.n_hat[i], r, depth[i], problem.phi_rad, dr,
+            i == 0 ? std::span<double>(curve.x) : std::span<double>());
         curve.y.push_back(std::move(dr));
       }
       report.curves.push_back(std::move(curve));

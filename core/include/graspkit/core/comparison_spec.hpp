@@ -91,4 +91,12 @@ std::vector<ComparisonProblem> random_planar_problems(
     const std::vector<std::string>& template_overrides, std::size_t count, unsigned seed,
     bool keep_hand);
 
+// random_spatial problems from `template_config`: `count` random convex prisms with three
+// contacts on their sides and top (mechanics/random_spatial_grasp.hpp) that can hold their own
+// weight under the template's friction, f_max, gravity and torsion; grasp.model is set to
+// spatial, the contacts go to `fixed`, and the hand, ik and actuator are removed.
+std::vector<ComparisonProblem> random_spatial_problems(
+    const std::filesystem::path& template_config,
+    const std::vector<std::string>& template_overrides, std::size_t count, unsigned seed);
+
 }  // namespace graspkit

@@ -56,7 +56,7 @@ struct SpatialGrasp {
   int contact_count = 0;
   int vars_per_contact = 3;
   std::array<SpatialContact, kMaxSpatialContacts> contacts{};
-  GraspMap G;            // 6 x (vars_per_contact * contact_count)
+  GraspMap G;  // 6 x (vars_per_contact * contact_count)
   Wrench w_ext = Wrench::Zero();
 
   [[nodiscard]] int var_count() const noexcept { return vars_per_contact * contact_count; }

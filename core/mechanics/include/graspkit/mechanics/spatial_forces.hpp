@@ -28,16 +28,15 @@
 
 namespace graspkit::mechanics {
 
-using NullSpaceBasis =
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxSpatialForceVars,
-                  kMaxSpatialForceVars>;
+using NullSpaceBasis = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
+                                     kMaxSpatialForceVars, kMaxSpatialForceVars>;
 
 enum class SpatialObjective { kMaxPsi, kMinForce };
 
 struct SpatialForceLimits {
-  double mu = 0.5;                  // friction coefficient, >= 0
-  double f_max = 5.0;               // N, > 0
-  double n_min = 0.01;              // N, 0 < n_min <= f_max
+  double mu = 0.5;      // friction coefficient, >= 0
+  double f_max = 5.0;   // N, > 0
+  double n_min = 0.01;  // N, 0 < n_min <= f_max
   double stiffness_N_per_m2 = 4.2e5;
   double radius_m = 0.012;
 };
@@ -46,9 +45,9 @@ struct SpatialForceProblem {
   SpatialGrasp grasp;
   SpatialForceLimits limits;
   std::array<SpatialMarginTerms, kMaxSpatialContacts> margin{};  // Phi_i terms
-  std::array<double, kMaxSpatialContacts> lever_m{};  // e_i of the cones (torsion only)
-  std::array<double, kMaxSpatialContacts> n_lo{};     // lower bounds, >= n_min
-  double psi_floor = -std::numeric_limits<double>::infinity();  // kMinForce only
+  std::array<double, kMaxSpatialContacts> lever_m{};             // e_i of the cones (torsion only)
+  std::array<double, kMaxSpatialContacts> n_lo{};                // lower bounds, >= n_min
+  double psi_floor = -std::numeric_limits<double>::infinity();   // kMinForce only
   // From the grasp map, by make_spatial_force_problem:
   SpatialForces x_p;
   NullSpaceBasis Z;

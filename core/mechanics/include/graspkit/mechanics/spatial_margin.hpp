@@ -24,10 +24,9 @@ struct SpatialMarginTerms {
 };
 
 // Gain and offset of Phi_i over the axes (each unit). An empty axis list gives zeros.
-[[nodiscard]] SpatialMarginTerms spatial_margin_terms(const Eigen::Vector3d& p_OC,
-                                                      const Eigen::Vector3d& n_hat,
-                                                      double radius_m, double phi_rad,
-                                                      std::span<const Eigen::Vector3d> axes) noexcept;
+[[nodiscard]] SpatialMarginTerms spatial_margin_terms(
+    const Eigen::Vector3d& p_OC, const Eigen::Vector3d& n_hat, double radius_m, double phi_rad,
+    std::span<const Eigen::Vector3d> axes) noexcept;
 
 // r - d_i(theta) about one axis, m.
 [[nodiscard]] double spatial_depth_margin_at(const Eigen::Vector3d& p_OC,

@@ -1,0 +1,1 @@
+graspkit_add_plugin(graspkit_spatial_max_psi SOURCES spatial_max_psi.cpp LIBRARIES graspkit::core)

@@ -1,0 +1,79 @@
+// The spatial force planners (mechanics/spatial_forces.hpp, docs/spatial.md) on seeded random
+// holdable prisms with gravity and soft torsion, and on the paper's contacts in the planar limit.
+// scripts/bench reports medians and ratios to BM_Baseline_GraspMap (building one grasp map),
+// measured in the same process; exact_max_psi (planar) runs beside them for scale.
+#include <benchmark/benchmark.h>
+
+#include "graspkit/mechanics/max_psi_exact.hpp"
+#include "graspkit/mechanics/random_spatial_grasp.hpp"
+#include "graspkit/mechanics/spatial_forces.hpp"
+
+namespace gm = graspkit::mechanics;
+
+namespace {
+
+const std::vector<Eigen::Vector3d> kXYZ = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                           Eigen::Vector3d::UnitZ()};
+
+const std::vector<gm::SpatialForceProblem>& problems(bool torsion) {
+  static const auto make = [](bool soft) {
+    std::vector<gm::SpatialForceProblem> out;
+    for (const gm::RandomSpatialGrasp& g :
+         gm::random_holdable_spatial_grasps(64, 20261217, {}, {0, 0, -9.81}, soft)) {
+      const gm::SpatialGraspResult grasp =
+          gm::make_spatial_grasp(g.p_OC, g.n_hat, soft, g.mass_kg, g.p_OBcm_m, {0, 0, -9.81});
+      out.push_back(gm::make_spatial_force_problem(grasp.grasp, {}, 0.25, kXYZ).problem);
+    }
+    return out;
+  };
+  static const std::vector<gm::SpatialForceProblem> soft = make(true), point = make(false);
+  return torsion ? soft : point;
+}
+
+const gm::SpatialInnerSolver& barrier() {
+  static const gm::SpatialInnerSolver inner =
+      [](const gm::SpatialForceProblem& p, gm::SpatialObjective o, const gm::SpatialForces* s) {
+        return gm::solve_spatial_barrier(p, o, s);
+      };
+  return inner;
+}
+
+void BM_Baseline_GraspMap(benchmark::State& state) {
+  const std::vector<Eigen::Vector3d> p = {
+      {0.012, -0.018, 0.028}, {-0.0137, -0.0013, 0.028}, {0.00172, 0.0193, 0.028}};
+  const std::vector<Eigen::Vector3d> n = {
+      Eigen::Vector3d(-0.663, 0.749, 0).normalized(), {1, 0, 0}, {0, -1, 0}};
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(gm::make_spatial_grasp(p, n, true, 0.05, {0, 0, 0.05}, {0, 0, -9.81}));
+  }
+}
+BENCHMARK(BM_Baseline_GraspMap);
+
+// arg 0: torsion (1 soft, 0 none); arg 1: least-force tie-break.
+void BM_SpatialMaxPsi(benchmark::State& state) {
+  const auto& set = problems(state.range(0) != 0);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(gm::solve_spatial_forces(
+        set[k++ % set.size()], gm::SpatialObjective::kMaxPsi, state.range(1) != 0, barrier()));
+  }
+}
+BENCHMARK(BM_SpatialMaxPsi)
+    ->Args({1, 1})
+    ->Args({1, 0})
+    ->Args({0, 0})
+    ->Unit(benchmark::kMicrosecond);
+
+void BM_MinForce(benchmark::State& state) {
+  const auto& set = problems(state.range(0) != 0);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(gm::solve_spatial_forces(
+        set[k++ % set.size()], gm::SpatialObjective::kMinForce, false, barrier()));
+  }
+}
+BENCHMARK(BM_MinForce)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
