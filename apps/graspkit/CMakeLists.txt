@@ -1,3 +1,4 @@
+add_subdirectory(view)
 add_executable(graspkit_app
   main.cpp
   exit_codes.cpp
@@ -6,8 +7,9 @@ add_executable(graspkit_app
   run_command.cpp
   servo_command.cpp
   compare_command.cpp
+  view_command.cpp
   results_dir.cpp)
 set_target_properties(graspkit_app PROPERTIES OUTPUT_NAME graspkit EXPORT_NAME graspkit
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_link_libraries(graspkit_app PRIVATE graspkit::core graspkit::herkulex CLI11::CLI11 spdlog::spdlog fmt::fmt
+target_link_libraries(graspkit_app PRIVATE graspkit::core graspkit_view graspkit::herkulex CLI11::CLI11 spdlog::spdlog fmt::fmt
                                            graspkit_warnings)

@@ -9,5 +9,6 @@ void add_plugins_command(CLI::App& app, int& exit_code);
 void add_servo_command(CLI::App& app, int& exit_code);
 void add_run_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
+void add_view_command(CLI::App& app, int& exit_code);
 
 }  // namespace graspkit::cli

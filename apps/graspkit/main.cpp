@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   graspkit::cli::add_plan_command(app, exit_code);
   graspkit::cli::add_run_command(app, exit_code);
   graspkit::cli::add_compare_command(app, exit_code);
+  graspkit::cli::add_view_command(app, exit_code);
   graspkit::cli::add_plugins_command(app, exit_code);
   graspkit::cli::add_servo_command(app, exit_code);
   try {

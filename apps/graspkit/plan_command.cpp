@@ -1,12 +1,16 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "graspkit/core/atomic_file.hpp"
 #include "graspkit/core/config.hpp"
 #include "graspkit/core/pipeline.hpp"
 #include "graspkit/core/plan_report.hpp"
+#include "page.hpp"
+#include "view_document.hpp"
 
 namespace graspkit::cli {
 
@@ -15,6 +19,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
     std::string config;
     std::vector<std::string> overrides;
     bool json = false;
+    bool view = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* plan = app.add_subcommand("plan", "Plan one grasp from a pipeline config");
@@ -23,6 +28,8 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                    "override a config key: KEY.PATH=VALUE (VALUE is YAML), repeatable")
       ->type_name("K=V");
   plan->add_flag("--json", options->json, "print one JSON document instead of a table");
+  plan->add_flag("--view", options->view,
+                 "also write the 3-D page <config>-view.html in the current folder (docs/view.md)");
   plan->footer("An infeasible grasp exits 0 with \"feasible\": false and the reason.");
   plan->callback([options, &exit_code] {
     exit_code = run_guarded([&] {
@@ -33,6 +40,14 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       const std::string text =
           options->json ? plan_json(result, config.name()) : plan_table(result);
       std::fwrite(text.data(), 1, text.size(), stdout);
+      if (options->view) {
+        const std::string stem = std::filesystem::path(options->config).stem().string();
+        const std::filesystem::path page = stem + "-view.html";
+        write_file_atomically(
+            page, view::page_html(view::plan_document(
+                      view::sources_from_result(result, config.name()), stem + " (plan)")));
+        fmt::print(stderr, "graspkit: wrote the 3-D view {}\n", page.string());
+      }
       return kOk;
     });
   });

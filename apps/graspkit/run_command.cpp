@@ -12,8 +12,10 @@
 #include "graspkit/core/execution_report.hpp"
 #include "graspkit/core/pipeline.hpp"
 #include "graspkit/core/plan_report.hpp"
+#include "page.hpp"
 #include "results_dir.hpp"
 #include "sigint_scope.hpp"
+#include "view_document.hpp"
 
 namespace graspkit::cli {
 
@@ -24,6 +26,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     bool json = false;
     bool details = false;
     std::string output;
+    bool view = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* run = app.add_subcommand("run", "Plan one grasp and execute it on an actuator");
@@ -38,6 +41,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
   run->add_option("--output", options->output,
                   "folder for the files (default results/run-<config>-<UTC time>/)")
       ->type_name("DIR");
+  run->add_flag("--view", options->view,
+                "also write the 3-D page <config>-view.html into the output folder (docs/view.md)");
   run->footer(
       "Without stages.actuator in the config the actuator is `sim`. An infeasible plan "
       "or a failed execution is a result: exit 0 with the reason; Ctrl-C stops cleanly "
@@ -88,6 +93,20 @@ void add_run_command(CLI::App& app, int& exit_code) {
       const std::string doc =
           run_json(plan, config.name(), result, plugin, dir.string(), joints_csv);
       write_file_atomically(run_file, doc);
+      if (options->view) {
+        view::RunFiles view_files;
+        for (const auto& [name, value] : result.report.fields) {
+          if (name == "csv" && std::holds_alternative<std::string>(value))
+            view_files.sim_csv = std::get<std::string>(value);
+        }
+        view_files.joints_csv = joints_csv;
+        const std::string page = (dir / (stem + "-view.html")).string();
+        write_file_atomically(
+            page, view::page_html(view::run_document(view::sources_from_result(plan, config.name()),
+                                                     nlohmann::json::parse(doc)["execution"],
+                                                     view_files, stem + " (run)")));
+        files.push_back({page, "the 3-D view of the plan and the run: open it in a browser"});
+      }
       const std::string text =
           options->json      ? doc
           : options->details ? plan_table(plan) + execution_table(result, plugin, dir.string())

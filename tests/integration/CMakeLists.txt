@@ -124,3 +124,20 @@ add_test(NAME cli.compare_output_not_results
                  "${expect}" 3 "--output .*compare_not_results: exists and is not a graspkit compare results folder"
                  -- $<TARGET_FILE:graspkit_app> compare ${cfg}/compare_tiny.yaml --output ${not_results})
 set_tests_properties(cli.compare_output_not_results PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH=")
+
+# graspkit view (issue 16): the pages of a plan, a run and a comparison (view_cli.sh writes them
+# and checks determinism and bad input), then the same pages in headless Chromium
+# (tests/browser/view_pages.py: no JavaScript error, the scene objects, a drawn canvas).
+set(view_out "${CMAKE_CURRENT_BINARY_DIR}/view")
+graspkit_cli_test(view_help 0 "RESULT +a plan or run JSON" view --help)
+graspkit_cli_test(view_without_result 1 "RESULT is required" view)
+add_test(NAME cli.view_pages
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/view_cli.sh" $<TARGET_FILE:graspkit_app>
+                 "${PROJECT_SOURCE_DIR}" "${view_out}")
+set_tests_properties(cli.view_pages PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH=" TIMEOUT 120
+                     FIXTURES_SETUP view_pages
+                     PASS_REGULAR_EXPRESSION "deterministic; bad input refused")
+add_test(NAME browser.view_pages
+         COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/tests/browser/view_pages.py" "${view_out}")
+set_tests_properties(browser.view_pages PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED view_pages
+                     PASS_REGULAR_EXPRESSION "pages ok in Chromium")
