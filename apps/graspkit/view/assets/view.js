@@ -97,6 +97,7 @@
 
     // Builds the scene of plan `plan` (plan_scene.cpp); keeps the camera when `keepCamera`.
     show(plan, keepCamera) {
+      this.resize();
       const scene = new THREE.Scene();
       scene.add(new THREE.AmbientLight(0xffffff, 0.55));
       const sun = new THREE.DirectionalLight(0xffffff, 0.6);
@@ -158,7 +159,7 @@
       const alpha = Math.atan(mu);
       const spatial = plan.model === 'spatial';
       const scale = plan.force_scale_m_per_n || 0.01;
-      const coneLength = 0.9 * r;
+      const coneLength = 1.6 * r;
       const contactMaterial = new THREE.MeshPhongMaterial({ color: COLORS.contact });
       const coneMaterial = new THREE.MeshBasicMaterial({ color: COLORS.cone, transparent: true, opacity: 0.28,
                                                          side: THREE.DoubleSide, depthWrite: false });
@@ -367,7 +368,7 @@
       if (box.isEmpty()) box.set(new THREE.Vector3(-0.05, -0.05, 0), new THREE.Vector3(0.05, 0.05, 0.1));
       const sphere = box.getBoundingSphere(new THREE.Sphere());
       const dir = new THREE.Vector3(0.9, -1.5, 0.9).normalize();
-      const distance = (1.15 * sphere.radius) / Math.sin((this.camera.fov * Math.PI) / 360);
+      const distance = (0.95 * sphere.radius) / Math.sin((this.camera.fov * Math.PI) / 360);
       this.controls.target.copy(sphere.center);
       this.camera.position.copy(sphere.center).addScaledVector(dir, distance);
       this.camera.near = distance / 100;
@@ -463,8 +464,9 @@
     add('text', { x: L, y: 14, 'font-size': 12, 'font-weight': 600 }, `${title} [${unit}]`);
     add('line', { x1: L, y1: T, x2: L, y2: H - B, stroke: '#888' });
     add('line', { x1: L, y1: H - B, x2: W - R, y2: H - B, stroke: '#888' });
+    const tick = (v) => (v !== 0 && Math.abs(v) < 1e-2 ? v.toExponential(1) : String(+v.toPrecision(3)));
     for (const v of [lo, (lo + hi) / 2, hi]) {
-      add('text', { x: L - 4, y: y(v) + 4, 'font-size': 10, 'text-anchor': 'end' }, +v.toPrecision(3));
+      add('text', { x: L - 4, y: y(v) + 4, 'font-size': 10, 'text-anchor': 'end' }, tick(v));
       add('line', { x1: L, y1: y(v), x2: W - R, y2: y(v), stroke: '#eee' });
     }
     for (const v of [t0, (t0 + t1) / 2, t1]) {
