@@ -31,8 +31,9 @@ void add_view_command(CLI::App& app, int& exit_code) {
     exit_code = run_guarded([&] {
       try {
         const view::ViewDocument document = view::load_view_document(options->result);
-        const std::filesystem::path out =
-            options->output.empty() ? document.default_output : options->output;
+        const std::filesystem::path out = options->output.empty()
+                                              ? document.default_output
+                                              : std::filesystem::path(options->output);
         write_file_atomically(out, view::page_html(document.doc));
         fmt::print("{}\n", out.string());
         return kOk;

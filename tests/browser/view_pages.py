@@ -108,7 +108,10 @@ def main():
         driver.execute_script("window.graspkitView.setFrame(arguments[0])", frames - 1)
         driver.find_element(By.ID, "play").click()  # from the last frame: restarts at 0 and plays
         WebDriverWait(driver, 10).until(lambda d: d.execute_script("return window.graspkitView.run.frame") > 0)
-        driver.find_element(By.ID, "play").click()  # pause
+        play = driver.find_element(By.ID, "play")
+        if play.text == "pause":  # still playing (a short run may have reached its end already)
+            play.click()
+        check(play.text == "play", f"run: play/pause button reads '{play.text}' when paused")
         driver.execute_script("window.graspkitView.setFrame(arguments[0])", frames // 2)
         state = driver.execute_script("return window.graspkitView")
         check(state["run"]["frame"] == frames // 2 and state["errors"] == [],

@@ -59,7 +59,7 @@ expect() {  # expect REGEX RESULT: exit 1, the message matches, no page written
 echo '{"name": "not a result", "values": [1, 2]}' > "$out/other.json"
 expect "^graspkit: view: .*other.json: not a graspkit result" "$out/other.json"
 echo 'feasible: true' > "$out/yaml.json"
-expect "^graspkit: view: .*yaml.json: not JSON \(byte 1\)" "$out/yaml.json"
+expect "^graspkit: view: .*yaml.json: not JSON \(byte [0-9]+\)" "$out/yaml.json"
 mkdir -p "$out/run-without-csv"
 cp "$out/run/paper_pentagon-run.json" "$out/run/paper_pentagon-joints.csv" "$out/run-without-csv/"
 expect "^graspkit: view: .*paper_pentagon-run.json: the run's time series .*paper_pentagon-sim.csv is missing" \

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 
@@ -44,11 +45,13 @@ json measures_section(const json& cell) {
   if (it == cell.end() || !it->is_object()) return nullptr;
   for (const auto& [name, m] : it->items()) {
     const std::string primary = m.value("primary", "");
-    for (const auto& [key, value] : m.value("scalars", json::object()).items()) {
+    const json scalars = m.value("scalars", json::object());
+    for (const auto& [key, value] : scalars.items()) {
       rows.push_back(
           {name + "." + key + (key == primary ? " (primary)" : ""), panel_number(value, 5)});
     }
-    for (const auto& [key, values] : m.value("per_contact", json::object()).items()) {
+    const json per_contact = m.value("per_contact", json::object());
+    for (const auto& [key, values] : per_contact.items()) {
       std::string text;
       for (const json& v : values) text += (text.empty() ? "" : ", ") + panel_number(v, 5);
       rows.push_back({name + "." + key, text});
@@ -80,7 +83,8 @@ json compare_view(const std::filesystem::path& folder, const json& summary) {
     variant_names.push_back(v.value("name", ""));
   }
   json measures = json::array();
-  for (const json& m : summary.value("measures", json::array())) {
+  const json summary_measures = summary.value("measures", json::array());
+  for (const json& m : summary_measures) {
     measures.push_back({{"name", m.value("name", "")}, {"primary", m.value("primary", "")}});
   }
   const json default_measure = summary.contains("psi_measure") && summary["psi_measure"].is_string()
@@ -102,7 +106,8 @@ json compare_view(const std::filesystem::path& folder, const json& summary) {
                       where, problem, variant));
     }
     json values = json::object();
-    for (const auto& [name, m] : cell.value("measures", json::object()).items()) {
+    const json cell_measures = cell.value("measures", json::object());
+    for (const auto& [name, m] : cell_measures.items()) {
       const std::string primary = m.value("primary", "");
       const json scalars = m.value("scalars", json::object());
       values[name] =
@@ -143,6 +148,9 @@ json compare_view(const std::filesystem::path& folder, const json& summary) {
     const PlanResult result = pipeline.plan();
     PlanSources sources;
     sources.plan = json::parse(plan_json(result, config.name()));
+    // The times shown are the comparison's (medians over its repeats), not this re-plan's:
+    // the page must not change from one `graspkit view` to the next.
+    sources.plan["timing_s"] = cell.value("time_s", json::object());
     sources.mesh = result.problem.mesh;
     if (!result.hand_file.empty()) {
       const std::string hand_key = result.hand_file.string();
@@ -166,6 +174,13 @@ json compare_view(const std::filesystem::path& folder, const json& summary) {
     plans.push_back(scene);
     out_cells.push_back(row);
   }
+  // One arrow scale for every cell, so that two panes side by side compare force lengths.
+  double scale = 0.0;
+  for (const json& plan : plans) {
+    const double s = plan["force_scale_m_per_n"].get<double>();
+    scale = scale == 0.0 ? s : std::min(scale, s);
+  }
+  for (json& plan : plans) plan["force_scale_m_per_n"] = scale;
   return {{"problems", problem_names},          {"variants", variant_names}, {"measures", measures},
           {"default_measure", default_measure}, {"cells", out_cells},        {"plans", plans}};
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "graspkit/kinematics/forward.hpp"
 #include "hand_geometry.hpp"
 #include "plan_panel.hpp"
 #include "rounding.hpp"
@@ -113,7 +114,7 @@ json contacts_json(const json& plan, double& max_force_n) {
 json hand_json(const PlanSources& s) {
   const std::optional<Eigen::Isometry3d> X_OH = palm_pose_O(s.plan);
   const std::vector<double> q = joint_targets(s.plan);
-  if (s.hand && X_OH && q.size() == kinematics::joint_count(s.hand->hand.hand)) {
+  if (s.hand && X_OH && q.size() == kinematics::joint_count(s.hand->hand)) {
     json hand = hand_shapes_json(*s.hand);
     json frames = json::array();
     for (const Eigen::Isometry3d& X : hand_frames_O(*s.hand, *X_OH, q)) {

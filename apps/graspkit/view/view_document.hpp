@@ -19,6 +19,10 @@
 #include "plan_scene.hpp"
 #include "run_scene.hpp"
 
+namespace graspkit {
+struct PlanResult;
+}
+
 namespace graspkit::view {
 
 struct ViewDocument {
@@ -35,7 +39,7 @@ struct ViewDocument {
                                           const std::string& title);
 
 // A plan just made: its document, the hand it used (result.hand_file) and its mesh.
-[[nodiscard]] PlanSources sources_from_result(const struct PlanResult& result,
+[[nodiscard]] PlanSources sources_from_result(const PlanResult& result,
                                               const std::string& config_name);
 
 // The hand and the mesh of the plan's config (plan["config"]), found as written or relative to

@@ -77,9 +77,17 @@ TEST(HandGeometry, ShapesLeaveOutTheFingertipSpheresAndPutThePalmInFrameZero) {
   // The URDF has palm + 3 x (knuckle, proximal, distal, tip); the tips are drawn as "tips".
   EXPECT_EQ(hand.collision.size(), 13u);
   ASSERT_EQ(shapes["shapes"].size(), 10u);
-  EXPECT_EQ(shapes["shapes"][0]["link"], "palm");
-  EXPECT_EQ(shapes["shapes"][0]["frame"], 0);
-  for (const json& s : shapes["shapes"]) EXPECT_NE(s["kind"], "sphere") << s.dump();
+  int palms = 0;
+  for (const json& s : shapes["shapes"]) {
+    EXPECT_NE(s["kind"], "sphere") << s.dump();
+    if (s["link"] == "palm") {
+      ++palms;
+      EXPECT_EQ(s["frame"], 0);  // fixed to H
+    } else {
+      EXPECT_GT(s["frame"], 0) << s.dump();  // moved by a joint
+    }
+  }
+  EXPECT_EQ(palms, 1);
 }
 
 TEST(HandGeometry, RefusesAJointVectorOfTheWrongLength) {

@@ -161,7 +161,7 @@
       const scale = plan.force_scale_m_per_n || 0.01;
       const coneLength = 1.6 * r;
       const contactMaterial = new THREE.MeshPhongMaterial({ color: COLORS.contact });
-      const coneMaterial = new THREE.MeshBasicMaterial({ color: COLORS.cone, transparent: true, opacity: 0.28,
+      const coneMaterial = new THREE.MeshBasicMaterial({ color: COLORS.cone, transparent: true, opacity: 0.45,
                                                          side: THREE.DoubleSide, depthWrite: false });
       this.contactDots = [];
       for (const c of plan.contacts || []) {
@@ -181,8 +181,8 @@
           this.counts.normals += 1;
           this.counts.arrows += 1;
           // Friction: forces inside the cone of half-angle atan(mu) about n keep the contact
-          // sticking; drawn on the tail side, where the force arrows start.
-          const out = n.clone().negate();
+          // sticking; drawn inside the object, on the side the force arrows point to.
+          const out = n.clone();
           if (spatial) {
             const geometry = new THREE.ConeGeometry(coneLength * Math.tan(alpha), coneLength, 32, 1, true);
             geometry.translate(0, -coneLength / 2, 0);  // apex at the origin, opening along -y
@@ -211,14 +211,15 @@
         }
         if (isVec(c.f) && V(c.f).length() > 0) {
           const f = V(c.f), length = f.length() * scale;
-          // The force the fingertip applies, ending at the contact (its tail is outside).
-          this.groups.forces.add(new THREE.ArrowHelper(f.clone().normalize(), p.clone().addScaledVector(f, -scale),
+          // The force the fingertip applies on the object, from the contact into the object
+          // (the fingertip on the other side would hide it).
+          this.groups.forces.add(new THREE.ArrowHelper(f.clone().normalize(), p.clone(),
                                                        length, COLORS.force, Math.min(0.3 * length, 0.35 * r),
                                                        Math.min(0.15 * length, 0.2 * r)));
           this.counts.forces += 1;
           this.counts.arrows += 1;
         }
-        this.groups.labels.add(label(`P${c.finger}`, p.clone().add(new THREE.Vector3(0, 0, 0.6 * r)), 0.35 * r));
+        this.groups.labels.add(label(`P${c.finger}`, p.clone().add(new THREE.Vector3(0, 0, 0.7 * r)), 0.6 * r));
         this.counts.labels += 1;
       }
     }
@@ -253,7 +254,7 @@
       this.tipMeshes = [];
       const tipMaterial = new THREE.MeshPhongMaterial({ color: COLORS.tip, transparent: true, opacity: 0.55,
                                                         depthWrite: false });
-      const linkMaterial = new THREE.MeshPhongMaterial({ color: COLORS.link });
+      const linkMaterial = new THREE.MeshPhongMaterial({ color: COLORS.link, transparent: true, opacity: 0.8 });
       const palmMaterial = new THREE.MeshPhongMaterial({ color: COLORS.palm, transparent: true, opacity: 0.85 });
       if (hand && Array.isArray(hand.frames)) {
         for (const m of hand.frames) {
@@ -354,7 +355,7 @@
         `force arrows (blue): ${+(scale * 1000).toPrecision(3)} mm = 1 N`,
         `${plan.model === 'spatial' ? 'friction cones' : 'friction sectors'} (violet): half-angle atan(mu) = ` +
           `${(Math.atan(mu) * 180 / Math.PI).toFixed(1)} deg (mu = ${mu})`,
-        'normals green, contacts red, fingertips orange (radius r), dr_i black, torsion magenta',
+        'normals green (ending at the contact), contacts red, fingertips orange (radius r), dr_i black, torsion magenta',
         `grid 10 mm; scale bar ${Math.round(bar * 1000)} mm`,
       ];
       for (const line of lines) this.legend.appendChild(el('div', {}, line));
@@ -366,9 +367,25 @@
       box.expandByObject(this.objectFrame);
       box.expandByObject(this.groups.hand);
       if (box.isEmpty()) box.set(new THREE.Vector3(-0.05, -0.05, 0), new THREE.Vector3(0.05, 0.05, 0.1));
-      const sphere = box.getBoundingSphere(new THREE.Sphere());
-      const dir = new THREE.Vector3(0.9, -1.5, 0.9).normalize();
-      const distance = (0.95 * sphere.radius) / Math.sin((this.camera.fov * Math.PI) / 360);
+      // Look at the object (where the contacts are) from the widest gap between the contacts'
+      // azimuths, so that no finger stands in front of the grasp, 30 deg above the horizon; the
+      // object fills most of the view (the palm may leave it: zoom out to see it).
+      const objectBox = new THREE.Box3().expandByObject(this.groups.object);
+      const center = (objectBox.isEmpty() ? box : objectBox).getCenter(new THREE.Vector3());
+      const radius = (objectBox.isEmpty() ? box : objectBox).getBoundingSphere(new THREE.Sphere()).radius;
+      const contacts = (this.plan.contacts || []).filter((c) => isVec(c.p));
+      if (contacts.length) center.z = contacts.reduce((z, c) => z + c.p[2], 0) / contacts.length;
+      const azimuths = contacts.map((c) => Math.atan2(c.p[1] - center.y, c.p[0] - center.x)).sort((x, y) => x - y);
+      let azimuth = -1.0;
+      for (let k = 0, widest = -1; k < azimuths.length; ++k) {
+        const next = k + 1 < azimuths.length ? azimuths[k + 1] : azimuths[0] + 2 * Math.PI;
+        if (next - azimuths[k] > widest) { widest = next - azimuths[k]; azimuth = (azimuths[k] + next) / 2; }
+      }
+      const elevation = (30 * Math.PI) / 180;
+      const dir = new THREE.Vector3(Math.cos(azimuth) * Math.cos(elevation), Math.sin(azimuth) * Math.cos(elevation),
+                                    Math.sin(elevation));
+      const distance = (2.1 * radius) / Math.sin((this.camera.fov * Math.PI) / 360);
+      const sphere = { center };
       this.controls.target.copy(sphere.center);
       this.camera.position.copy(sphere.center).addScaledVector(dir, distance);
       this.camera.near = distance / 100;
