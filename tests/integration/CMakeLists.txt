@@ -129,7 +129,7 @@ set_tests_properties(cli.compare_output_not_results PROPERTIES ENVIRONMENT "GRAS
 # and checks determinism and bad input), then the same pages in headless Chromium
 # (tests/browser/view_pages.py: no JavaScript error, the scene objects, a drawn canvas).
 set(view_out "${CMAKE_CURRENT_BINARY_DIR}/view")
-graspkit_cli_test(view_help 0 "RESULT +a plan or run JSON" view --help)
+graspkit_cli_test(view_help 0 "RESULT TEXT REQUIRED +a plan or run JSON" view --help)
 graspkit_cli_test(view_without_result 1 "RESULT is required" view)
 add_test(NAME cli.view_pages
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/view_cli.sh" $<TARGET_FILE:graspkit_app>
