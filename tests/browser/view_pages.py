@@ -3,8 +3,9 @@
 
     view_pages.py PAGES_DIR [--screenshots DIR]
 
-PAGES_DIR is what tests/integration/view_cli.sh wrote: plan-view.html, run/paper_pentagon-view.html
-and compare/view.html (the paper grasp, its simulated run, a 2 x 2 comparison). For each page:
+PAGES_DIR is what tests/integration/view_cli.sh wrote: plan-view.html, spatial-view.html,
+run/paper_pentagon-view.html and compare/view.html (the paper grasp, the same with the spatial
+keys, its simulated run, a 2 x 2 comparison). For each page:
 no JavaScript error (the page's own error list and the browser's console log), the scene objects
 the page's test hook counts (window.graspkitView) are the expected ones for the paper grasp, and a
 screenshot is not blank (pixel statistics, not a golden image). The run page is moved to its last
@@ -16,6 +17,7 @@ import json
 import os
 import sys
 import tempfile
+import time
 
 import numpy as np
 from PIL import Image
@@ -29,8 +31,8 @@ from selenium.webdriver.support.ui import WebDriverWait
 # The paper grasp (configs/paper_pentagon.yaml): 3 contacts, each with a normal, a force and a
 # friction sector; the reference hand's 10 link shapes (palm + 3 x knuckle, proximal, distal)
 # and 3 fingertips; one object.
-PAPER = {"contacts": 3, "forces": 3, "normals": 3, "sectors": 3, "cones": 0, "tips": 3,
-         "links": 10, "object": 1, "deformation": 3}
+PAPER = {"contacts": 3, "forces": 3, "normals": 3, "sectors": 3, "cones": 0, "torsion": 0,
+         "tips": 3, "links": 10, "object": 1, "deformation": 3}
 failures = []
 
 
@@ -54,8 +56,10 @@ def browser():
 
 
 def open_page(driver, path):
+    start = time.monotonic()
     driver.get("file://" + os.path.abspath(path))
-    WebDriverWait(driver, 30).until(lambda d: d.execute_script("return window.graspkitView && window.graspkitView.ready"))
+    WebDriverWait(driver, 30, poll_frequency=0.05).until(lambda d: d.execute_script("return window.graspkitView && window.graspkitView.ready"))
+    print(f"      {os.path.basename(path)} ready in {time.monotonic() - start:.1f} s")
     return driver.execute_script("return window.graspkitView")
 
 
@@ -90,7 +94,9 @@ def main():
     args = parser.parse_args()
     if args.screenshots:
         os.makedirs(args.screenshots, exist_ok=True)
+    start = time.monotonic()
     driver = browser()
+    print(f"      Chromium started in {time.monotonic() - start:.1f} s")
     try:
         hook = open_page(driver, os.path.join(args.pages, "plan-view.html"))
         check(hook["kind"] == "plan" and hook["errors"] == [], f"plan: ready, errors {hook['errors']}")
@@ -98,6 +104,12 @@ def main():
         check(hook["views"][0]["meshes"] >= 20, f"plan: {hook['views'][0]['meshes']} meshes")
         not_blank(driver, "view_plan", args.screenshots)
         check(console_errors(driver) == [], f"plan: console errors {console_errors(driver)}")
+
+        # The paper plan with the spatial keys (view_cli.sh adds them): cones and torsion arcs.
+        hook = open_page(driver, os.path.join(args.pages, "spatial-view.html"))
+        counts_match("spatial plan", hook["views"][0], dict(PAPER, sectors=0, cones=3, torsion=3))
+        check(hook["errors"] == [] and console_errors(driver) == [],
+              f"spatial plan: errors {hook['errors']} {console_errors(driver)}")
 
         hook = open_page(driver, os.path.join(args.pages, "run", "paper_pentagon-view.html"))
         check(hook["kind"] == "run" and hook["errors"] == [], f"run: ready, errors {hook['errors']}")
@@ -107,7 +119,7 @@ def main():
         check(len(driver.find_elements(By.CSS_SELECTOR, "#plots svg path")) >= 9, "run: plot curves drawn")
         driver.execute_script("window.graspkitView.setFrame(arguments[0])", frames - 1)
         driver.find_element(By.ID, "play").click()  # from the last frame: restarts at 0 and plays
-        WebDriverWait(driver, 10).until(lambda d: d.execute_script("return window.graspkitView.run.frame") > 0)
+        WebDriverWait(driver, 10, poll_frequency=0.05).until(lambda d: d.execute_script("return window.graspkitView.run.frame") > 0)
         play = driver.find_element(By.ID, "play")
         if play.text == "pause":  # still playing (a short run may have reached its end already)
             play.click()

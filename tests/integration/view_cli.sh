@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # view_cli.sh GRASPKIT SOURCE_DIR OUT: `graspkit view` as a user runs it. Writes the pages the
-# browser test opens (OUT/plan-view.html, OUT/run/paper_pentagon-view.html, OUT/compare/view.html),
+# browser test opens (OUT/plan-view.html, OUT/spatial-view.html, OUT/run/paper_pentagon-view.html,
+# OUT/compare/view.html),
 # checks that they are self-contained and that the same input gives the same bytes, and that bad
 # input exits 1 with one clear message and writes nothing.
 set -euo pipefail
@@ -21,6 +22,21 @@ if grep -Eiq '<script[^>]+src=|<link[^>]+href=' "$page"; then fail "the page loa
 # Same input, same bytes.
 "$graspkit" view "$out/plan.json" -o "$out/plan-again.html" > /dev/null
 cmp -s "$page" "$out/plan-again.html" || fail "two views of the same plan differ"
+
+# A spatial plan as the lead's spatial planners will write it (problem.grasp.model "spatial",
+# forces.torsion, forces.tangent_frames, tangential as [t1, t2]): made from the paper plan.
+/usr/bin/python3 - "$out/plan.json" "$out/spatial.json" <<'PY'
+import json, sys
+plan = json.load(open(sys.argv[1]))
+plan["problem"]["grasp"]["model"] = "spatial"
+n = plan["contacts"]["normals"]
+plan["forces"]["tangent_frames"] = [[[-v[1], v[0], 0.0], [0.0, 0.0, 1.0]] for v in n]
+plan["forces"]["tangential"] = [[t, 0.0] for t in plan["forces"]["tangential"]]
+plan["forces"]["torsion"] = [0.002, -0.001, 0.0015]
+json.dump(plan, open(sys.argv[2], "w"), indent=2)
+PY
+"$graspkit" view "$out/spatial.json" > /dev/null
+[ -s "$out/spatial-view.html" ] || fail "no page for the spatial plan"
 
 # A run: --view writes the page into the run folder; viewing the folder later gives the same page.
 "$graspkit" run "$paper" --output "$out/run" --set stages.actuator.with.hold_time=0.3 --view > "$out/run.txt"
