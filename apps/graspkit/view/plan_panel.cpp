@@ -16,6 +16,9 @@ const json* child(const json& j, const char* key) {
   return it == j.end() || it->is_null() ? nullptr : &*it;
 }
 
+// The string at `j`, or "" when it is absent or not a string.
+std::string string_at(const json* j) { return j && j->is_string() ? j->get<std::string>() : ""; }
+
 std::string text(const json* j) {
   if (!j) return "-";
   if (j->is_string()) return j->get<std::string>();
@@ -49,12 +52,12 @@ json at(const json* array, std::size_t i) {
 json plan_section(const json& plan) {
   json rows = json::array();
   rows.push_back({"feasible", text(child(plan, "feasible"))});
-  if (const json* r = child(plan, "reason"); r && !r->get<std::string>().empty())
-    rows.push_back({"reason", r->get<std::string>()});
+  if (const std::string r = string_at(child(plan, "reason")); !r.empty())
+    rows.push_back({"reason", r});
   if (const json* m = child(plan, "method_used")) rows.push_back({"method", text(m)});
   if (const json* forces = child(plan, "forces")) {
-    if (const json* note = child(*forces, "reason"); note && !note->get<std::string>().empty())
-      rows.push_back({"force note", note->get<std::string>()});
+    if (const std::string note = string_at(child(*forces, "reason")); !note.empty())
+      rows.push_back({"force note", note});
   }
   if (const json* stages = child(plan, "stages")) {
     for (const auto& [stage, info] : stages->items()) {
@@ -85,7 +88,7 @@ json index_section(const json& plan) {
     }
   }
   if (rows.empty()) return nullptr;
-  return {{"title", "Index (Psi, Phi_i [m rad], epsilon)"}, {"rows", rows}};
+  return {{"title", "Index (Psi and Phi_i in m rad)"}, {"rows", rows}};
 }
 
 json contacts_section(const json& plan) {
@@ -150,8 +153,8 @@ json palm_section(const json& plan) {
                                text(child(*search, "collision_checked")))});
     if (const json* m = child(*search, "joint_margin_rad"))
       rows.push_back({"joint margin [rad]", text(m)});
-    if (const json* r = child(*search, "reason"); r && !r->get<std::string>().empty())
-      rows.push_back({"search reason", r->get<std::string>()});
+    if (const std::string r = string_at(child(*search, "reason")); !r.empty())
+      rows.push_back({"search reason", r});
   }
   return {{"title", "Palm"}, {"rows", rows}};
 }
@@ -165,14 +168,14 @@ json collision_section(const json& plan) {
   };
   json rows = json::array();
   rows.push_back({"collision free", text(child(*c, "collision_free"))});
-  if (const json* r = child(*c, "reason"); r && !r->get<std::string>().empty())
-    rows.push_back({"reason", r->get<std::string>()});
+  if (const std::string r = string_at(child(*c, "reason")); !r.empty())
+    rows.push_back({"reason", r});
   rows.push_back({"min clearance", in_mm(child(*c, "min_clearance_m")) + " (" +
                                        text(child(*c, "closest_link")) + ")"});
   rows.push_back({"min table clearance", in_mm(child(*c, "min_table_clearance_m"))});
   if (const json* shapes = child(*c, "shapes")) {
     for (const json& s : *shapes) {
-      const bool exact = !child(s, "exact") || child(s, "exact")->get<bool>();
+      const bool exact = !child(s, "exact") || *child(s, "exact") != false;
       rows.push_back({text(child(s, "link")), in_mm(child(s, "object_m")) +
                                                   (exact ? "" : " (lower bound)") + ", table " +
                                                   in_mm(child(s, "table_m"))});
@@ -183,7 +186,8 @@ json collision_section(const json& plan) {
 
 json selection_section(const json& plan) {
   const json* s = child(plan, "selection");
-  if (!s || !child(*s, "considered") || child(*s, "considered")->get<double>() == 0) return nullptr;
+  const json* considered = s ? child(*s, "considered") : nullptr;
+  if (!considered || !considered->is_number() || considered->get<double>() == 0) return nullptr;
   json rows = json::array();
   const json* candidates = child(*s, "candidates");
   rows.push_back({"kept", fmt::format("{} of {} considered", candidates ? candidates->size() : 0,

@@ -91,6 +91,8 @@ ViewDocument run_view(const json& run, const fs::path& run_json) {
           folder / (stem + "-view.html")};
 }
 
+ViewDocument load_unchecked(const fs::path& result);
+
 ViewDocument compare_document(const fs::path& folder, const json& summary) {
   json doc = {{"graspkit_view", 1},
               {"kind", "compare"},
@@ -172,6 +174,17 @@ json run_document(const PlanSources& sources, const json& execution, const RunFi
 }
 
 ViewDocument load_view_document(const fs::path& result) {
+  try {
+    return load_unchecked(result);
+  } catch (const json::exception& e) {
+    // A value of the wrong type somewhere in a JSON that looked like a result.
+    throw ViewInputError(result.string() + ": not a graspkit result: " + e.what());
+  }
+}
+
+namespace {
+
+ViewDocument load_unchecked(const fs::path& result) {
   std::error_code error;
   if (fs::is_directory(result, error)) {
     if (fs::exists(result / "summary.json")) {
@@ -217,5 +230,7 @@ ViewDocument load_view_document(const fs::path& result) {
                        "and \"contacts\"; a compare summary.json has \"cells\", \"variants\", "
                        "\"problems\")");
 }
+
+}  // namespace
 
 }  // namespace graspkit::view
