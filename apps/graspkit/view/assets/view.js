@@ -578,7 +578,9 @@
     }
     controls.appendChild(el('span', {}, 'click: show in pane A; shift-click: pane B. Green feasible, ' +
                                         'yellow planned but not feasible, red not planned.'));
-    const table = section.appendChild(el('table', { id: 'compare-table' }));
+    // A long comparison scrolls inside its own box, so the panes stay in view.
+    const wrap = section.appendChild(el('div', { class: 'table-wrap' }));
+    const table = wrap.appendChild(el('table', { id: 'compare-table' }));
     const byKey = new Map(data.cells.map((c, i) => [`${c.problem}\u0000${c.variant}`, i]));
     const tds = [];
     const selected = { a: null, b: null };
