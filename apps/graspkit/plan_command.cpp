@@ -44,8 +44,8 @@ void add_plan_command(CLI::App& app, int& exit_code) {
         const std::string stem = std::filesystem::path(options->config).stem().string();
         const std::filesystem::path page = stem + "-view.html";
         write_file_atomically(
-            page, view::page_html(view::plan_document(
-                      view::sources_from_result(result, config.name()), stem + " (plan)")));
+            page, view::page_html(view::plan_document(view::sources_from_result(result, config),
+                                                      stem + " (plan)")));
         fmt::print(stderr, "graspkit: wrote the 3-D view {}\n", page.string());
       }
       return kOk;

@@ -102,7 +102,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
         view_files.joints_csv = joints_csv;
         const std::string page = (dir / (stem + "-view.html")).string();
         write_file_atomically(
-            page, view::page_html(view::run_document(view::sources_from_result(plan, config.name()),
+            page, view::page_html(view::run_document(view::sources_from_result(plan, config),
                                                      nlohmann::json::parse(doc)["execution"],
                                                      view_files, stem + " (run)")));
         files.push_back({page, "the 3-D view of the plan and the run: open it in a browser"});

@@ -19,6 +19,15 @@ grep -q 'id="graspkit-view-data"' "$page" || fail "no scene data in the page"
 grep -q 'REVISION="111"' "$page" || fail "three.js r111 is not inlined"
 grep -q 'THREE.OrbitControls\|OrbitControls = OrbitControls' "$page" || fail "OrbitControls is not inlined"
 if grep -Eiq '<script[^>]+src=|<link[^>]+href=' "$page"; then fail "the page loads something from outside"; fi
+# The panel's L1 epsilon of the paper's printed contacts: 0.2069, the value of the independent
+# tests/reference/epsilon_reference.py (docs/indices.md); epsilon depends on the contacts only.
+/usr/bin/python3 - "$page" <<'PY' || fail "the page's epsilon"
+import json, re, sys
+text = open(sys.argv[1]).read()
+doc = json.loads(re.search(r'id="graspkit-view-data">(.*?)</script>', text, re.S).group(1))
+rows = {k: v for s in doc["plans"][0]["panel"] if s["title"].startswith("L1 epsilon") for k, v in s["rows"]}
+assert rows["epsilon_l1"].startswith("0.2069"), rows
+PY
 # Same input, same bytes.
 "$graspkit" view "$out/plan.json" -o "$out/plan-again.html" > /dev/null
 cmp -s "$page" "$out/plan-again.html" || fail "two views of the same plan differ"

@@ -25,6 +25,7 @@ add_library(graspkit_view STATIC
   csv_table.cpp
   hand_geometry.cpp
   page.cpp
+  plan_epsilon.cpp
   plan_panel.cpp
   plan_scene.cpp
   run_scene.cpp

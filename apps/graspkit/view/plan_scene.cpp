@@ -201,6 +201,15 @@ json plan_scene(const PlanSources& s) {
   scene["size_m"] = rounded(size_m);
   scene["hand"] = hand_json(s);
   scene["panel"] = plan_panel(s.plan);
+  if (!s.epsilon.empty()) {
+    json rows = json::array();
+    for (const auto& [name, value] : s.epsilon) rows.push_back({name, panel_number(value, 5)});
+    // After the plan and its own index: the numbers a grasp is judged by come together.
+    const std::size_t at = std::min<std::size_t>(2, scene["panel"].size());
+    scene["panel"].insert(
+        scene["panel"].begin() + static_cast<std::ptrdiff_t>(at),
+        json{{"title", "L1 epsilon (ferrari_canny, its defaults)"}, {"rows", rows}});
+  }
   scene["notes"] = s.notes;
   return scene;
 }

@@ -5,6 +5,7 @@
 // its joint targets, and the side panel (plan_panel.hpp). The page draws it; nothing here is
 // computed again by the page except the glyphs.
 #include <Eigen/Geometry>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -23,6 +24,7 @@ struct PlanSources {
   nlohmann::json plan;
   std::optional<kinematics::HandLoadResult> hand;
   MeshShape mesh;
+  std::map<std::string, double> epsilon;  // ferrari_canny's scalars (plan_epsilon.hpp), if any
   std::vector<std::string> notes;
 };
 

@@ -11,6 +11,7 @@
 #include "graspkit/core/plan_report.hpp"
 #include "graspkit/core/problem_config.hpp"
 #include "graspkit/kinematics/hand_loader.hpp"
+#include "plan_epsilon.hpp"
 #include "view_error.hpp"
 
 namespace graspkit::view {
@@ -137,6 +138,9 @@ PlanSources sources_from_plan(const json& plan, const fs::path& json_folder) {
     }
     const YAML::Node object = config.root()["object"];
     if (object.IsMap() && object["mesh"].IsDefined()) s.mesh = problem_from_config(config).mesh;
+    std::string note;
+    s.epsilon = plan_epsilon(plan, config, note);
+    if (!note.empty()) s.notes.push_back(note);
   } catch (const std::exception& e) {
     s.notes.push_back(
         fmt::format("config {}: {}: drawn from the plan alone", config_file.string(), e.what()));
@@ -146,11 +150,14 @@ PlanSources sources_from_plan(const json& plan, const fs::path& json_folder) {
   return s;
 }
 
-PlanSources sources_from_result(const PlanResult& result, const std::string& config_name) {
+PlanSources sources_from_result(const PlanResult& result, const Config& config) {
   PlanSources s;
-  s.plan = json::parse(plan_json(result, config_name));
+  s.plan = json::parse(plan_json(result, config.name()));
   s.mesh = result.problem.mesh;
   if (!result.hand_file.empty()) s.hand = kinematics::load_hand(result.hand_file);
+  std::string note;
+  s.epsilon = plan_epsilon(result.problem, result.contacts, result.forces, config, note);
+  if (!note.empty()) s.notes.push_back(note);
   return s;
 }
 

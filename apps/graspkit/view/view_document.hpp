@@ -21,7 +21,8 @@
 
 namespace graspkit {
 struct PlanResult;
-}
+class Config;
+}  // namespace graspkit
 
 namespace graspkit::view {
 
@@ -39,8 +40,7 @@ struct ViewDocument {
                                           const std::string& title);
 
 // A plan just made: its document, the hand it used (result.hand_file) and its mesh.
-[[nodiscard]] PlanSources sources_from_result(const PlanResult& result,
-                                              const std::string& config_name);
+[[nodiscard]] PlanSources sources_from_result(const PlanResult& result, const Config& config);
 
 // The hand and the mesh of the plan's config (plan["config"]), found as written or relative to
 // `json_folder`; what cannot be loaded becomes a note.
