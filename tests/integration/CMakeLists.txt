@@ -137,7 +137,11 @@ add_test(NAME cli.view_pages
 set_tests_properties(cli.view_pages PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH=" TIMEOUT 120
                      FIXTURES_SETUP view_pages
                      PASS_REGULAR_EXPRESSION "deterministic; bad input refused")
-add_test(NAME browser.view_pages
-         COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/tests/browser/view_pages.py" "${view_out}")
-set_tests_properties(browser.view_pages PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED view_pages
-                     PASS_REGULAR_EXPRESSION "pages ok in Chromium")
+# The browser checks the page's JavaScript, which sanitizers do not change: once, in the
+# uninstrumented presets (about 20 s), while cli.view_pages runs the C++ under ASan too.
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_test(NAME browser.view_pages
+           COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/tests/browser/view_pages.py" "${view_out}")
+  set_tests_properties(browser.view_pages PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED view_pages
+                       PASS_REGULAR_EXPRESSION "pages ok in Chromium")
+endif()
