@@ -38,6 +38,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(GraspkitWarnings)
 include(GraspkitPlugin)
+include(GraspkitMujoco)
 
 add_subdirectory(interfaces)
 add_subdirectory(core)

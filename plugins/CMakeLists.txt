@@ -13,3 +13,7 @@ add_subdirectory(contacts/box_model)
 add_subdirectory(index/monte_carlo_contact)
 add_subdirectory(index/ferrari_canny)
 add_subdirectory(actuator/sim)
+# Optional: only with MuJoCo found (cmake/GraspkitMujoco.cmake).
+if(GRASPKIT_HAVE_MUJOCO)
+  add_subdirectory(actuator/mujoco)
+endif()

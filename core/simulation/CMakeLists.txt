@@ -10,9 +10,12 @@ add_library(graspkit_simulation OBJECT
   src/contact_geometry.cpp
   src/soft_contact.cpp
   src/grasp_world.cpp
-  src/grasp_simulation.cpp
+  src/scenario.cpp
+  src/joint_torque.cpp
   src/sim_record.cpp
-  src/sim_setup.cpp)
+  src/sim_setup.cpp
+  src/sim_params.cpp
+  src/sim_report.cpp)
 # The objects land in libgraspkit, whose API is exported whole; visibility is decided when the
 # objects are compiled, so a hidden preset at the top level must not apply here.
 set_target_properties(graspkit_simulation PROPERTIES

@@ -33,6 +33,12 @@ target_link_libraries(bench_sim PRIVATE graspkit::core benchmark::benchmark gras
 add_dependencies(bench_sim graspkit_actuator_sim graspkit_fixed graspkit_pinv_polygon
                  graspkit_contact_margin graspkit_ik_analytic)
 add_test(NAME bench.sim_smoke COMMAND bench_sim --benchmark_min_time=0.001)
+if(GRASPKIT_HAVE_MUJOCO)
+  # The mujoco actuator's second beside sim's (issue 15).
+  target_link_libraries(bench_sim PRIVATE graspkit_mujoco_world)
+  target_include_directories(bench_sim PRIVATE ${PROJECT_SOURCE_DIR}/plugins/actuator/mujoco)
+  target_compile_definitions(bench_sim PRIVATE GRASPKIT_HAVE_MUJOCO)
+endif()
 
 # graspkit compare (issue 9): one cell of the headline experiment per planner.
 add_executable(bench_compare bench_compare.cpp)

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "graspkit/kinematics/forward.hpp"
+#include "graspkit/simulation/joint_torque.hpp"
 
 namespace graspkit::simulation {
 namespace {
@@ -138,23 +139,9 @@ double GraspWorld::energy() const {
 }
 
 double GraspWorld::torque_ratio() const {
-  double worst = 0.0;
   Eigen::Isometry3d X_WH = X_WH0_;
   X_WH.translation().z() += lift_m_;
-  const std::vector<double>& q = servos_.q();
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < hand_->fingers.size(); ++i) {
-    const FingerModel& f = hand_->fingers[i];
-    const auto qi = std::span<const double>(q.data() + k, f.joints.size());
-    k += f.joints.size();
-    if (forces_[i].mode == ContactMode::kNone) continue;
-    const Eigen::Matrix3Xd J = kinematics::position_jacobian(f, qi);
-    // The object pushes back on the fingertip with -F; expressed in H for H's Jacobian.
-    const Eigen::Vector3d f_H = X_WH.linear().transpose() * -forces_[i].force_on_object_W;
-    const Eigen::VectorXd torque = J.transpose() * f_H;
-    worst = std::max(worst, torque.cwiseAbs().maxCoeff() / params_.servo.stall_torque_nm);
-  }
-  return worst;
+  return joint_torque_ratio(*hand_, X_WH, servos_.q(), forces_, params_.servo.stall_torque_nm);
 }
 
 }  // namespace graspkit::simulation

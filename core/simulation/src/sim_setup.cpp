@@ -5,24 +5,28 @@
 
 namespace graspkit::simulation {
 
-GraspSimulation make_grasp_simulation(const ActuatorSetup& setup, const SimOptions& o) {
-  if (!setup.hand) throw std::invalid_argument("sim: the setup has no hand");
-  ObjectModel object;
+SimInputs sim_inputs(const ActuatorSetup& setup, const SimOptions& o, const char* who) {
+  if (!setup.hand) throw std::invalid_argument(std::string(who) + ": the setup has no hand");
+  SimInputs in;
+  ObjectModel& object = in.object;
   object.prism = setup.problem.prism;
   object.mesh = setup.problem.mesh;
   const double mass = o.object_mass_kg > 0 ? o.object_mass_kg : setup.problem.object_mass_kg;
   if (!(mass > 0)) {
     throw std::invalid_argument(
-        "sim: the object has no mass: set object.mass or stages.actuator.with.object_mass");
+        std::string(who) +
+        ": the object has no mass: set object.mass or stages.actuator.with.object_mass");
   }
   object.mass = object.mesh.triangles.empty() ? prism_mass_properties(object.prism, mass)
                                               : mesh_mass_properties(object.mesh, mass);
-  WorldParams world = o.world;
+  WorldParams& world = in.world;
+  world = o.world;
   world.contact.radius_m = setup.problem.fingertip.radius_m;
   world.contact.k_e = setup.problem.fingertip.stiffness_n_per_m2;
   world.contact.friction = o.friction >= 0 ? o.friction : setup.problem.friction;
   world.support.friction = world.contact.friction;
-  std::vector<double> q0 = setup.q_target_rad;
+  std::vector<double>& q0 = in.q0_rad;
+  q0 = setup.q_target_rad;
   if (o.approach) {
     std::size_t k = 0;
     for (const FingerModel& f : setup.hand->fingers) {
@@ -33,13 +37,18 @@ GraspSimulation make_grasp_simulation(const ActuatorSetup& setup, const SimOptio
     }
   }
   const Eigen::Vector3d& r = o.initial_rpy_rad;
-  const Eigen::Isometry3d X_WO = Eigen::Translation3d(o.initial_offset_m) *
-                                 Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
-                                 Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
-                                 Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX());
-  return GraspSimulation(
-      GraspWorld(setup.hand, std::move(object), world, setup.X_OH, std::move(q0), X_WO),
-      o.scenario);
+  in.X_WO = Eigen::Translation3d(o.initial_offset_m) *
+            Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
+            Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
+            Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX());
+  return in;
+}
+
+GraspSimulation make_grasp_simulation(const ActuatorSetup& setup, const SimOptions& o) {
+  SimInputs in = sim_inputs(setup, o, "sim");
+  return GraspSimulation(GraspWorld(setup.hand, std::move(in.object), in.world, setup.X_OH,
+                                    std::move(in.q0_rad), in.X_WO),
+                         o.scenario);
 }
 
 }  // namespace graspkit::simulation

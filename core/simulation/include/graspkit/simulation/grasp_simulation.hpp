@@ -1,96 +1,35 @@
 #pragma once
-// A grasp scenario on a GraspWorld, driven by an actuator's host: command() starts the motion;
-// advance() integrates at the fixed step. Phases after a command: moving (until the servos reach
-// the goal) -> hold (hold_s) -> lift (the hand rises lift_height_m at lift_speed_m_s on a cosine
-// profile, so the hand's acceleration is finite) -> lift hold (lift_hold_s) -> done. busy() is
-// true from the command until done.
-//
-// The summary judges the grasp against the pose the plan assumed (O at the origin of W, no
-// rotation): converged when, over the last settle_window_s of the hold, the object's speed and
-// angular speed stay below their thresholds and every finger touches; lost when at the end fewer
-// than two fingers touch or the object is lost_distance_m from where the hand carried it; held
-// (with a lift only) when not lost and the object rose within held_tolerance_m of the hand.
-#include <optional>
+// The `sim` actuator's simulation: our own physics (GraspWorld) run through the shared grasp
+// scenario (scenario.hpp: moving -> hold -> lift -> lift hold -> done, the record, the summary).
 #include <string>
+#include <vector>
 
 #include "graspkit/simulation/grasp_world.hpp"
-#include "graspkit/simulation/sim_record.hpp"
+#include "graspkit/simulation/scenario.hpp"
 
 namespace graspkit::simulation {
 
-struct ScenarioParams {
-  double dt_s = 2e-4;
-  double record_period_s = 1e-3;
-  double hold_s = 1.0;
-  double lift_height_m = 0.0;
-  double lift_speed_m_s = 0.05;
-  double lift_hold_s = 0.5;
-  double settle_window_s = 0.1;
-  double converged_speed_m_s = 1e-3;
-  double converged_angular_speed_rad_s = 1e-2;
-  double held_tolerance_m = 0.005;
-  double lost_distance_m = 0.02;
-  double settle_band_m = 5e-5;    // settling time: last entry into this band around the final
-  double settle_band_rad = 5e-4;  // position and rotation of the hold
-};
-
-struct SimSummary {
-  bool converged = false;
-  std::optional<bool> held;  // only with a lift
-  bool lost = false;
-  double final_position_error_m = 0.0;  // at the end of the hold
-  double final_rotation_error_rad = 0.0;
-  Eigen::Vector3d final_position_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d final_rpy_rad = Eigen::Vector3d::Zero();
-  double settling_time_s = 0.0;  // from the command
-  double max_speed_in_window_m_s = 0.0;
-  double max_angular_speed_in_window_rad_s = 0.0;
-  int contacts_at_hold_end = 0;
-  int contacts_at_end = 0;
-  double max_slip_m = 0.0;
-  double max_torque_ratio = 0.0;  // largest joint torque / stall torque demanded
-  double lift_error_m = 0.0;      // |object rise - hand rise| at the end (with a lift)
-  double simulated_s = 0.0;
-  long steps = 0;
-  std::string reason;  // why not converged / lost / dropped; "" when all is well
-};
-
 class GraspSimulation {
  public:
-  enum class Phase { kIdle, kMoving, kHold, kLift, kLiftHold, kDone };
+  using Phase = Scenario::Phase;
 
-  GraspSimulation(GraspWorld world, ScenarioParams scenario);
+  GraspSimulation(GraspWorld world, ScenarioParams scenario)
+      : world_(std::move(world)), scenario_(scenario, world_) {}
 
-  void command(const std::vector<double>& q_goal, double duration_s);
-  void advance(double seconds);
-  bool busy() const { return phase_ != Phase::kIdle && phase_ != Phase::kDone; }
-  Phase phase() const { return phase_; }
+  void command(const std::vector<double>& q_goal, double duration_s) {
+    scenario_.command(world_, q_goal, duration_s);
+  }
+  void advance(double seconds) { scenario_.advance(world_, seconds); }
+  bool busy() const { return scenario_.busy(); }
+  Phase phase() const { return scenario_.phase(); }
   const GraspWorld& world() const { return world_; }
-  const std::vector<Sample>& samples() const { return samples_; }
-  SimSummary summary() const;
-  std::string csv() const { return samples_csv(samples_, world_.fingertips_W().size()); }
+  const std::vector<Sample>& samples() const { return scenario_.samples(); }
+  SimSummary summary() const { return scenario_.summary(world_); }
+  std::string csv() const { return scenario_.csv(world_); }
 
  private:
-  void step_once();
-  void record();
-  int touching() const;
-
   GraspWorld world_;
-  ScenarioParams p_;
-  Phase phase_ = Phase::kIdle;
-  double t_goal_ = 0.0;  // advance() target time
-  double phase_start_ = 0.0;
-  double next_record_ = 0.0;
-  long steps_ = 0;
-  double max_torque_ratio_ = 0.0;
-  // At the end of the hold: the grasp's result.
-  bool hold_done_ = false;
-  Eigen::Isometry3d X_WO_hold_ = Eigen::Isometry3d::Identity();
-  int contacts_hold_ = 0;
-  double window_speed_ = 0.0, window_angular_ = 0.0;
-  double hold_start_ = 0.0;
-  double command_time_ = 0.0;
-  std::vector<Sample> samples_;
+  Scenario scenario_;
 };
 
 }  // namespace graspkit::simulation

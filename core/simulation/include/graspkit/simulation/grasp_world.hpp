@@ -12,9 +12,7 @@
 #include <vector>
 
 #include "graspkit/hand.hpp"
-#include "graspkit/simulation/rigid_body.hpp"
-#include "graspkit/simulation/servo.hpp"
-#include "graspkit/simulation/soft_contact.hpp"
+#include "graspkit/simulation/sim_world.hpp"
 
 namespace graspkit::simulation {
 
@@ -40,30 +38,29 @@ struct WorldParams {
   SupportParams support;
 };
 
-class GraspWorld {
+class GraspWorld final : public SimWorld {
  public:
   GraspWorld(std::shared_ptr<const HandModel> hand, ObjectModel object, WorldParams params,
              const Eigen::Isometry3d& X_WH, std::vector<double> q0, const Eigen::Isometry3d& X_WO);
 
-  void command(const std::vector<double>& q_goal, double duration_s);
-  void set_hand_lift(double z_m) { lift_m_ = z_m; }  // takes effect at the next step
-  void step(double dt);
+  void command(const std::vector<double>& q_goal, double duration_s) override;
+  void set_hand_lift(double z_m) override { lift_m_ = z_m; }
+  void step(double dt) override;
 
-  double time() const { return t_; }
-  const BodyState& body() const { return body_; }
-  Eigen::Isometry3d X_WO() const { return object_pose(body_, object_.mass); }
+  double time() const override { return t_; }
+  const BodyState& body() const override { return body_; }
+  Eigen::Isometry3d X_WO() const override { return object_pose(body_, object_.mass); }
   const ObjectModel& object() const { return object_; }
   const WorldParams& params() const { return params_; }
-  const ServoBank& servos() const { return servos_; }
-  const std::vector<ContactForce>& contacts() const { return forces_; }
-  const std::vector<ContactMemory>& contact_memory() const { return memory_; }
+  const ServoBank& servos() const override { return servos_; }
+  const std::vector<ContactForce>& contacts() const override { return forces_; }
+  const std::vector<ContactMemory>& contact_memory() const override { return memory_; }
   const std::vector<Eigen::Vector3d>& fingertips_W() const { return tips_W_; }
-  double hand_lift() const { return lift_m_; }
+  double hand_lift() const override { return lift_m_; }
   // Kinetic + gravitational + elastic (fingertips, k_e dr^3 / 3) energy: conserved when the
   // damping and friction are zero and the fingers still.
   double energy() const;
-  // Largest |joint torque| / stall torque the current contact forces demand (J^T f).
-  double torque_ratio() const;
+  double torque_ratio() const override;
 
  private:
   void update_fingertips(double dt);

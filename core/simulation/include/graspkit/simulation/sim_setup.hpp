@@ -18,7 +18,22 @@ struct SimOptions {
   ScenarioParams scenario;
 };
 
-// Throws std::invalid_argument naming what is missing (no hand, no mass, bad shape).
+// What any simulator builds its world from: the object with its mass properties, the contact,
+// servo and support parameters with the problem's radius, k_e and friction filled in, the
+// joints' start and the object's start pose X_WO. The palm is at setup.X_OH (W = O).
+struct SimInputs {
+  ObjectModel object;
+  WorldParams world;
+  std::vector<double> q0_rad;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+};
+
+// Throws std::invalid_argument naming what is missing (no hand, no mass, bad shape); `who`
+// starts the message ("sim", "mujoco").
+[[nodiscard]] SimInputs sim_inputs(const ActuatorSetup& setup, const SimOptions& options,
+                                   const char* who);
+
+// Throws as sim_inputs.
 [[nodiscard]] GraspSimulation make_grasp_simulation(const ActuatorSetup& setup,
                                                     const SimOptions& options);
 

@@ -1,4 +1,4 @@
-#include "graspkit/simulation/grasp_simulation.hpp"
+#include "graspkit/simulation/scenario.hpp"
 
 #include <fmt/format.h>
 
@@ -8,35 +8,32 @@
 
 namespace graspkit::simulation {
 
-GraspSimulation::GraspSimulation(GraspWorld world, ScenarioParams scenario)
-    : world_(std::move(world)), p_(scenario) {
-  record();
-}
+Scenario::Scenario(ScenarioParams scenario, const SimWorld& world) : p_(scenario) { record(world); }
 
-void GraspSimulation::command(const std::vector<double>& q_goal, double duration_s) {
-  world_.command(q_goal, duration_s);
+void Scenario::command(SimWorld& world, const std::vector<double>& q_goal, double duration_s) {
+  world.command(q_goal, duration_s);
   phase_ = Phase::kMoving;
-  phase_start_ = command_time_ = world_.time();
+  phase_start_ = command_time_ = world.time();
   hold_done_ = false;
 }
 
-void GraspSimulation::advance(double seconds) {
+void Scenario::advance(SimWorld& world, double seconds) {
   t_goal_ += seconds;
   // Half a step of slack: a float sum of periods must not skip or add a step.
-  while (world_.time() + 0.5 * p_.dt_s <= t_goal_) step_once();
+  while (world.time() + 0.5 * p_.dt_s <= t_goal_) step_once(world);
 }
 
-int GraspSimulation::touching() const {
+int touching(const SimWorld& world) {
   int n = 0;
-  for (const ContactForce& c : world_.contacts()) n += c.mode != ContactMode::kNone ? 1 : 0;
+  for (const ContactForce& c : world.contacts()) n += c.mode != ContactMode::kNone ? 1 : 0;
   return n;
 }
 
-void GraspSimulation::step_once() {
-  const double t = world_.time();
+void Scenario::step_once(SimWorld& world) {
+  const double t = world.time();
   switch (phase_) {
     case Phase::kMoving:
-      if (!world_.servos().moving(t)) {
+      if (!world.servos().moving(t)) {
         phase_ = Phase::kHold;
         phase_start_ = hold_start_ = t;
         window_speed_ = window_angular_ = 0.0;
@@ -45,8 +42,8 @@ void GraspSimulation::step_once() {
     case Phase::kHold:
       if (t - phase_start_ >= p_.hold_s - 0.5 * p_.dt_s) {
         hold_done_ = true;
-        X_WO_hold_ = world_.X_WO();
-        contacts_hold_ = touching();
+        X_WO_hold_ = world.X_WO();
+        contacts_hold_ = touching(world);
         phase_start_ = t;
         phase_ = p_.lift_height_m > 0 ? Phase::kLift : Phase::kDone;
       }
@@ -54,7 +51,7 @@ void GraspSimulation::step_once() {
     case Phase::kLift: {
       const double T = p_.lift_height_m / p_.lift_speed_m_s;
       const double s = std::min(1.0, (t - phase_start_) / T);
-      world_.set_hand_lift(p_.lift_height_m * (1 - std::cos(std::numbers::pi * s)) / 2);
+      world.set_hand_lift(p_.lift_height_m * (1 - std::cos(std::numbers::pi * s)) / 2);
       if (s >= 1.0) {
         phase_ = Phase::kLiftHold;
         phase_start_ = t;
@@ -68,42 +65,42 @@ void GraspSimulation::step_once() {
     case Phase::kDone:
       break;
   }
-  world_.step(p_.dt_s);
+  world.step(p_.dt_s);
   ++steps_;
-  if (phase_ == Phase::kHold && world_.time() >= hold_start_ + p_.hold_s - p_.settle_window_s) {
-    window_speed_ = std::max(window_speed_, world_.body().v_WBcm.norm());
-    window_angular_ = std::max(window_angular_, world_.body().w_WB.norm());
+  if (phase_ == Phase::kHold && world.time() >= hold_start_ + p_.hold_s - p_.settle_window_s) {
+    window_speed_ = std::max(window_speed_, world.body().v_WBcm.norm());
+    window_angular_ = std::max(window_angular_, world.body().w_WB.norm());
   }
-  if (world_.time() + 1e-12 >= next_record_) record();
+  if (world.time() + 1e-12 >= next_record_) record(world);
 }
 
-void GraspSimulation::record() {
+void Scenario::record(const SimWorld& world) {
   Sample s;
-  s.t_s = world_.time();
-  const Eigen::Isometry3d X = world_.X_WO();
+  s.t_s = world.time();
+  const Eigen::Isometry3d X = world.X_WO();
   s.p_WO = X.translation();
   s.rpy = rpy_of(X.linear());
-  s.hand_lift_m = world_.hand_lift();
-  for (std::size_t i = 0; i < world_.contacts().size(); ++i) {
-    const ContactForce& c = world_.contacts()[i];
+  s.hand_lift_m = world.hand_lift();
+  for (std::size_t i = 0; i < world.contacts().size(); ++i) {
+    const ContactForce& c = world.contacts()[i];
     s.fingers.push_back({c.normal_n, c.tangential_W.norm(), c.depth_m,
-                         world_.contact_memory()[i].slip_m, static_cast<int>(c.mode)});
+                         world.contact_memory()[i].slip_m, static_cast<int>(c.mode)});
   }
   samples_.push_back(std::move(s));
-  max_torque_ratio_ = std::max(max_torque_ratio_, world_.torque_ratio());
+  max_torque_ratio_ = std::max(max_torque_ratio_, world.torque_ratio());
   next_record_ += p_.record_period_s;
 }
 
-SimSummary GraspSimulation::summary() const {
+SimSummary Scenario::summary(const SimWorld& world) const {
   SimSummary out;
-  out.simulated_s = world_.time();
+  out.simulated_s = world.time();
   out.steps = steps_;
   out.max_torque_ratio = max_torque_ratio_;
-  for (const ContactMemory& m : world_.contact_memory())
+  for (const ContactMemory& m : world.contact_memory())
     out.max_slip_m = std::max(out.max_slip_m, m.slip_m);
-  out.contacts_at_end = touching();
-  const std::size_t fingers = world_.contacts().size();
-  const Eigen::Isometry3d X_end = hold_done_ ? X_WO_hold_ : world_.X_WO();
+  out.contacts_at_end = touching(world);
+  const std::size_t fingers = world.contacts().size();
+  const Eigen::Isometry3d X_end = hold_done_ ? X_WO_hold_ : world.X_WO();
   out.final_position_m = X_end.translation();
   out.final_rpy_rad = rpy_of(X_end.linear());
   out.final_position_error_m = X_end.translation().norm();
@@ -140,8 +137,8 @@ SimSummary GraspSimulation::summary() const {
   }
   // Where the object should be if it moved with the hand since the end of the hold.
   Eigen::Vector3d expected = X_end.translation();
-  expected.z() += world_.hand_lift();
-  const double off = (world_.X_WO().translation() - expected).norm();
+  expected.z() += world.hand_lift();
+  const double off = (world.X_WO().translation() - expected).norm();
   out.lost = out.contacts_at_end < 2 || off > p_.lost_distance_m;
   if (out.lost) {
     why.push_back(
