@@ -75,6 +75,14 @@ graspkit_cli_test(run_paper_lost 0 "object lost" run ${paper} --output ${run_out
   --set stages.actuator.with.hold_time=0.3)
 graspkit_cli_test(run_unreachable_not_executed 0 "not executed: the plan is infeasible \\(ik:" run ${paper}
   --output ${run_out}/unreachable --set "hand.palm_xyz=[0,0,0.5]")
+if(GRASPKIT_HAVE_MUJOCO)
+  # The same lift in MuJoCo (issue 15): the plugin name is the only change.
+  graspkit_cli_test(run_paper_mujoco_lift 0 "\"held\": true" run ${paper} --json
+    --output ${run_out}/mujoco_lift --set stages.actuator.plugin=mujoco
+    --set stages.actuator.with.lift_height=0.02 --set stages.actuator.with.lift_speed=0.1
+    --set stages.actuator.with.hold_time=0.3 --set stages.actuator.with.lift_hold=0.2)
+  graspkit_cli_test(plugins_list_mujoco 0 "mujoco +graspkit.Actuator" plugins list)
+endif()
 graspkit_cli_test(run_default_actuator_is_sim 0 "execution +done \\(sim\\)" run ${paper}
   --output ${run_out}/default --set stages.actuator=null --set stages.actuator.with.hold_time=0.2)
 graspkit_cli_test(plan_validates_actuator 1 "stages.actuator.with.lift_heigth: unknown key \\(did you mean 'lift_height'\\?\\)"
