@@ -1,16 +1,16 @@
 // One simulated second of the paper's grasp (configs/paper_pentagon.yaml, Eq. 16 targets) at the
 // sim actuator's default step; the goal (issue 7) is >= 50x real time. With MuJoCo, the same
-// second in the mujoco actuator at its default step beside it (issue 15: goal >= 10x). real_time_factor is
-// simulated seconds per CPU second of this process (CPU, not wall time: the machine is shared,
-// as in bench_paper_planner); step_s the integration step used.
+// second in the mujoco actuator at its default step beside it (issue 15: goal >= 10x).
+// real_time_factor is simulated seconds per CPU second of this process (CPU, not wall time: the
+// machine is shared, as in bench_paper_planner); step_s the integration step used.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "../support/paper_example.hpp"
 #include "graspkit/core/execution.hpp"
-#include "graspkit/mechanics/equilibrium.hpp"
 #include "graspkit/core/pipeline.hpp"
+#include "graspkit/mechanics/equilibrium.hpp"
 #include "graspkit/simulation/sim_setup.hpp"
 #ifdef GRASPKIT_HAVE_MUJOCO
 #include "mujoco_simulation.hpp"
@@ -59,13 +59,13 @@ void BM_SimulateOneSecond(benchmark::State& state) {
 BENCHMARK(BM_SimulateOneSecond)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 #ifdef GRASPKIT_HAVE_MUJOCO
-// The same second in MuJoCo at the mujoco actuator's defaults (step 5e-4 s, impratio 100); the
+// The same second in MuJoCo at the mujoco actuator's defaults (step 1e-3 s, impratio 100); the
 // model is compiled in each iteration, as configure() does for every execution.
 void BM_SimulateOneSecondMujoco(benchmark::State& state) {
   namespace gm = graspkit::mujoco_sim;
   const graspkit::ActuatorSetup setup = graspkit::actuator_setup(paper_plan(), {}, "bench");
   gm::MujocoOptions o;
-  o.sim.scenario.dt_s = 5e-4;
+  o.sim.scenario.dt_s = 1e-3;
   if (state.range(0) == 1) {
     o.sim.initial_offset_m = {0.001, 0.001, 0.0};
     o.sim.initial_rpy_rad = {0.0, 0.0, -0.1};

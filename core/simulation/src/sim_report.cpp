@@ -2,8 +2,8 @@
 
 namespace graspkit::simulation {
 
-std::vector<std::pair<std::string, ReportValue>> summary_fields(const SimSummary& s,
-                                                                double step_s, double wall_s,
+std::vector<std::pair<std::string, ReportValue>> summary_fields(const SimSummary& s, double step_s,
+                                                                double wall_s,
                                                                 const ReportValue& csv) {
   ReportValue held;
   if (s.held) held = *s.held;

@@ -20,7 +20,7 @@
 namespace graspkit::mujoco_sim {
 
 inline constexpr double kFittedSolimp[5] = {0.6002, 0.8938, 0.00729, 0.0001, 3.259};
-inline constexpr double kFittedKe = 4.2e5;         // N/m^2: the law the shape was fitted to
+inline constexpr double kFittedKe = 4.2e5;          // N/m^2: the law the shape was fitted to
 inline constexpr double kFittedStiffness = 225.26;  // s / A at kFittedKe
 
 // The force a fitted contact exerts at rest at depth d (the formula above), for tests and docs.

@@ -13,12 +13,13 @@ std::string vec(const Eigen::Vector3d& v) {
 // MuJoCo's quaternion order is w x y z.
 std::string pose(const Eigen::Isometry3d& X) {
   const Eigen::Quaterniond q(X.linear());
-  return fmt::format(R"(pos="{}" quat="{} {} {} {}")", vec(X.translation()), num(q.w()),
-                     num(q.x()), num(q.y()), num(q.z()));
+  return fmt::format(R"(pos="{}" quat="{} {} {} {}")", vec(X.translation()), num(q.w()), num(q.x()),
+                     num(q.y()), num(q.z()));
 }
 
 // The hand's bodies carry no load of their own: a small inertia keeps the compiler content.
-constexpr const char* kLinkInertial = R"(<inertial pos="0 0 0" mass="0.01" diaginertia="1e-6 1e-6 1e-6"/>)";
+constexpr const char* kLinkInertial =
+    R"(<inertial pos="0 0 0" mass="0.01" diaginertia="1e-6 1e-6 1e-6"/>)";
 // Joint-space inertia of the kinematic hand (kg m^2 for hinges, kg for the lift): ~1e6 times the
 // object's effective inertia at a fingertip, so the hand does not yield within a step.
 constexpr double kHandArmature = 1e4;
@@ -27,7 +28,8 @@ std::string object_mesh(const simulation::ObjectModel& object) {
   std::string vertices, faces;
   if (!object.mesh.triangles.empty()) {
     for (const Eigen::Vector3d& v : object.mesh.vertices_O_m) vertices += vec(v) + "  ";
-    for (const auto& t : object.mesh.triangles) faces += fmt::format("{} {} {}  ", t[0], t[1], t[2]);
+    for (const auto& t : object.mesh.triangles)
+      faces += fmt::format("{} {} {}  ", t[0], t[1], t[2]);
     return fmt::format(R"(<mesh name="object" vertex="{}" face="{}"/>)", vertices, faces);
   }
   // A convex prism: its two polygons; MuJoCo takes the convex hull as the mesh.
@@ -88,7 +90,8 @@ std::string grasp_mjcf(const HandModel& hand, const Eigen::Isometry3d& X_WH,
 )",
       kLinkInertial, kLiftJoint, num(kHandArmature), pose(X_WH), kLinkInertial);
   std::size_t joint = 0;
-  for (std::size_t i = 0; i < hand.fingers.size(); ++i) xml += finger_bodies(hand.fingers[i], i, w.contact.radius_m, joint);
+  for (std::size_t i = 0; i < hand.fingers.size(); ++i)
+    xml += finger_bodies(hand.fingers[i], i, w.contact.radius_m, joint);
   const Eigen::Matrix3d& I = m.I_Bcm_O;
   xml += fmt::format(
       R"(</body></body>
@@ -109,9 +112,9 @@ std::string grasp_mjcf(const HandModel& hand, const Eigen::Isometry3d& X_WH,
     xml += '\n';
   }
   if (w.support.enabled) {
-    xml += fmt::format(
-        R"(<pair name="{}" geom1="support" geom2="{}" condim="3" friction="{}"/>)", kSupportPair,
-        kObjectGeom, fmt::format("{0} {0} 0 0 0", num(w.support.friction)));
+    xml += fmt::format(R"(<pair name="{}" geom1="support" geom2="{}" condim="3" friction="{}"/>)",
+                       kSupportPair, kObjectGeom,
+                       fmt::format("{0} {0} 0 0 0", num(w.support.friction)));
     xml += '\n';
   }
   xml += "</contact>\n</mujoco>\n";

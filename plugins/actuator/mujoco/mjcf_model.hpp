@@ -23,7 +23,7 @@
 namespace graspkit::mujoco_sim {
 
 struct SolverOptions {
-  double timestep_s = 5e-4;
+  double timestep_s = 1e-3;
   double impratio = 100.0;    // friction-to-normal impedance ratio: less creep when larger
   int noslip_iterations = 0;  // MuJoCo's post-solver that removes the remaining creep
 };

@@ -22,11 +22,11 @@ using mujoco_sim::MujocoSimulation;
 // kSimPoseAndPhaseParams with MuJoCo's own default step and its explanation.
 constexpr auto mujoco_pose_and_phase_params() {
   auto table = with_doc(concat_params(simulation::kSimPoseAndPhaseParams), "step",
-                        "fixed time step of mj_step (Euler); 5e-4 s keeps the hold's creep "
-                        "near 0.1 mm/s with impratio 100 and runs ~40x real time "
+                        "fixed time step of mj_step (Euler); 1e-3 s gives the results of 2e-4 s "
+                        "within 3 um and 1e-4 rad on Fig. 6 (b), ~30x real time "
                         "(docs/simulation.md)");
   for (ParamDecl& d : table) {
-    if (std::string_view(d.name) == "step") d.default_yaml = "5e-4";
+    if (std::string_view(d.name) == "step") d.default_yaml = "1e-3";
   }
   return table;
 }

@@ -182,12 +182,11 @@ void MujocoWorld::read_contacts(double dt) {
     out.depth_m = std::max(out.depth_m, -con.dist);
     const double mu = con.friction[0];
     out.mode = out.tangential_W.norm() >= 0.99 * mu * out.normal_n ? ContactMode::kSlip
-                                                                     : ContactMode::kStick;
+                                                                   : ContactMode::kStick;
     if (dt > 0) {
       const Eigen::Vector3d v_rel =
           point_velocity(m, d, mjOBJ_GEOM, tip, at(d.geom_xpos + 3 * tip), out.p_WC) -
-          point_velocity(m, d, mjOBJ_BODY, object_body_, at(d.xipos + 3 * object_body_),
-                         out.p_WC);
+          point_velocity(m, d, mjOBJ_BODY, object_body_, at(d.xipos + 3 * object_body_), out.p_WC);
       memory_[i].slip_m += (v_rel - v_rel.dot(n) * n).norm() * dt;
     }
   }

@@ -40,9 +40,7 @@ class MujocoWorld final : public simulation::SimWorld {
   Eigen::Isometry3d X_WO() const override;
   const simulation::ServoBank& servos() const override { return servos_; }
   const std::vector<simulation::ContactForce>& contacts() const override { return contacts_; }
-  const std::vector<simulation::ContactMemory>& contact_memory() const override {
-    return memory_;
-  }
+  const std::vector<simulation::ContactMemory>& contact_memory() const override { return memory_; }
   double hand_lift() const override { return lift_m_; }
   double torque_ratio() const override;
 

@@ -50,7 +50,7 @@ inline simulation::SimInputs cube_inputs(std::size_t fingers, double side_m, dou
 inline MujocoOptions short_mujoco_options() {
   MujocoOptions o;
   o.sim = simulation::testing::short_options();
-  o.sim.scenario.dt_s = 5e-4;  // the plugin's default step
+  o.sim.scenario.dt_s = 1e-3;  // the plugin's default step
   return o;
 }
 
