@@ -5,6 +5,7 @@
 # 2 cores.
 #
 #   graspkit compare configs/compare_paper_sim.yaml
+#   graspkit compare configs/compare_paper_sim.yaml --set simulate.plugin=mujoco   # in MuJoCo
 base: paper_pentagon.yaml
 variants:
   - {name: eq15, set: {stages.forces: {plugin: pinv_polygon, with: {maximize_psi: false}}}}
@@ -22,6 +23,7 @@ measures:
   - {name: epsilon, plugin: ferrari_canny}
   - {name: kept, plugin: monte_carlo_contact, with: {samples: 10000, max_translation: 0.004}}
 simulate:
+  plugin: sim   # the Actuator that simulates: sim or mujoco (the same parameters below)
   samples: 10
   max_translation: 0.004
   max_rotation: 0.25
