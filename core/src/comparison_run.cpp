@@ -107,6 +107,17 @@ ReportValue field(const ExecutionReport& report, const std::string& key) {
   return std::monostate{};
 }
 
+// The Actuator that simulates (simulate.plugin: sim, mujoco, ...).
+ClassInfo simulation_actuator(const SimulationTrials& trials, const PluginLoader& loader) {
+  const ClassInfo info = loader.load_class(trials.plugin);
+  if (info.interface_name != Actuator::kInterfaceName) {
+    throw PluginError(PluginError::Kind::kInterfaceMismatch,
+                      "simulate.plugin: '" + trials.plugin + "' is a " + info.interface_name +
+                          ", not an " + Actuator::kInterfaceName);
+  }
+  return info;
+}
+
 void simulate(const ComparisonSpec& spec, const PluginLoader& loader, const Config& config,
               const PlanResult& plan, std::size_t problem, CellResult& cell,
               const std::atomic<bool>* stop) {
@@ -116,12 +127,7 @@ void simulate(const ComparisonSpec& spec, const PluginLoader& loader, const Conf
         plan.feasible ? "no joint targets (the config has no hand or ik stage)" : "plan infeasible";
     return;
   }
-  const ClassInfo info = loader.load_class(trials.plugin);
-  if (info.interface_name != Actuator::kInterfaceName) {
-    throw PluginError(PluginError::Kind::kInterfaceMismatch,
-                      "simulate.plugin: '" + trials.plugin + "' is a " + info.interface_name +
-                          ", not an " + Actuator::kInterfaceName);
-  }
+  const ClassInfo info = simulation_actuator(trials, loader);
   // The pipeline config's actuator parameters apply when it names the same plugin.
   YAML::Node base(YAML::NodeType::Map);
   // Lookups of missing keys in a const node give invalid nodes: test IsDefined first.
@@ -283,6 +289,8 @@ void validate_comparison(const ComparisonSpec& spec, const PluginLoader& loader)
     }
   }
   (void)make_judges(spec, loader);
+  // A misspelt or missing simulator (e.g. mujoco in a build without MuJoCo) fails before work.
+  if (spec.simulate.samples > 0) (void)simulation_actuator(spec.simulate, loader);
 }
 
 ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& loader,

@@ -118,6 +118,10 @@ graspkit_cli_test(compare_bad_variant_flag 1 "--variant eq15: expected NAME:KEY=
                   compare ${paper} --variant eq15 --output ${CMAKE_CURRENT_BINARY_DIR}/compare/bad)
 graspkit_cli_test(compare_variant_unknown_plugin 2 "variant 'x' on problem 'paper_pentagon': .*no plugin named 'pinv_polygn' \\(did you mean 'pinv_polygon'\\?\\)"
                   compare ${paper} --variant x:stages.forces.plugin=pinv_polygn --output ${CMAKE_CURRENT_BINARY_DIR}/compare/bad)
+# An unknown simulator fails before any cell runs (issue 15: simulate.plugin is sim or mujoco).
+graspkit_cli_test(compare_unknown_simulator 2 "no plugin named 'mujco'.*did you mean 'mujoco'|no plugin named 'mujco'"
+                  compare ${PROJECT_SOURCE_DIR}/configs/compare_paper_sim.yaml --set simulate.plugin=mujco
+                  --set "problems=[base]" --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/compare/bad_sim)
 graspkit_cli_test(compare_without_variants 1 "no variants: add variants: or --variant NAME:KEY=VALUE"
                   compare ${paper} --output ${CMAKE_CURRENT_BINARY_DIR}/compare/bad)
 # scripts/plot compare on a synthetic results folder (tests/reference/make_fake_compare_results.py).
