@@ -12,7 +12,7 @@ if(GRASPKIT_HAVE_MUJOCO)
   add_subdirectory(unit/mujoco)
 else()
   # Reported as skipped by name, not left out silently (exit 77 = ctest's skip).
-  foreach(t mujoco.contact_law mujoco.grasp)
+  foreach(t MujocoContact MujocoWorld MujocoErrors MujocoGrasp)
     add_test(NAME ${t} COMMAND sh -c "echo 'MuJoCo not found: the mujoco actuator is not built'; exit 77")
     set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77)
   endforeach()
