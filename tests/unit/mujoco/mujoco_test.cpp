@@ -104,7 +104,6 @@ TEST(MujocoErrors, ABadModelIsAnError) {
   }
 }
 
-
 using simulation::testing::paper_plan;
 using testing::run_paper_mujoco;
 using testing::short_mujoco_options;
