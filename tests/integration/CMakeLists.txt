@@ -75,6 +75,14 @@ graspkit_cli_test(run_paper_lost 0 "object lost" run ${paper} --output ${run_out
   --set stages.actuator.with.hold_time=0.3)
 graspkit_cli_test(run_unreachable_not_executed 0 "not executed: the plan is infeasible \\(ik:" run ${paper}
   --output ${run_out}/unreachable --set "hand.palm_xyz=[0,0,0.5]")
+if(GRASPKIT_HAVE_MUJOCO)
+  # The same lift in MuJoCo (issue 15): the plugin name is the only change.
+  graspkit_cli_test(run_paper_mujoco_lift 0 "\"held\": true" run ${paper} --json
+    --output ${run_out}/mujoco_lift --set stages.actuator.plugin=mujoco
+    --set stages.actuator.with.lift_height=0.02 --set stages.actuator.with.lift_speed=0.1
+    --set stages.actuator.with.hold_time=0.3 --set stages.actuator.with.lift_hold=0.2)
+  graspkit_cli_test(plugins_list_mujoco 0 "mujoco +graspkit.Actuator" plugins list)
+endif()
 graspkit_cli_test(run_default_actuator_is_sim 0 "execution +done \\(sim\\)" run ${paper}
   --output ${run_out}/default --set stages.actuator=null --set stages.actuator.with.hold_time=0.2)
 graspkit_cli_test(plan_validates_actuator 1 "stages.actuator.with.lift_heigth: unknown key \\(did you mean 'lift_height'\\?\\)"
@@ -110,6 +118,10 @@ graspkit_cli_test(compare_bad_variant_flag 1 "--variant eq15: expected NAME:KEY=
                   compare ${paper} --variant eq15 --output ${CMAKE_CURRENT_BINARY_DIR}/compare/bad)
 graspkit_cli_test(compare_variant_unknown_plugin 2 "variant 'x' on problem 'paper_pentagon': .*no plugin named 'pinv_polygn' \\(did you mean 'pinv_polygon'\\?\\)"
                   compare ${paper} --variant x:stages.forces.plugin=pinv_polygn --output ${CMAKE_CURRENT_BINARY_DIR}/compare/bad)
+# An unknown simulator fails before any cell runs (issue 15: simulate.plugin is sim or mujoco).
+graspkit_cli_test(compare_unknown_simulator 2 "no plugin named 'mujco'.*did you mean 'mujoco'|no plugin named 'mujco'"
+                  compare ${PROJECT_SOURCE_DIR}/configs/compare_paper_sim.yaml --set simulate.plugin=mujco
+                  --set "problems=[base]" --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/compare/bad_sim)
 graspkit_cli_test(compare_without_variants 1 "no variants: add variants: or --variant NAME:KEY=VALUE"
                   compare ${paper} --output ${CMAKE_CURRENT_BINARY_DIR}/compare/bad)
 # scripts/plot compare on a synthetic results folder (tests/reference/make_fake_compare_results.py).
