@@ -26,7 +26,10 @@ add_library(graspkit_core SHARED
   src/plan_report.cpp
   src/plugin_error.cpp
   src/plugin_loader.cpp
+  src/plugin_table_check.cpp
+  src/polygon_winding.cpp
   src/problem_config.cpp
+  src/yaml_structure.cpp
   src/comparison_spec.cpp
   src/comparison_run.cpp
   src/comparison_stats.cpp

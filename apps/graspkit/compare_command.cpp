@@ -145,7 +145,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
         }
       }
       validate_comparison(spec, loader);
-      const std::filesystem::path dir = results_dir(options->output, "compare", spec.name);
+      const std::filesystem::path dir = results_dir(options->output, "compare", spec.name, true);
       check_results_dir(dir);  // before the work, not after it
       ProgressBar bar(spec.variants.size(), !options->quiet);
       ComparisonResult result;

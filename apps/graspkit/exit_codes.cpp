@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
 #include <exception>
 
@@ -14,6 +16,9 @@ namespace graspkit::cli {
 int run_guarded(const std::function<int()>& body) {
   try {
     return body();
+  } catch (const CLI::Error& e) {  // a check that needs several options together
+    fmt::print(stderr, "graspkit: usage error: {}\n", e.what());
+    return kUsageOrConfigError;
   } catch (const ConfigError& e) {
     fmt::print(stderr, "graspkit: config error: {}\n", e.what());
     return kUsageOrConfigError;

@@ -41,9 +41,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   run->footer(
       "Without stages.actuator in the config the actuator is `sim`. An infeasible plan "
       "or a failed execution is a result: exit 0 with the reason; Ctrl-C stops cleanly "
-      "(actuator deactivated), exit 130.");
+      "(actuator deactivated), exit 130; SIGTERM, SIGHUP, SIGQUIT likewise, exit 128 + signal.");
   run->callback([options, &exit_code] {
-    exit_code = run_guarded([&] {
+    exit_code = run_guarded([&]() -> int {
       Config config = Config::load_file(options->config, options->overrides);
       const YAML::Node stages = config.root()["stages"];
       // No actuator named (no stage, or only --set stages.actuator.with.*): the simulator.
@@ -63,20 +63,25 @@ void add_run_command(CLI::App& app, int& exit_code) {
         if (s.stage == "actuator") plugin = s.plugin;
       }
       const std::string stem = std::filesystem::path(options->config).stem().string();
-      const std::filesystem::path dir = results_dir(options->output, "run", stem);
-      std::filesystem::create_directories(dir);
+      // Before the execution: a folder that cannot take the files fails now, not after the
+      // motion, and an older run's files never end up beside this run's.
+      const RunOutput output(options->output, stem);
+      const std::filesystem::path& dir = output.dir();
       ExecutionResult result;
       {
-        SigintScope sigint;
-        result =
-            execute_plan(plan, *pipeline.actuator(), plugin, execution, dir, stem, sigint.flag());
+        // SIGTERM, SIGHUP and SIGQUIT too: a killed run still deactivates and leaves its record.
+        StopSignalScope stop({SIGINT, SIGTERM, SIGHUP, SIGQUIT});
+        result = execute_plan(plan, *pipeline.actuator(), plugin, execution, dir, stem, stop.flag(),
+                              stop.signal());
       }
       std::vector<WrittenFile> files;
+      std::vector<std::filesystem::path> written;
       const std::string run_file = (dir / (stem + "-run.json")).string();
       files.push_back({run_file, "plan + execution: the --json document"});
       for (const auto& [name, value] : result.report.fields) {
         if (name == "csv" && std::holds_alternative<std::string>(value)) {
           files.push_back({std::get<std::string>(value), "the " + plugin + " actuator's record"});
+          written.emplace_back(std::get<std::string>(value));
         }
       }
       std::string joints_csv;
@@ -84,15 +89,21 @@ void add_run_command(CLI::App& app, int& exit_code) {
         joints_csv = (dir / (stem + "-joints.csv")).string();
         write_file_atomically(joints_csv, joint_samples_csv(result));
         files.push_back({joints_csv, "commanded and read joint angles"});
+        written.emplace_back(joints_csv);
       }
       const std::string doc =
           run_json(plan, config.name(), result, plugin, dir.string(), joints_csv);
       write_file_atomically(run_file, doc);
+      written.emplace_back(run_file);
+      output.record(written);
       const std::string text =
           options->json      ? doc
           : options->details ? plan_table(plan) + execution_table(result, plugin, dir.string())
                              : run_summary(plan, result, plugin, files);
       std::fwrite(text.data(), 1, text.size(), stdout);
+      if (result.interrupted && g_stop_signal.load() != 0) {
+        return exit_code_for_signal(g_stop_signal.load());
+      }
       return result.interrupted ? kInterrupted : kOk;
     });
   });

@@ -64,6 +64,7 @@ struct ServoInfo {
   std::optional<double> volts;
   std::optional<int> temperature_raw;
   std::optional<std::uint8_t> torque;
+  std::vector<std::string> failed_reads;  // answered STAT, then not these reads
 };
 
 std::optional<hx::ModelSpec> read_model(hx::Bus& bus, std::uint8_t id, std::string& name) {
@@ -81,6 +82,7 @@ std::optional<ServoInfo> probe(hx::Bus& bus, std::uint8_t id, bool full) {
   s.error = st->error;
   s.detail = st->detail;
   const auto model = read_model(bus, id, s.model);
+  if (s.model.empty()) s.failed_reads.push_back("EEP_READ 0-1 (model number)");
   if (auto r = bus.ram_read(id, hx::ram::kStatusError,
                             hx::ram::kCalibratedPosition + 2 - hx::ram::kStatusError)) {
     const auto& b = r->bytes;
@@ -94,6 +96,8 @@ std::optional<ServoInfo> probe(hx::Bus& bus, std::uint8_t id, bool full) {
         s.volts = 0.074 * b[hx::ram::kVoltage - hx::ram::kStatusError];
       s.temperature_raw = b[hx::ram::kTemperature - hx::ram::kStatusError];
     }
+  } else {
+    s.failed_reads.push_back("RAM_READ 48-59 (status, torque, voltage, temperature, position)");
   }
   return s;
 }
@@ -110,6 +114,7 @@ nlohmann::json to_json(const ServoInfo& s) {
   if (s.torque) j["torque_control"] = *s.torque;
   if (s.volts) j["voltage_v"] = *s.volts;
   if (s.temperature_raw) j["temperature_raw"] = *s.temperature_raw;
+  j["failed_reads"] = s.failed_reads;
   return j;
 }
 
@@ -117,6 +122,25 @@ void print_row(const ServoInfo& s) {
   fmt::print("{:>4}  {:<9} {:>6} {:>8.1f}  {:<24} {}\n", s.id, s.model,
              s.count ? std::to_string(*s.count) : "?", s.angle_deg.value_or(NAN),
              s.error ? hx::error_bits_text(s.error) : "ok", hx::detail_bits_text(s.detail));
+}
+
+// CLI::Range lets "nan" through (every comparison with NaN is false): check finiteness first.
+CLI::Validator finite_in(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        double v = 0;
+        try {
+          std::size_t used = 0;
+          v = std::stod(text, &used);
+          if (used != text.size()) return "'" + text + "' is not a number";
+        } catch (const std::exception&) {
+          return "'" + text + "' is not a number";
+        }
+        if (!std::isfinite(v)) return "'" + text + "' is not a finite number";
+        if (v < lo || v > hi) return fmt::format("{} is outside {} .. {}", text, lo, hi);
+        return "";
+      },
+      fmt::format("FINITE in [{} - {}]", lo, hi));
 }
 
 std::uint8_t checked_id(int id) {
@@ -139,6 +163,11 @@ void add_scan(CLI::App* servo, int& exit_code) {
   cmd->add_flag("--json", a->json, "print JSON");
   cmd->callback([a, &exit_code] {
     exit_code = run_guarded([&] {
+      if (a->from > a->to) {
+        throw CLI::ValidationError(
+            "--from/--to",
+            fmt::format("--from {} is after --to {}: no id to scan", a->from, a->to));
+      }
       auto bus = open_bus(*a);
       std::vector<ServoInfo> found;
       for (int id = a->from; id <= a->to; ++id) {
@@ -186,6 +215,8 @@ void add_read(CLI::App* servo, int& exit_code) {
             fmt::format("no answer from servo {} on {}", a->id, bus->transport().description()));
       if (a->json) {
         fmt::print("{}\n", to_json(*s).dump(2));
+      } else if (!s->failed_reads.empty()) {
+        // Half a reading would print as "count -1 angle nan": print nothing but the error.
       } else {
         fmt::print(
             "id {}  model {}  count {}  angle {:.1f} deg  torque {}  voltage {}  temperature raw "
@@ -196,6 +227,14 @@ void add_read(CLI::App* servo, int& exit_code) {
             s->volts ? fmt::format("{:.2f} V", *s->volts) : "?", s->temperature_raw.value_or(-1),
             s->error, s->error ? hx::error_bits_text(s->error) : "ok", s->detail,
             hx::detail_bits_text(s->detail));
+      }
+      if (!s->failed_reads.empty()) {
+        std::string failed;
+        for (const auto& r : s->failed_reads) failed += (failed.empty() ? "" : "; ") + r;
+        throw std::runtime_error(
+            fmt::format("servo {} answered STAT but not: {} (check the baud "
+                        "rate and the line; --retries for a noisy one)",
+                        a->id, failed));
       }
       return kOk;
     });
@@ -217,10 +256,12 @@ void add_move(CLI::App* servo, int& exit_code) {
   add_bus_options(cmd, *a);
   cmd->add_option("--id", a->id, "servo id")->required();
   auto* c = cmd->add_option("--count", a->count, "goal position in counts");
-  auto* d = cmd->add_option("--deg", a->deg, "goal angle in degrees from the centre count");
+  auto* d = cmd->add_option("--deg", a->deg, "goal angle in degrees from the centre count")
+                ->check(finite_in(-360.0, 360.0));
   c->excludes(d);
-  cmd->add_option("--playtime", a->playtime_s, "seconds to reach the goal (<= 2.856)")
-      ->check(CLI::Range(0.0, 2.856));
+  // The herkulex actuator's floor (min_playtime_s): a shorter S_JOG slams the finger.
+  cmd->add_option("--playtime", a->playtime_s, "seconds to reach the goal (0.1 .. 2.856)")
+      ->check(finite_in(0.1, 2.856));
   cmd->add_flag("--hold", a->hold, "leave torque on at the goal");
   cmd->add_option("--model", a->model, "model for --dry-run (a real servo reports its own)");
   cmd->callback([a, &exit_code] {

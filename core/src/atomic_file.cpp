@@ -25,8 +25,11 @@ void write_file_atomically(const fs::path& path, const std::string& text) {
   std::error_code ec;
   fs::rename(temporary, path, ec);
   if (ec) {
-    fs::remove(temporary, ec);
-    throw std::runtime_error(path.string() + ": cannot replace: " + ec.message());
+    // The message first: removing the temporary file resets the error code.
+    const std::string why = ec.message();
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw std::runtime_error(path.string() + ": cannot replace: " + why);
   }
 }
 

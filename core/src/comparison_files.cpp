@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "graspkit/core/atomic_file.hpp"
@@ -147,8 +150,75 @@ std::string curves_csv(const ComparisonResult& r) {
 
 std::string comparison_ompl_log(const ComparisonResult& result);  // comparison_ompl.cpp
 
+namespace {
+
+namespace fs = std::filesystem;
+constexpr const char* kMarker = ".graspkit-compare";
+constexpr const char* kPlots = "plots";  // where `scripts/plot compare DIR` writes by default
+
+// FNV-1a over the spec's identity (name, file, variants, problems): the marker says which
+// experiment wrote the folder.
+std::string spec_hash(const ComparisonSpec& spec) {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto add = [&](const std::string& text) {
+    for (unsigned char c : text + '\n') h = (h ^ c) * 1099511628211ULL;
+  };
+  add(spec.name);
+  add(spec.file.string());
+  for (const auto& v : spec.variants) {
+    add(v.name);
+    for (const auto& o : v.overrides) add(o);
+  }
+  for (const auto& p : spec.problems) {
+    add(p.name);
+    add(p.config.string());
+    for (const auto& o : p.overrides) add(o);
+  }
+  return fmt::format("{:016x}", h);
+}
+
+// The files a marker lists (names inside the folder), or nothing without a marker.
+std::optional<std::set<std::string>> marked_files(const fs::path& dir) {
+  std::ifstream in(dir / kMarker);
+  if (!in) return std::nullopt;
+  std::set<std::string> names;
+  std::string line;
+  for (int header = 0; header < 2 && std::getline(in, line); ++header) {
+  }
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.find('/') == std::string::npos && line != "." && line != "..") {
+      names.insert(line);
+    }
+  }
+  return names;
+}
+
+bool is_plot_file(const fs::directory_entry& e) {
+  const std::string ext = e.path().extension().string();
+  return e.is_regular_file() && (ext == ".png" || ext == ".svg");
+}
+
+// What in `dir` graspkit did not write (at most a few names, for the message).
+std::vector<std::string> foreign_entries(const fs::path& dir, const std::set<std::string>& ours) {
+  std::vector<std::string> foreign;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name == kMarker) continue;
+    if (name == kPlots && entry.is_directory()) {
+      for (const auto& plot : fs::directory_iterator(entry.path())) {
+        if (!is_plot_file(plot))
+          foreign.push_back(std::string(kPlots) + "/" + plot.path().filename().string());
+      }
+      continue;
+    }
+    if (!ours.count(name) || !entry.is_regular_file()) foreign.push_back(name);
+  }
+  return foreign;
+}
+
+}  // namespace
+
 void check_results_dir(const std::filesystem::path& dir) {
-  namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(dir, ec)) {
     const fs::path parent = fs::absolute(dir).parent_path();
@@ -160,17 +230,27 @@ void check_results_dir(const std::filesystem::path& dir) {
   }
   if (!fs::is_directory(dir))
     throw std::runtime_error("--output " + dir.string() + ": exists and is not a folder");
-  if (!fs::is_empty(dir) && !fs::exists(dir / "summary.json")) {
-    throw std::runtime_error(
-        "--output " + dir.string() +
-        ": exists and is not a graspkit compare results folder (no summary.json); "
-        "give a new or empty folder");
+  if (fs::is_empty(dir)) return;
+  const auto ours = marked_files(dir);
+  if (!ours) {
+    throw std::runtime_error("--output " + dir.string() +
+                             ": exists and is not a graspkit compare "
+                             "results folder (no " +
+                             kMarker + "); give a new or empty folder");
+  }
+  if (const auto foreign = foreign_entries(dir, *ours); !foreign.empty()) {
+    std::string list;
+    for (std::size_t i = 0; i < foreign.size() && i < 5; ++i) list += (i ? ", " : "") + foreign[i];
+    if (foreign.size() > 5) list += fmt::format(" and {} more", foreign.size() - 5);
+    throw std::runtime_error("--output " + dir.string() +
+                             ": an older results folder, but it also holds what graspkit did not "
+                             "write (" +
+                             list + "); move those away or give a new folder");
   }
 }
 
 std::vector<std::filesystem::path> write_comparison(const ComparisonResult& r,
                                                     const std::filesystem::path& dir) {
-  namespace fs = std::filesystem;
   check_results_dir(dir);
   // The files go to a sibling folder first, which then replaces `dir` in one rename: a reader
   // never sees a mix of this run's files and an older run's.
@@ -179,9 +259,12 @@ std::vector<std::filesystem::path> write_comparison(const ComparisonResult& r,
   fs::create_directories(staging);
   std::vector<fs::path> written;
   try {
+    std::string marker = "graspkit compare results: the files below are graspkit's own\n";
+    marker += "spec_hash " + spec_hash(r.spec) + "\n";
     auto write = [&](const std::string& name, const std::string& text) {
       write_file_atomically(staging / name, text);
       written.push_back(dir / name);
+      marker += name + "\n";
     };
     write("cells.csv", cells_csv(r));
     for (std::size_t m = 0; m < r.spec.measures.size(); ++m) {
@@ -195,7 +278,22 @@ std::vector<std::filesystem::path> write_comparison(const ComparisonResult& r,
     if (!r.spec.curves_problem.empty()) write("curves.csv", curves_csv(r));
     if (const std::string log = comparison_ompl_log(r); !log.empty()) write("benchmark.log", log);
     write("summary.json", comparison_json(r));
-    if (fs::exists(dir)) fs::remove_all(dir);  // empty, or an older results folder
+    write_file_atomically(staging / kMarker, marker);
+    if (fs::exists(dir)) {
+      // Checked again (the work took a while), then only what graspkit wrote is removed; the
+      // folder itself goes only once empty.
+      check_results_dir(dir);
+      const auto ours = marked_files(dir).value_or(std::set<std::string>{});
+      for (const std::string& name : ours) fs::remove(dir / name);
+      if (fs::is_directory(dir / kPlots)) {
+        for (const auto& plot : fs::directory_iterator(dir / kPlots)) {
+          if (is_plot_file(plot)) fs::remove(plot.path());
+        }
+        fs::remove(dir / kPlots);
+      }
+      fs::remove(dir / kMarker);
+      fs::remove(dir);  // throws if anything is left
+    }
     fs::rename(staging, dir);
   } catch (...) {
     std::error_code ignored;

@@ -4,6 +4,8 @@
 #include <set>
 #include <sstream>
 
+#include "yaml_structure.hpp"
+
 namespace graspkit {
 namespace fs = std::filesystem;
 
@@ -103,6 +105,7 @@ void reject_unterminated_quote(const std::string& text, const std::string& name)
 
 YAML::Node parse(const std::string& text, const std::string& name) {
   reject_unterminated_quote(text, name);
+  check_yaml_structure(text, name);  // one document, no alias cycles, no alias bombs
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
@@ -110,14 +113,39 @@ YAML::Node parse(const std::string& text, const std::string& name) {
   }
 }
 
+std::string read_config_text(const fs::path& file) {
+  // Checked before opening: opening a FIFO blocks, and /dev/zero never ends.
+  std::error_code ec;
+  const fs::file_status status = fs::status(file, ec);
+  if (ec || !fs::exists(status)) throw ConfigError(file.string() + ": cannot open config file");
+  if (fs::is_directory(status))
+    throw ConfigError(file.string() + ": is a folder, not a config file");
+  if (!fs::is_regular_file(status)) {
+    throw ConfigError(
+        file.string() +
+        ": is not a regular file (a device, FIFO or socket); a config is a YAML file");
+  }
+  const auto too_big = [&] {
+    return ConfigError(file.string() + ": larger than " + std::to_string(kMaxConfigBytes >> 20) +
+                       " MiB, the largest config graspkit reads");
+  };
+  if (fs::file_size(file, ec) > kMaxConfigBytes && !ec) throw too_big();
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ConfigError(file.string() + ": cannot open config file");
+  // Read at most one byte past the limit: the file may grow after the size check.
+  std::string text(kMaxConfigBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxConfigBytes) throw too_big();
+  if (in.bad()) throw ConfigError(file.string() + ": read error");
+  return text;
+}
+
 }  // namespace
 
 Config Config::load_file(const fs::path& file, const std::vector<std::string>& overrides) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file.string() + ": cannot open config file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return load_string(text.str(), file.string(), fs::absolute(file).parent_path(), overrides);
+  return load_string(read_config_text(file), file.string(), fs::absolute(file).parent_path(),
+                     overrides);
 }
 
 Config Config::load_string(const std::string& yaml, const std::string& name,
@@ -143,6 +171,10 @@ void Config::apply_override(const std::string& assignment) {
     throw ConfigError(where + ": expected KEY=VALUE, e.g. stages.forces.with.maximize_psi=false");
   }
   const std::string key_path = assignment.substr(0, equals);
+  if (assignment.find_first_not_of(" \t", equals + 1) == std::string::npos) {
+    // An empty value parses as null, which reads as "use the default": never what was meant.
+    throw ConfigError(where + ": no value after '='; give one (KEY=VALUE; KEY=null for none)");
+  }
   std::vector<std::string> keys;
   std::stringstream split(key_path);
   for (std::string key; std::getline(split, key, '.');) {

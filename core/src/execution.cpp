@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <stdexcept>
 
 #include "graspkit/core/param_binding.hpp"
@@ -87,7 +88,7 @@ ActuatorSetup actuator_setup(const PlanResult& plan, const std::filesystem::path
 ExecutionResult execute_plan(const PlanResult& plan, Actuator& actuator, const std::string& plugin,
                              const ExecutionOptions& options,
                              const std::filesystem::path& output_dir, const std::string& run_name,
-                             const std::atomic<bool>* stop) {
+                             const std::atomic<bool>* stop, const std::atomic<int>* stop_signal) {
   ExecutionResult result;
   auto not_executed = [&](std::string why) {
     result.status = StageStatus::kInfeasible;
@@ -123,6 +124,12 @@ ExecutionResult execute_plan(const PlanResult& plan, Actuator& actuator, const s
           result.faults.push_back(f);
         }
       }
+      // A signal during wait() or read() (the actuator may have turned torque off for it):
+      // this poll is the last, and the run ends as interrupted, not as whatever it looked like.
+      if (stop && stop->load()) {
+        result.interrupted = true;
+        break;
+      }
       if (!state.busy) break;
       if (waited >= options.timeout_s - 0.5 * options.period_s) {
         result.timed_out = true;
@@ -142,8 +149,12 @@ ExecutionResult execute_plan(const PlanResult& plan, Actuator& actuator, const s
     }
   }
   std::vector<std::string> why;
-  if (result.interrupted)
+  if (result.interrupted && stop_signal && stop_signal->load() != 0) {
+    result.interrupted_by = signal_name(stop_signal->load());
+    why.push_back("interrupted by " + result.interrupted_by + "; the actuator was deactivated");
+  } else if (result.interrupted) {
     why.push_back("interrupted (stop requested); the actuator was deactivated");
+  }
   if (result.timed_out) {
     why.push_back(
         fmt::format("timeout: still busy after {:.6g} s (execution.timeout)", options.timeout_s));
@@ -160,6 +171,21 @@ ExecutionResult execute_plan(const PlanResult& plan, Actuator& actuator, const s
   for (const auto& w : why) result.reason += (result.reason.empty() ? "" : "; ") + w;
   if (!why.empty()) result.status = StageStatus::kFailed;
   return result;
+}
+
+std::string signal_name(int sig) {
+  switch (sig) {
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGHUP:
+      return "SIGHUP";
+    case SIGQUIT:
+      return "SIGQUIT";
+    default:
+      return "signal " + std::to_string(sig);
+  }
 }
 
 std::string joint_samples_csv(const ExecutionResult& r) {

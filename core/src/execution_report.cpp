@@ -55,6 +55,8 @@ std::string run_json(const PlanResult& plan, const std::string& config_name,
   x["reason"] = e.reason;
   x["plugin"] = plugin;
   x["interrupted"] = e.interrupted;
+  x["interrupted_by"] =
+      e.interrupted_by.empty() ? ordered_json(nullptr) : ordered_json(e.interrupted_by);
   x["timed_out"] = e.timed_out;
   x["faults"] = e.faults;
   x["max_final_joint_error_rad"] = e.max_final_joint_error_rad;

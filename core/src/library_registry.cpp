@@ -9,6 +9,7 @@
 #include <cctype>
 
 #include "graspkit/core/plugin_error.hpp"
+#include "plugin_table_check.hpp"
 
 namespace graspkit::detail {
 namespace fs = std::filesystem;
@@ -100,6 +101,11 @@ std::shared_ptr<const LoadedLibrary> open_library(const fs::path& library,
                           "' but this graspkit is '" + host_tag +
                           "'; rebuild the plugin with the same compiler, standard library and "
                           "build type");
+  }
+  if (std::string why = plugin_table_problem(*table); !why.empty()) {
+    throw PluginError(Kind::kLoadFailed, what + ": " + key.string() +
+                                             " has a malformed plugin table: " + why +
+                                             " (declare it with GRASPKIT_PLUGIN_LIBRARY)");
   }
   auto record = std::make_shared<LoadedLibrary>();
   record->path = key;

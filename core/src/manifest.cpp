@@ -3,9 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
+#include "graspkit/core/config.hpp"
 #include "graspkit/core/plugin_error.hpp"
+#include "yaml_structure.hpp"
 
 namespace graspkit {
 namespace fs = std::filesystem;
@@ -76,7 +79,9 @@ T scalar(const fs::path& path, const YAML::Node& node, const std::string& what) 
 
 double limit(const fs::path& path, const YAML::Node& node, double fallback, const std::string& what) {
   if (!node.IsDefined()) return fallback;
-  return scalar<double>(path, node, what);
+  const double value = scalar<double>(path, node, what);
+  if (std::isnan(value)) bad(path, node, what + " is NaN (a range limit is a number or +-.inf)");
+  return value;
 }
 
 void emit_limit(YAML::Emitter& out, const char* key, double value) {
@@ -91,11 +96,36 @@ void emit_limit(YAML::Emitter& out, const char* key, double value) {
 }  // namespace
 
 Manifest read_manifest(const fs::path& path) {
+  const auto fail = [&](const std::string& why) {
+    return PluginError(PluginError::Kind::kBadManifest, path.string() + ": " + why);
+  };
+  // Checked before opening: a folder or a FIFO named *.plugin.yaml must not stop the listing.
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) throw fail("cannot read manifest (no such file)");
+  if (!fs::is_regular_file(status)) throw fail("not a regular file, so not a manifest");
+  if (fs::file_size(path, ec) > kMaxManifestBytes && !ec) {
+    throw fail("larger than " + std::to_string(kMaxManifestBytes >> 20) + " MiB, not a manifest");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw fail("cannot read manifest");
+  std::string text(kMaxManifestBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxManifestBytes) throw fail("grew past the manifest size limit");
+  return parse_manifest(text, path);
+}
+
+Manifest parse_manifest(const std::string& text, const fs::path& path) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path.string());
-  } catch (const YAML::BadFile&) {
-    throw PluginError(PluginError::Kind::kBadManifest, path.string() + ": cannot read manifest");
+    check_yaml_structure(text, path.string());
+  } catch (const ConfigError& e) {
+    throw PluginError(PluginError::Kind::kBadManifest,
+                      std::string(e.what()) + " (in a plugin manifest)");
+  }
+  try {
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     std::ostringstream out;
     out << path.string() << ":" << e.mark.line + 1 << ":" << e.mark.column + 1

@@ -25,14 +25,31 @@ std::string range_text(const ParamInfo& p) {
   return out.str();
 }
 
+// A quoted scalar ('0.5', "true") or one tagged !!str is a string by YAML's own rules, even
+// when its text reads as a number: only plain (or numerically tagged) scalars are numbers.
+bool is_string_scalar(const YAML::Node& node) {
+  return node.Tag() == "!" || node.Tag() == "tag:yaml.org,2002:str";
+}
+
+template <class Fail>
+void require_plain(const YAML::Node& node, const char* expected, Fail&& fail) {
+  if (is_string_scalar(node)) {
+    fail(node, std::string("expected ") + expected + ", got the string " + describe(node) +
+                   " (quoted or !!str; write it without quotes)");
+  }
+}
+
 // The parsing is independent of where errors go: `fail` receives a message and never returns.
 template <class Fail>
 double number(const YAML::Node& node, const ParamInfo& p, Fail&& fail) {
   if (!node.IsScalar()) fail(node, "expected a number, got " + describe(node));
+  require_plain(node, "a number", fail);
   double value = 0.0;
   if (!YAML::convert<double>::decode(node, value) || std::isnan(value)) {
     fail(node, "expected a number, got " + describe(node));
   }
+  // .inf passes every open range and then becomes null in the JSON: no quantity here is infinite.
+  if (!std::isfinite(value)) fail(node, "expected a finite number, got " + describe(node));
   if (value < p.min || value > p.max) {
     std::ostringstream out;
     out << "value " << value << " is out of range " << range_text(p);
@@ -49,10 +66,12 @@ ParamValue convert(const YAML::Node& node, const ParamInfo& p, Fail&& fail) {
       if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
         fail(node, "expected true or false, got " + describe(node));
       }
+      require_plain(node, "true or false", fail);
       return value;
     }
     case ParamType::kInt: {
       long long value = 0;
+      if (node.IsScalar()) require_plain(node, "an integer", fail);
       if (!node.IsScalar() || !YAML::convert<long long>::decode(node, value)) {
         fail(node, "expected an integer, got " + describe(node));
       }

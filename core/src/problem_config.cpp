@@ -12,6 +12,7 @@
 #include "graspkit/core/param_binding.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/geometry/slice.hpp"
+#include "polygon_winding.hpp"
 
 namespace graspkit {
 namespace {
@@ -134,7 +135,13 @@ void read_shape(const Config& config, const YAML::Node& node, GraspProblem& prob
     config.fail(mesh_node, "object.mesh", "give either object.prism or object.mesh, not both");
   }
   if (has_mesh) return read_mesh(config, mesh_node, problem);
-  if (!has_prism) return;
+  if (!has_prism) {
+    if (node.IsMap() && node["mass"].IsDefined()) {
+      config.fail(node["mass"], "object.mass",
+                  "an object with a mass needs a shape: add object.prism or object.mesh");
+    }
+    return;
+  }
   const Params prism = bind_params(param_infos(kPrismKeys), prism_node, config, "object.prism");
   problem.prism.height_m = prism.get_double("height");
   const YAML::Node polygon_node = prism_node["polygon"];
@@ -159,6 +166,14 @@ void read_shape(const Config& config, const YAML::Node& node, GraspProblem& prob
                   "the polygon must be convex and counter-clockwise; it turns clockwise or "
                   "goes straight at this vertex");
     }
+  }
+  // Every turn is to the left; a convex polygon still turns around only once.
+  if (const double turns = polygon_winding_turns(poly); turns > 1.5) {
+    config.fail(polygon_node, "object.prism.polygon",
+                fmt::format("the polygon crosses itself: its outline winds around {:.0f} times "
+                            "(a star, or the vertices listed more than once); list each vertex of "
+                            "the convex cross-section once",
+                            turns));
   }
 }
 

@@ -249,6 +249,7 @@ TripleSearchResult search_triples(const GraspProblem& problem, const SelectionCo
 TripleSelectionSettings triple_selection_settings(const Params& params) {
   TripleSelectionSettings s;
   s.sampling.spacing_m = params.get_double("spacing");
+  s.sampling.max_candidates = static_cast<std::size_t>(params.get_int("max_candidates"));
   s.sampling.edge_margin_m = params.get_double("edge_margin");
   s.sampling.corner_angle_rad = params.get_double("corner_angle");
   s.respect_fingertip = params.get_bool("respect_fingertip");

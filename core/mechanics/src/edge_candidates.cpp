@@ -1,5 +1,7 @@
 #include "graspkit/mechanics/edge_candidates.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -16,7 +18,7 @@ std::vector<EdgeCandidate> sample_edge_candidates(std::span<const Eigen::Vector2
                                                   std::string* reason) {
   std::vector<EdgeCandidate> out;
   const int n = static_cast<int>(polygon_O.size());
-  auto fail = [&](const char* why) {
+  auto fail = [&](const std::string& why) {
     if (reason) *reason = why;
     return std::vector<EdgeCandidate>{};
   };
@@ -35,22 +37,41 @@ std::vector<EdgeCandidate> sample_edge_candidates(std::span<const Eigen::Vector2
     const Eigen::Vector2d d1 = polygon_O[(i + 1) % n] - polygon_O[i];
     return std::atan2(d0.x() * d1.y() - d0.y() * d1.x(), d0.dot(d1));
   };
+  // What an edge keeps free at vertex i: the margin, plus the disc's half-width at a corner.
+  auto margin_at = [&](int i) {
+    return sampling.edge_margin_m +
+           (std::abs(turn_at(i)) > sampling.corner_angle_rad ? sampling.corner_clearance_m : 0.0);
+  };
+  // How many samples each edge gets, in double first: a huge edge must not overflow an int.
+  std::vector<double> counts(static_cast<std::size_t>(n), 0.0);
+  double total = 0.0, perimeter = 0.0;
   for (int e = 0; e < n; ++e) {
+    const double length = (polygon_O[(e + 1) % n] - polygon_O[e]).norm();
+    perimeter += length;
+    if (!(length > 0.0)) continue;
+    const double m0 = margin_at(e), m1 = margin_at((e + 1) % n);
+    const double usable = length - m0 - m1;
+    if (!(usable >= 0.0)) continue;
+    counts[static_cast<std::size_t>(e)] = std::floor(usable / sampling.spacing_m + 1e-9) + 1;
+    total += counts[static_cast<std::size_t>(e)];
+  }
+  if (!std::isfinite(total) ||
+      (sampling.max_candidates > 0 && total > static_cast<double>(sampling.max_candidates))) {
+    return fail(fmt::format(
+        "spacing {:g} m along a perimeter of {:.4g} m gives {:.3g} candidate contacts, more than "
+        "max_candidates = {} (is the polygon in metres? else raise spacing or max_candidates)",
+        sampling.spacing_m, perimeter, total, sampling.max_candidates));
+  }
+  out.reserve(static_cast<std::size_t>(total));
+  for (int e = 0; e < n; ++e) {
+    const int count = static_cast<int>(counts[static_cast<std::size_t>(e)]);
+    if (count == 0) continue;
     const Eigen::Vector2d a = polygon_O[e];
     const Eigen::Vector2d b = polygon_O[(e + 1) % n];
     const double length = (b - a).norm();
-    if (!(length > 0.0)) continue;
     const Eigen::Vector2d u = (b - a) / length;
-    const double m0 =
-        sampling.edge_margin_m +
-        (std::abs(turn_at(e)) > sampling.corner_angle_rad ? sampling.corner_clearance_m : 0.0);
-    const double m1 =
-        sampling.edge_margin_m + (std::abs(turn_at((e + 1) % n)) > sampling.corner_angle_rad
-                                      ? sampling.corner_clearance_m
-                                      : 0.0);
+    const double m0 = margin_at(e), m1 = margin_at((e + 1) % n);
     const double usable = length - m0 - m1;
-    if (usable < 0.0) continue;
-    const int count = static_cast<int>(std::floor(usable / sampling.spacing_m + 1e-9)) + 1;
     const double start = m0 + 0.5 * (usable - (count - 1) * sampling.spacing_m);
     for (int k = 0; k < count; ++k) {
       EdgeCandidate c;

@@ -26,7 +26,13 @@ using Clock = std::chrono::steady_clock;
 
 constexpr std::uint8_t kTorquePolicyDefault = error_bit::kInputVoltage | error_bit::kTemperature |
                                               error_bit::kOverload | error_bit::kDriverFault;
-constexpr std::uint16_t kStrayBit = 0x1000;  // seen in DRS-0101/0201 read-backs
+// Real DRS-0101/0201 position read-backs carry bits 13 and 14 (raw 0x621F for count 543); a
+// driver that masked only some of them would pass here and read 25119 on hardware.
+constexpr std::uint16_t kStrayBits = 0x6000;
+// Raw temperature at room temperature. The DRS tables put raw 0x3C near -3 C and the factory
+// maximum-temperature limit 0xDF at 85 C; between the two about 0.54 C per count, so about 25 C
+// is raw 0x6F.
+constexpr std::uint8_t kRoomTemperatureRaw = 0x6F;
 
 struct Servo {
   std::uint8_t id = 0;
@@ -286,7 +292,7 @@ struct Emulator::Impl {
       std::uint8_t v = is_ram ? s.ram[addr + i] : s.eep[addr + i];
       const bool pos_msb = is_ram && (addr + i == ram::kCalibratedPosition + 1 ||
                                       addr + i == ram::kAbsolutePosition + 1);
-      if (pos_msb && s.model.position_mask == 0x03FF) v |= kStrayBit >> 8;
+      if (pos_msb && s.model.position_mask == 0x03FF) v |= kStrayBits >> 8;
       data.push_back(v);
     }
     const bool ack = s.ram[ram::kAckPolicy] >= kAckReads;
@@ -384,7 +390,7 @@ Emulator::Emulator(EmulatorOptions options) : options_(std::move(options)), impl
     s.pos = options_.initial_count >= 0 ? options_.initial_count : model->center_count;
     load_ram(s);
     s.ram[ram::kVoltage] = std::uint8_t(std::lround(options_.volts / 0.074));
-    s.ram[ram::kTemperature] = 0x3C;
+    s.ram[ram::kTemperature] = kRoomTemperatureRaw;
     impl_->update(s, Clock::now());
     impl_->servos.push_back(s);
   }

@@ -29,9 +29,12 @@ Slot g_slots[TorqueOffGuard::kSlots];
 struct sigaction g_previous[kSignalCount];
 std::mutex g_install_mutex;  // arm/disarm only, never in the handler
 int g_armed = 0;
+std::atomic<int> g_fired_signal{0};  // the last signal the handler turned torque off for
+static_assert(std::atomic<int>::is_always_lock_free);
 
 extern "C" void on_fatal_signal(int sig) {
   const int saved_errno = errno;
+  g_fired_signal.store(sig);
   for (Slot& s : g_slots) {
     const int fd = s.fd.load(std::memory_order_acquire);
     if (fd < 0) continue;
@@ -80,6 +83,7 @@ void TorqueOffGuard::arm(int fd, const Bytes& packets) {
                              " bytes of packets do not fit " + std::to_string(kMaxBytes));
   }
   disarm();
+  g_fired_signal.store(0);
   for (std::size_t i = 0; i < kSlots; ++i) {
     bool expected = false;
     if (!g_slots[i].taken.compare_exchange_strong(expected, true)) continue;
@@ -107,6 +111,8 @@ void TorqueOffGuard::disarm() noexcept {
   s.taken.store(false);
   slot_ = -1;
 }
+
+int TorqueOffGuard::fired_signal() noexcept { return g_fired_signal.load(); }
 
 Bytes torque_off_packets(const std::vector<std::uint8_t>& ids) {
   Bytes out = encode_torque(kBroadcastId, kTorqueFree);

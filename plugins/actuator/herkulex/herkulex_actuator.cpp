@@ -23,6 +23,7 @@
 #include <stdexcept>
 
 #include "graspkit/core/atomic_file.hpp"
+#include "graspkit/core/execution.hpp"
 #include "graspkit/herkulex/bus.hpp"
 #include "graspkit/herkulex/serial_port.hpp"
 #include "graspkit/herkulex/servo_map.hpp"
@@ -474,7 +475,9 @@ JointState HerkulexActuator::on_read() {
                        " (status_error " + hex2(error) + ")");
     } else if (error != 0 || diag != 0) {
       to_clear.push_back(j.id);
-    } else if (torque != hx::kTorqueOn) {
+    } else if (torque != hx::kTorqueOn && hx::TorqueOffGuard::fired_signal() == 0) {
+      // (After a signal the guard itself turned torque off: the host ends the run as
+      // interrupted, and no servo is to blame.)
       faults.push_back(j.label() + ": torque went off (torque control " + hex2(torque) + ")");
     }
   }
@@ -569,7 +572,12 @@ ExecutionReport HerkulexActuator::on_report() {
   r.fields.emplace_back("bus_timeouts", double(s.timeouts));
   r.fields.emplace_back("bus_failed_requests", double(s.failed_requests));
   r.fields.emplace_back("bus_discarded_bytes", double(s.discarded_bytes));
-  r.fields.emplace_back("notes", join(notes_, "; "));
+  const int guard_signal = hx::TorqueOffGuard::fired_signal();
+  std::vector<std::string> notes = notes_;
+  if (guard_signal != 0) {
+    notes.push_back("torque turned off by the signal guard (" + signal_name(guard_signal) + ")");
+  }
+  r.fields.emplace_back("notes", join(notes, "; "));
   if (!output_dir_.empty() && !samples_.empty()) {
     std::string csv = "t_s";
     for (const auto& j : joints_) csv += "," + j.joint + "_cmd_rad," + j.joint + "_read_rad";
@@ -593,6 +601,8 @@ ExecutionReport HerkulexActuator::on_report() {
   if (!faults_.empty()) {
     r.status = StageStatus::kFailed;
     r.reason = "stopped after a fault, torque off: " + join(faults_, "; ");
+  } else if (guard_signal != 0) {
+    // Stopped mid-motion by a signal: the tracking error says where it stopped, not a failure.
   } else if (commanded_ && !dry_run_ && max_err > tolerance_rad_) {
     r.status = StageStatus::kFailed;
     char buf[200];

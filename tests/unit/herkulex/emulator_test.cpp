@@ -103,7 +103,8 @@ TEST_F(BusOnEmulator, MotionOverThePlaytimeAndStrayBits) {
   auto ack = bus_->ram_read(1, hx::ram::kCalibratedPosition, 2);
   ASSERT_TRUE(ack);
   const int raw = ack->bytes[0] | (ack->bytes[1] << 8);
-  EXPECT_TRUE(raw & 0x1000) << "DRS-0201 read-backs carry a stray high bit";
+  // Real DRS-0201s answer e.g. raw 0x621F for count 543: bits 13 and 14, not only 0x1000.
+  EXPECT_EQ(raw & 0xFC00, 0x6000) << "DRS-0201 read-backs carry the stray bits 0x6000";
   const int mid = raw & 0x3FF;
   EXPECT_GT(mid, 512);
   EXPECT_LT(mid, 600);

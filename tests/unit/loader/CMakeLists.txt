@@ -11,3 +11,5 @@ add_dependencies(exit_with_live_plugin graspkit_fixture_plugins)
 add_test(NAME loader.exit_with_live_plugin
          COMMAND "${PROJECT_SOURCE_DIR}/tests/support/expect.sh" 0 "^live instance: yes$" --
                  $<TARGET_FILE:exit_with_live_plugin> "${GRASPKIT_FIXTURE_PLUGIN_DIR}")
+
+graspkit_add_gtest(plugin_table_check_test SOURCES plugin_table_check_test.cpp LIBS graspkit::core)

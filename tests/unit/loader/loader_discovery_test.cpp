@@ -81,6 +81,26 @@ TEST(LoaderDiscovery, MalformedManifestIsSkippedWithAWarningWhileOthersLoad) {
   EXPECT_EQ(forces->distribute({}, ContactSet{{Contact{}}, 0.0, {}, {}}).normal_n.at(0), 2.0);
 }
 
+// A folder (or a FIFO) named like a manifest made every command fail, even `plugins list`.
+TEST(LoaderDiscovery, NonFileManifestIsSkippedWithAWarning) {
+  TempDir dir;
+  std::filesystem::create_directory(dir / "x.plugin.yaml");
+  test::stage_plugin(dir, "good");
+  const PluginLoader loader(only({dir.path()}));
+  EXPECT_EQ(loader.list().size(), 6u);
+  ASSERT_EQ(loader.warnings().size(), 1u);
+  EXPECT_THAT(loader.warnings()[0],
+              HasSubstr("x.plugin.yaml: not a regular file, so not a manifest"));
+}
+
+TEST(LoaderDiscovery, SelfReferentialManifestIsSkippedNotACrash) {
+  TempDir dir;
+  dir.write("loop.plugin.yaml", "graspkit_manifest: 1\nclasses: &c [*c]\n");
+  const PluginLoader loader(only({dir.path()}));
+  ASSERT_EQ(loader.warnings().size(), 1u);
+  EXPECT_THAT(loader.warnings()[0], HasSubstr("self-referential alias"));
+}
+
 TEST(LoaderDiscovery, FirstFolderWinsAndTheShadowedDuplicateIsAWarning) {
   TempDir first, second;
   test::stage_plugin(first, "good");

@@ -173,6 +173,16 @@ TEST(LoaderLoad, AbiMismatch) {
               HasSubstr("has plugin ABI 999, this graspkit has ABI 1"));
 }
 
+// Right ABI and build tag, `classes = NULL` and a count of 3: was a segfault.
+TEST(LoaderLoad, TableWithNullClassesIsALoadError) {
+  TempDir dir;
+  test::stage_plugin(dir, "null_classes", false);
+  test::write_manifest(dir, "null_classes", "ghost");
+  const PluginLoader loader(only(dir));
+  EXPECT_THAT(error_of(Kind::kLoadFailed, [&] { loader.create<ContactSelector>("ghost", {}); }),
+              HasSubstr("has a malformed plugin table: classes is null but class_count is 3"));
+}
+
 TEST(LoaderLoad, BuildTagMismatch) {
   TempDir dir;
   test::stage_plugin(dir, "bad_tag", false);

@@ -47,11 +47,13 @@ std::string comparison_table(const ComparisonResult& result);
 std::string comparison_json(const ComparisonResult& result);
 
 // Throws std::runtime_error (naming --output) unless `dir` can take a results folder: it does not
-// exist (its parent is created), is empty, or holds an older one (it has a summary.json).
+// exist (its parent is created), is empty, or holds an older one and nothing else: every entry
+// is listed in its marker file (.graspkit-compare) or is a plot in plots/.
 void check_results_dir(const std::filesystem::path& dir);
 
-// Writes every file into a sibling staging folder, then renames it to `dir`, replacing an older
-// results folder there; returns the paths written (in `dir`).
+// Writes every file (and the marker listing them, with the spec's hash) into a sibling staging
+// folder, then renames it to `dir`, replacing an older results folder there by removing only the
+// files its marker lists and its plots; returns the paths written (in `dir`).
 std::vector<std::filesystem::path> write_comparison(const ComparisonResult& result,
                                                     const std::filesystem::path& dir);
 

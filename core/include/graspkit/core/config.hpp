@@ -5,8 +5,12 @@
 // "--set stages.forces.with.maximize_psi=maybe: ...".
 //
 // On top of what yaml-cpp checks, loading rejects duplicate keys (yaml-cpp keeps the first one
-// silently) and non-string keys.
+// silently), non-string keys, a second document, self-referential aliases and aliases that
+// expand too far, an empty `--set` value, and a config file that is not a regular file or is
+// larger than kMaxConfigBytes.
 #include <yaml-cpp/yaml.h>
+
+#include <cstdint>
 
 #include <filesystem>
 #include <map>
@@ -16,6 +20,10 @@
 #include <vector>
 
 namespace graspkit {
+
+// The largest config file read (16 MiB): real configs are a few kB; this bounds the time and
+// memory a mistaken path (a log, a mesh, /dev/zero) can cost.
+inline constexpr std::uintmax_t kMaxConfigBytes = std::uintmax_t{16} << 20;
 
 class ConfigError : public std::runtime_error {
  public:

@@ -40,7 +40,8 @@ struct ExecutionResult {
   std::string reason;  // why not executed, or what went wrong
   bool timed_out = false;
   bool interrupted = false;
-  ExecutionReport report;  // the actuator's own account (empty when not executed)
+  std::string interrupted_by;  // the signal's name ("SIGTERM") when a stop signal was given
+  ExecutionReport report;      // the actuator's own account (empty when not executed)
   std::vector<double> q_command_rad;
   std::vector<JointSample> samples;
   double max_final_joint_error_rad = 0.0;  // |q_read - q_command| at the end
@@ -52,12 +53,17 @@ struct ExecutionResult {
 ActuatorSetup actuator_setup(const PlanResult& plan, const std::filesystem::path& output_dir,
                              const std::string& run_name);
 
-// `plugin` names the actuator in errors. `stop` (may be null) is polled between waits: set it
-// from a signal handler to stop cleanly.
+// `plugin` names the actuator in errors. `stop` (may be null) is polled before every wait and
+// after every read: set it from a signal handler to stop cleanly. `stop_signal` (may be null)
+// holds the number of the signal that set it, which the result then names.
 ExecutionResult execute_plan(const PlanResult& plan, Actuator& actuator, const std::string& plugin,
                              const ExecutionOptions& options,
                              const std::filesystem::path& output_dir, const std::string& run_name,
-                             const std::atomic<bool>* stop = nullptr);
+                             const std::atomic<bool>* stop = nullptr,
+                             const std::atomic<int>* stop_signal = nullptr);
+
+// "SIGINT", "SIGTERM", "SIGHUP", "SIGQUIT", else "signal N".
+std::string signal_name(int sig);
 
 // The commanded and read joint angles as CSV: t_s, busy, then q_cmd_k and q_k per joint.
 std::string joint_samples_csv(const ExecutionResult& result);

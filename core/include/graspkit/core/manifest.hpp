@@ -50,8 +50,12 @@ struct Manifest {
 inline constexpr const char* kManifestSuffix = ".plugin.yaml";
 inline constexpr int kManifestFormat = 1;
 
-// Throws PluginError(kBadManifest) naming the file, line and key.
+// Throws PluginError(kBadManifest) naming the file, line and key; also for a path that is not
+// a regular file or is larger than kMaxManifestBytes.
 Manifest read_manifest(const std::filesystem::path& path);
+inline constexpr std::uintmax_t kMaxManifestBytes = std::uintmax_t{1} << 20;
+// The same from text already read; `path` names it in messages and anchors the library path.
+Manifest parse_manifest(const std::string& text, const std::filesystem::path& path);
 
 // The manifest text for a loaded table; `library_file` is stored relative (file name only).
 std::string manifest_text(const PluginTable& table, const std::string& library_file);

@@ -40,6 +40,13 @@ inline constexpr auto kTripleSelectionParams = std::to_array<ParamDecl>({
      .min = 1e-4,
      .max = 1.0,
      .doc = "distance between candidate contacts along an edge"},
+    {.name = "max_candidates",
+     .type = ParamType::kInt,
+     .default_yaml = "400",
+     .min = 3,
+     .max = 2000,
+     .doc = "sampling budget: more candidate contacts than this is an error, not a search "
+            "(the triples grow as its cube: 400 give 1.1e7)"},
     {.name = "edge_margin",
      .type = ParamType::kDouble,
      .default_yaml = "0.001",

@@ -32,13 +32,16 @@ struct EdgeSampling {
   double edge_margin_m = 0.001;
   double corner_angle_rad = 0.35;   // ~20 deg
   double corner_clearance_m = 0.0;  // a, see above (contact_disc_half_width)
+  // The sampling budget: more candidates than this fails before anything is allocated (a
+  // polygon written in mm as if in m would otherwise ask for billions). 0: no limit.
+  std::size_t max_candidates = 0;
 };
 
 // a = sqrt(dr (2 r - dr)); 0 for dr <= 0, r for dr >= r.
 [[nodiscard]] double contact_disc_half_width(double radius_m, double depth_m) noexcept;
 
 // Fails (empty, with *reason) when the polygon has fewer than 3 vertices, is not
-// counter-clockwise, or the spacing is not positive.
+// counter-clockwise, the spacing is not positive, or the samples would exceed max_candidates.
 [[nodiscard]] std::vector<EdgeCandidate> sample_edge_candidates(
     std::span<const Eigen::Vector2d> polygon_O, const EdgeSampling& sampling, std::string* reason);
 

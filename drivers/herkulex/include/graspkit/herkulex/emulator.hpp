@@ -10,7 +10,8 @@
 //     range overrun 0x10;
 //   - JOGs move only with torque on (0x60); the position moves linearly from where it is to the
 //     goal over the playtime (scaled by time_scale), with status_detail moving / in position;
-//     read-back positions of 0101/0201 models carry a stray bit 0x1000 (drivers must mask);
+//     read-back positions of 0101/0201 models carry stray bits 0x6000, as real ones do (drivers
+//     must mask to 10 bits); the raw temperature is a room value (0x6F, about 25 C);
 //   - torque on holds the current position; an error bit in the torque policy (overload, driver
 //     fault, voltage, temperature) releases torque and latches it until RAM 48 is cleared.
 // With wire pacing on, bytes take 10 bits / baud to arrive and to be answered, as on a UART.

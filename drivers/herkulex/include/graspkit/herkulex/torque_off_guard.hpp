@@ -25,6 +25,9 @@ class TorqueOffGuard {
   void arm(int fd, const Bytes& packets);
   void disarm() noexcept;
   bool armed() const noexcept { return slot_ >= 0; }
+  // The signal the handler last turned torque off for since the last arm(), 0 for none: torque
+  // that went off for it is the guard's doing, not a servo fault.
+  static int fired_signal() noexcept;
 
   static constexpr std::size_t kSlots = 8;
   static constexpr std::size_t kMaxBytes = 2048;
