@@ -39,6 +39,13 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(GraspkitWarnings)
 include(GraspkitPlugin)
 
+# The fuzz preset builds the libFuzzer targets and the sources they exercise, nothing else.
+option(GRASPKIT_FUZZ "Build only the libFuzzer targets (tests/fuzz; the fuzz preset)" OFF)
+if(GRASPKIT_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 add_subdirectory(interfaces)
 add_subdirectory(core)
 add_subdirectory(drivers/herkulex)

@@ -376,10 +376,12 @@ std::pair<double, std::pair<int, hx::Fault>> parse_fault(const std::string& text
   } else if (kind == "voltage_drop") {
     f.kind = hx::FaultKind::kVoltageDrop;
     if (!value.empty()) f.volts = std::stod(value);
+  } else if (kind == "stat_only") {
+    f.kind = hx::FaultKind::kStatOnly;
   } else {
     throw std::invalid_argument(
         "--faults '" + text + "': unknown kind '" + kind +
-        "' (no_answer, corrupt_checksum, delayed_bytes, overload, voltage_drop)");
+        "' (no_answer, corrupt_checksum, delayed_bytes, overload, voltage_drop, stat_only)");
   }
   return {at, {id, f}};
 }

@@ -124,3 +124,41 @@ add_test(NAME cli.compare_output_not_results
                  "${expect}" 3 "--output .*compare_not_results: exists and is not a graspkit compare results folder"
                  -- $<TARGET_FILE:graspkit_app> compare ${cfg}/compare_tiny.yaml --output ${not_results})
 set_tests_properties(cli.compare_output_not_results PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH=")
+
+# Issue 14: hostile input, signals and output safety.
+set(hostile "${CMAKE_CURRENT_BINARY_DIR}/hostile")
+file(MAKE_DIRECTORY "${hostile}")
+file(WRITE "${hostile}/self_alias.yaml" "loop: &a [*a]\n")
+graspkit_cli_test(plan_self_alias 1 "self_alias.yaml:1:11: invalid YAML: this alias refers to a node that contains it"
+                  plan ${hostile}/self_alias.yaml)
+graspkit_cli_test(plan_dev_zero 1 "/dev/zero: is not a regular file" plan /dev/zero)
+graspkit_cli_test(plan_empty_set_value 1 "--set grasp.friction=: no value after '='"
+                  plan ${paper} --set grasp.friction=)
+graspkit_cli_test(plan_infinite_height 1 "object.prism.height: expected a finite number, got '.inf'"
+                  plan ${paper} --set object.prism.height=.inf)
+# Was an unbounded allocation (1e6 m polygon) in the candidate sampling.
+graspkit_cli_test(plan_huge_polygon_budget 0 "more than max_candidates = 400 \\(is the polygon in metres"
+                  plan ${PROJECT_SOURCE_DIR}/configs/pentagon_auto.yaml --json
+                  --set "object.prism.polygon=[[1e6,0],[0,1e6],[-1e6,0],[0,-1e6]]")
+graspkit_cli_test(servo_move_playtime_floor 1 "--playtime: 0 is outside 0.1 .. 2.856"
+                  servo move --dry-run --port none --id 4 --count 600 --playtime 0)
+graspkit_cli_test(servo_move_nan_deg 1 "--deg: 'nan' is not a finite number"
+                  servo move --dry-run --port none --id 4 --deg nan)
+graspkit_cli_test(servo_move_huge_deg 1 "--deg: 1e300 is outside -360 .. 360"
+                  servo move --dry-run --port none --id 4 --deg 1e300)
+graspkit_cli_test(servo_scan_reversed_range 1 "--from 9 is after --to 1"
+                  servo scan --dry-run --port none --from 9 --to 1)
+add_test(NAME cli.output_safety
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/output_safety.sh" $<TARGET_FILE:graspkit_app>
+                 "${PROJECT_SOURCE_DIR}" "${hostile}/output")
+set_tests_properties(cli.output_safety PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH=" TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "foreign files kept, own folders replaced")
+add_test(NAME cli.run_herkulex_signals
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_herkulex_signals.sh" $<TARGET_FILE:graspkit_app>
+                 ${paper} "${hostile}/signals")
+set_tests_properties(cli.run_herkulex_signals PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH="
+                     TIMEOUT 90 PASS_REGULAR_EXPRESSION "every signal stopped the run cleanly")
+add_test(NAME cli.servo_read_failures
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/servo_read_failures.sh" $<TARGET_FILE:graspkit_app>)
+set_tests_properties(cli.servo_read_failures PROPERTIES TIMEOUT 30
+                     PASS_REGULAR_EXPRESSION "failed reads are errors")

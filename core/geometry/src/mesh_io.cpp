@@ -3,12 +3,15 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
+#include <sstream>
 #include <system_error>
 #include <unordered_map>
 
@@ -24,6 +27,28 @@ MeshLoadResult fail(const std::filesystem::path& path, const std::string& why) {
   r.ok = false;
   r.message = "cannot load mesh " + quoted(path) + ": " + why;
   return r;
+}
+
+// Hand-sized objects: a file in mm read as m is 1000 x too large, but 1e30 is a wrong scale,
+// and sampling or slicing it fails later with a message that names nothing useful.
+constexpr double kMaxExtentM = 100.0;
+constexpr std::uintmax_t kMaxMeshBytes = std::uintmax_t{512} << 20;
+
+// The face count a PLY header declares ("element face N"), if the file is a PLY with one.
+// assimp drops a face with an out-of-range vertex index without a word; comparing counts is
+// how the loader notices.
+std::optional<long long> ply_declared_faces(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return std::nullopt;
+  for (int n = 0; n < 1000 && std::getline(in, line); ++n) {
+    if (line.rfind("end_header", 0) == 0) break;
+    std::istringstream words(line);
+    std::string element, name;
+    long long count = -1;
+    if (words >> element >> name >> count && element == "element" && name == "face") return count;
+  }
+  return std::nullopt;
 }
 
 struct PositionKey {
@@ -70,6 +95,12 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) {
         ++info.dropped_faces;
+        continue;
+      }
+      if (face.mIndices[0] >= mesh->mNumVertices || face.mIndices[1] >= mesh->mNumVertices ||
+          face.mIndices[2] >= mesh->mNumVertices) {
+        // assimp passes such faces on; welding would drop them without a word.
+        if (info.bad_face < 0) info.bad_face = static_cast<int>(out.triangles.size());
         continue;
       }
       out.triangles.push_back({base + static_cast<int>(face.mIndices[0]),
@@ -132,8 +163,14 @@ MeshLoadResult load_mesh(const std::filesystem::path& path, double scale,
   }
   if (!X_OM.matrix().allFinite()) return fail(path, "the pose X_OM is not finite");
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return fail(path, "no such file");
-  if (std::filesystem::is_directory(path, ec)) return fail(path, "is a directory");
+  // Checked before opening: opening a FIFO blocks, a device never ends.
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) return fail(path, "no such file");
+  if (std::filesystem::is_directory(status)) return fail(path, "is a directory");
+  if (!std::filesystem::is_regular_file(status))
+    return fail(path, "not a regular file (a device, FIFO or socket)");
+  if (std::filesystem::file_size(path, ec) > kMaxMeshBytes && !ec)
+    return fail(path, "larger than 512 MiB, the largest mesh graspkit reads");
   {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) return fail(path, "cannot open the file for reading");
@@ -157,12 +194,29 @@ MeshLoadResult load_mesh(const std::filesystem::path& path, double scale,
   MeshLoadResult info;
   TriangleMesh raw;
   collect(scene, scene->mRootNode, aiMatrix4x4(), raw, info);
+  if (info.bad_face >= 0) {
+    return fail(path, "face " + std::to_string(info.bad_face) +
+                          " names a vertex index out of range (the file has " +
+                          std::to_string(info.imported_vertices) + " vertices)");
+  }
   if (raw.triangles.empty())
     return fail(path, "the file holds no triangle (" + std::to_string(info.dropped_faces) +
                           " point/line faces, " + std::to_string(info.imported_vertices) +
                           " vertices)");
-  for (const auto& p : raw.vertices_m)
-    if (!p.allFinite()) return fail(path, "a vertex coordinate is not finite");
+  for (std::size_t i = 0; i < raw.vertices_m.size(); ++i) {
+    if (!raw.vertices_m[i].allFinite())
+      return fail(path, "vertex " + std::to_string(i) + " has a coordinate that is not finite");
+  }
+  if (const auto declared = ply_declared_faces(path)) {
+    std::size_t faces = 0;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
+    if (static_cast<long long>(faces) < *declared) {
+      return fail(path, "the header declares " + std::to_string(*declared) + " faces but " +
+                            std::to_string(*declared - static_cast<long long>(faces)) +
+                            " were dropped on reading (a vertex index out of range, or a "
+                            "malformed face)");
+    }
+  }
 
   MeshLoadResult r;
   r.ok = true;
@@ -170,7 +224,19 @@ MeshLoadResult load_mesh(const std::filesystem::path& path, double scale,
   r.dropped_faces = info.dropped_faces;
   r.mesh_count = info.mesh_count;
   r.mesh = weld_exact(raw);
-  for (auto& p : r.mesh.vertices_m) p = X_OM * (scale * p);
+  double extent = 0.0;
+  for (auto& p : r.mesh.vertices_m) {
+    extent = std::max(extent, scale * p.cwiseAbs().maxCoeff());
+    p = X_OM * (scale * p);
+  }
+  if (!(extent <= kMaxExtentM)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "scaled by %g it reaches %.3g m from its origin; objects are at most %g m "
+                  "(check the scale: mm are 0.001)",
+                  scale, extent, kMaxExtentM);
+    return fail(path, buf);
+  }
   return r;
 }
 

@@ -100,6 +100,8 @@ const char* to_string(FaultKind kind) {
       return "overload";
     case FaultKind::kVoltageDrop:
       return "voltage_drop";
+    case FaultKind::kStatOnly:
+      return "stat_only";
   }
   return "?";
 }
@@ -166,6 +168,7 @@ struct Emulator::Impl {
     data.push_back(s.ram[ram::kStatusError]);
     data.push_back(s.ram[ram::kStatusDetail]);
     if (s.has(FaultKind::kNoAnswer)) return;
+    if (s.has(FaultKind::kStatOnly) && cmd != static_cast<std::uint8_t>(Cmd::kStat)) return;
     Bytes bytes = encode(s.id, cmd | kAckBit, data);
     if (s.has(FaultKind::kCorruptChecksum)) {
       const Fault* f = s.find(FaultKind::kCorruptChecksum);

@@ -6,3 +6,4 @@ target_compile_definitions(pipeline_config_test PRIVATE
   GRASPKIT_FIXTURE_PLUGIN_DIR="${GRASPKIT_FIXTURE_PLUGIN_DIR}")
 add_dependencies(pipeline_config_test graspkit_fixture_plugins graspkit_fixed)
 graspkit_add_gtest(hostile_config_test SOURCES hostile_config_test.cpp LIBS graspkit::core)
+graspkit_add_gtest(atomic_file_test SOURCES atomic_file_test.cpp LIBS graspkit::core)

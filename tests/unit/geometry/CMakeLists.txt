@@ -5,7 +5,7 @@ set(_geometry_defs
   GEOMETRY_FIXTURES_DIR="${_geometry_fixtures}"
   GEOMETRY_REPO_DIR="${_geometry_repo}")
 graspkit_add_gtest(geometry_mesh_test
-  SOURCES mesh_io_test.cpp mesh_check_test.cpp
+  SOURCES mesh_io_test.cpp mesh_check_test.cpp hostile_mesh_test.cpp
   LIBS graspkit_geometry)
 graspkit_add_gtest(geometry_slice_test
   SOURCES slice_test.cpp polygon_test.cpp

@@ -31,6 +31,7 @@ struct MeshLoadResult {
   int imported_vertices = 0;
   int dropped_faces = 0;
   int mesh_count = 0;  // meshes in the scene, all merged
+  int bad_face = -1;   // the first triangle with a vertex index out of range (a failure), or -1
 };
 
 // Reads `path` with assimp (STL ascii/binary, OBJ, PLY, ... anything assimp reads), with

@@ -21,7 +21,8 @@
 //   kCorruptChecksum its next `count` answers (0: all) carry a wrong cs1;
 //   kDelayedBytes    its answers come in two halves, `delay_s` apart;
 //   kOverload        status_error 0x10 now: torque released and latched off;
-//   kVoltageDrop     input voltage falls to `volts`, status_error 0x01: torque released.
+//   kVoltageDrop     input voltage falls to `volts`, status_error 0x01: torque released;
+//   kStatOnly        it answers STAT but no read (EEP_READ, RAM_READ): half a working line.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -45,7 +46,14 @@ struct EmulatorOptions {
   double volts = 7.4;
 };
 
-enum class FaultKind { kNoAnswer, kCorruptChecksum, kDelayedBytes, kOverload, kVoltageDrop };
+enum class FaultKind {
+  kNoAnswer,
+  kCorruptChecksum,
+  kDelayedBytes,
+  kOverload,
+  kVoltageDrop,
+  kStatOnly
+};
 const char* to_string(FaultKind kind);
 
 struct Fault {

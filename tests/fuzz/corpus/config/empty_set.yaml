@@ -1,0 +1,3 @@
+grasp: {}
+%%set
+grasp.friction=

@@ -1,0 +1,1 @@
+object: {mass: 0.2}

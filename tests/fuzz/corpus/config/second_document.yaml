@@ -1,0 +1,3 @@
+grasp: {friction: 0.3}
+---
+grasp: {friction: 0.9}

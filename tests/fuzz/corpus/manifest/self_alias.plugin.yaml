@@ -1,0 +1,2 @@
+graspkit_manifest: 1
+classes: &c [*c]

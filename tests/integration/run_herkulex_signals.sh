@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# run_herkulex_signals.sh GRASPKIT CONFIG OUTDIR (issue 14): SIGINT, SIGTERM, SIGHUP and SIGQUIT
+# in the middle of a `graspkit run` on the herkulex actuator (servo emulator): exit 128 + the
+# signal, `execution.interrupted: true` naming it, no servo blamed for the torque the signal
+# guard turned off, the CSV rows recorded so far and a run.json in the folder, torque off.
+set -u
+graspkit=$1 config=$2 outdir=$3
+fail() { echo "run_herkulex_signals: $*" >&2; exit 1; }
+emu=$(mktemp); trap 'kill "$pid" 2>/dev/null || true; rm -f "$emu"' EXIT
+"$graspkit" servo emulate --servos 9 --no-pacing >"$emu" 2>/dev/null &
+pid=$!
+for _ in $(seq 100); do [ -s "$emu" ] && break; sleep 0.05; done
+port=$(head -1 "$emu")
+stem=$(basename "$config" .yaml)
+rm -rf "$outdir"; mkdir -p "$outdir"
+for sig in INT TERM HUP QUIT; do
+  out="$outdir/$sig"
+  # A 2.5 s playtime: the signal lands mid-motion, 0.5 s after the output folder exists (it is
+  # prepared right before the actuator is configured).
+  "$graspkit" run "$config" --json --output "$out" --set stages.actuator.plugin=herkulex \
+    --set "stages.actuator.with.port=$port" --set execution.duration=2.5 \
+    > "$out.json" 2> "$out.err" &
+  run=$!
+  for _ in $(seq 200); do [ -e "$out/.graspkit-run" ] && break; sleep 0.05; done
+  sleep 0.5
+  kill -"$sig" "$run"
+  wait "$run"; code=$?
+  expected=$((128 + $(kill -l "$sig")))
+  [ "$code" = "$expected" ] || { cat "$out.err" >&2; fail "SIG$sig: exit $code, expected $expected"; }
+  /usr/bin/python3 - "$out.json" "SIG$sig" <<'PY' || fail "SIG$sig: the report"
+import json, sys
+doc = json.load(open(sys.argv[1]))
+ex = doc["execution"]
+assert ex["interrupted"] is True, ex["interrupted"]
+assert ex["interrupted_by"] == sys.argv[2], ex["interrupted_by"]
+assert "interrupted by " + sys.argv[2] in ex["reason"], ex["reason"]
+assert "torque went off" not in json.dumps(ex), ex["reason"]
+assert ex["actuator_status"] == "ok", ex["actuator_reason"]
+PY
+  for f in "$stem-run.json" "$stem-joints.csv" "${stem}_servo.csv"; do
+    [ -s "$out/$f" ] || fail "SIG$sig: $f not written"
+  done
+  rows=$(($(wc -l < "$out/$stem-joints.csv") - 1))
+  [ "$rows" -ge 5 ] || fail "SIG$sig: only $rows joint samples recorded"
+  echo "SIG$sig: exit $code, $rows samples recorded, interrupted_by SIG$sig"
+done
+for id in 1 5 9; do
+  "$graspkit" servo read --port "$port" --id "$id" --json | grep -q '"torque_control": 0' \
+    || fail "servo $id still has torque on"
+done
+kill -INT "$pid"; wait "$pid" || true
+echo "every signal stopped the run cleanly; torque off"

@@ -1,0 +1,82 @@
+// Malformed meshes (issue 14): each is a clear load failure naming the file and the problem,
+// never a quietly different object.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include "graspkit/geometry/mesh.hpp"
+
+namespace graspkit::geometry {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+class HostileMesh : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("graspkit_hostile_mesh_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+    return dir_ / name;
+  }
+  fs::path dir_;
+};
+
+// A closed 40 x 40 x 80 mm box as ASCII PLY; `vertex3` and `last_face` may be replaced.
+std::string box_ply(const std::string& vertex3 = "0 0.04 0", const std::string& last_face = "3 3 4 7") {
+  return "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
+         "property float z\nelement face 12\nproperty list uchar int vertex_indices\nend_header\n"
+         "0 0 0\n0.04 0 0\n0.04 0.04 0\n" + vertex3 + "\n0 0 0.08\n0.04 0 0.08\n0.04 0.04 0.08\n"
+         "0 0.04 0.08\n3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n"
+         "3 2 3 7\n3 2 7 6\n3 3 0 4\n" + last_face + "\n";
+}
+
+TEST_F(HostileMesh, TheBoxItselfLoads) {
+  const MeshLoadResult r = load_mesh(write("box.ply", box_ply()));
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.mesh.triangles.size(), 12u);
+}
+
+TEST_F(HostileMesh, NanVertexIsRefused) {
+  const MeshLoadResult r = load_mesh(write("nan.ply", box_ply("nan 0.04 0")));
+  EXPECT_FALSE(r.ok);
+  EXPECT_THAT(r.message, HasSubstr("vertex 3 has a coordinate that is not finite"));
+}
+
+// Was: the face was dropped without a word and the box had a hole.
+TEST_F(HostileMesh, OutOfRangeFaceIndexIsRefused) {
+  const MeshLoadResult r = load_mesh(write("index.ply", box_ply("0 0.04 0", "3 3 4 70")));
+  EXPECT_FALSE(r.ok);
+  EXPECT_THAT(r.message, HasSubstr("face 11 names a vertex index out of range (the file has 8 vertices)"));
+}
+
+// Was "no edge is long enough" from the contact sampling, far from the cause.
+TEST_F(HostileMesh, AbsurdScaleIsRefused) {
+  const MeshLoadResult r = load_mesh(write("box.ply", box_ply()), 1e30);
+  EXPECT_FALSE(r.ok);
+  EXPECT_THAT(r.message, HasSubstr("scaled by 1e+30 it reaches 8e+28 m from its origin"));
+  EXPECT_TRUE(load_mesh(dir_ / "box.ply", 1000.0).ok) << "80 m is still an object";
+}
+
+// Opening a FIFO blocks until a writer comes: the loader must not open one.
+TEST_F(HostileMesh, FifoAndDeviceAreRefusedWithoutOpening) {
+  const fs::path fifo = dir_ / "fifo.stl";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THAT(load_mesh(fifo).message, HasSubstr("not a regular file"));
+  EXPECT_THAT(load_mesh("/dev/zero").message, HasSubstr("not a regular file"));
+}
+
+}  // namespace
+}  // namespace graspkit::geometry
