@@ -6,6 +6,7 @@
 #include <yaml-cpp/parser.h>
 
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "graspkit/core/config.hpp"
@@ -89,9 +90,66 @@ class StructureCheck : public YAML::EventHandler {
   std::size_t expanded_ = 0;
 };
 
+// yaml-cpp 0.7 parses nested nodes recursively without a depth limit, so "[[[[..." (or lines
+// of "- - - - ...") a few ten thousand deep overflow the stack before any error. Configs nest a
+// few levels; refuse more than kMaxNesting flow brackets or a line whose indentation and "- "/
+// "? " prefixes (the block nesting) are longer than kMaxNesting columns, before parsing.
+void reject_deep_nesting(const std::string& text, const std::string& name) {
+  constexpr int kMaxNesting = 200;
+  int depth = 0, line = 1, column = 0, prefix = 0;
+  bool at_line_start = true;
+  char quote = 0, previous = '\n';  // previous: the last non-blank character outside quotes
+  auto fail = [&](const char* what) {
+    throw ConfigError(name + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                      ": invalid YAML: " + what + " nest deeper than " +
+                      std::to_string(kMaxNesting) + " levels");
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    ++column;
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      prefix = 0;
+      at_line_start = true;
+      continue;
+    }
+    if (at_line_start) {
+      if (!quote && (c == ' ' || c == '\t' || c == '-' || c == '?')) {
+        if (++prefix > kMaxNesting) fail("indentation and '- ' entries");
+        continue;
+      }
+      at_line_start = false;
+      if (!quote) previous = '\n';
+    }
+    if (quote) {
+      if (c == quote) quote = 0;
+      else if (c == '\\' && quote == '"') ++i;
+      previous = c;
+      continue;
+    }
+    const char before = previous;
+    if (c != ' ' && c != '\t') previous = c;
+    // A quote opens a scalar only where a scalar can start (as reject_unterminated_quote in
+    // config.cpp decides); an apostrophe inside a plain scalar opens nothing.
+    if ((c == '"' || c == '\'') &&
+        std::string_view("\n:-[{,?").find(before) != std::string_view::npos) {
+      quote = c;
+    } else if (c == '#' &&
+               (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n')) {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxNesting) fail("brackets");
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
 }  // namespace
 
 void check_yaml_structure(const std::string& text, const std::string& name) {
+  reject_deep_nesting(text, name);
   std::istringstream in(text);
   YAML::Parser parser(in);
   StructureCheck check(name);

@@ -1,6 +1,8 @@
 #pragma once
-// Checks on a YAML text's structure that yaml-cpp does not make, run on the event stream before
-// the text becomes a node tree (so nothing is expanded yet):
+// Checks on a YAML text's structure that yaml-cpp does not make, run on the text and the event
+// stream before the text becomes a node tree (so nothing is expanded yet):
+// - at most 200 levels of nesting (yaml-cpp's recursive parser has no limit: "[[[[..." deep
+//   enough overflows the stack);
 // - one document only (yaml-cpp's Load silently drops a second one);
 // - no alias inside the node its anchor names (`loop: &a [*a]`: a cycle that every recursive
 //   walk of the tree follows until the stack overflows);

@@ -34,6 +34,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   write(dir / "hand.yaml", yaml);
   write(dir / "hand.urdf", urdf);
-  (void)graspkit::kinematics::load_hand(dir / "hand.yaml");
+  try {
+    (void)graspkit::kinematics::load_hand(dir / "hand.yaml");
+  } catch (const graspkit::kinematics::HandLoadError&) {
+    // A located message is the loader's answer to a bad file; anything else escapes and fails.
+  }
   return 0;
 }

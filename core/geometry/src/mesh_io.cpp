@@ -34,21 +34,46 @@ MeshLoadResult fail(const std::filesystem::path& path, const std::string& why) {
 constexpr double kMaxExtentM = 100.0;
 constexpr std::uintmax_t kMaxMeshBytes = std::uintmax_t{512} << 20;
 
-// The face count a PLY header declares ("element face N"), if the file is a PLY with one.
-// assimp drops a face with an out-of-range vertex index without a word; comparing counts is
-// how the loader notices.
-std::optional<long long> ply_declared_faces(const std::filesystem::path& path) {
+// What a PLY header says, read before assimp sees the file: assimp 5.2's PLY reader loops
+// forever on some malformed headers (found by tests/fuzz/fuzz_mesh: "element 0 0.04 0" and no
+// end_header), so a header that is not well-formed is refused here. `faces` is the declared face
+// count: assimp drops some faces without a word, and comparing counts is how the loader notices.
+struct PlyHeader {
+  bool is_ply = false;
+  std::string problem;  // "" when well-formed
+  std::optional<long long> faces;
+};
+
+PlyHeader read_ply_header(const std::filesystem::path& path) {
+  PlyHeader h;
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return std::nullopt;
-  for (int n = 0; n < 1000 && std::getline(in, line); ++n) {
-    if (line.rfind("end_header", 0) == 0) break;
+  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return h;
+  h.is_ply = true;
+  for (int n = 2; n < 2000 && std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
-    std::string element, name;
-    long long count = -1;
-    if (words >> element >> name >> count && element == "element" && name == "face") return count;
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "end_header") return h;
+    if (keyword == "element") {
+      std::string name, count, extra;
+      const bool digits = (words >> name >> count) && !(words >> extra) && count.size() < 19 &&
+                          count.find_first_not_of("0123456789") == std::string::npos;
+      if (!digits) {
+        h.problem = "PLY header line " + std::to_string(n) + ": expected 'element NAME COUNT'";
+        return h;
+      }
+      if (name == "face") h.faces = std::stoll(count);
+    } else if (keyword != "format" && keyword != "property" && keyword != "comment" &&
+               keyword != "obj_info") {
+      h.problem = "PLY header line " + std::to_string(n) + ": unknown keyword '" +
+                  keyword.substr(0, 40) + "'";
+      return h;
+    }
   }
-  return std::nullopt;
+  h.problem = "the PLY header has no end_header line";
+  return h;
 }
 
 struct PositionKey {
@@ -177,6 +202,9 @@ MeshLoadResult load_mesh(const std::filesystem::path& path, double scale,
   }
   if (std::filesystem::file_size(path, ec) == 0 && !ec) return fail(path, "the file is empty");
 
+  const PlyHeader ply = read_ply_header(path);
+  if (!ply.problem.empty()) return fail(path, ply.problem);
+
   Assimp::Importer importer;
   // Ask assimp for triangles only where it can (points and lines stay as 1-2 index faces and
   // are counted as dropped).
@@ -207,7 +235,7 @@ MeshLoadResult load_mesh(const std::filesystem::path& path, double scale,
     if (!raw.vertices_m[i].allFinite())
       return fail(path, "vertex " + std::to_string(i) + " has a coordinate that is not finite");
   }
-  if (const auto declared = ply_declared_faces(path)) {
+  if (const auto declared = ply.faces) {
     std::size_t faces = 0;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
     if (static_cast<long long>(faces) < *declared) {

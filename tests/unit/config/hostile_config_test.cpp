@@ -73,6 +73,19 @@ TEST(HostileConfig, AliasBombIsRefusedQuickly) {
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
 }
 
+// yaml-cpp's parser recurses once per level with no limit: 100000 brackets overflowed the stack.
+TEST(HostileConfig, DeepNestingIsRefusedBeforeParsing) {
+  EXPECT_THAT(load_error("a: " + std::string(100000, '[')),
+              AllOf(StartsWith("h.yaml:1:204:"), HasSubstr("brackets nest deeper than 200 levels")));
+  std::string dashes;
+  for (int i = 0; i < 50000; ++i) dashes += "- ";
+  EXPECT_THAT(load_error(dashes + "x\n"), HasSubstr("indentation and '- ' entries nest deeper"));
+  // Brackets inside quotes and comments do not count; ordinary nesting is fine.
+  EXPECT_NO_THROW(Config::load_string("a: '" + std::string(500, '[') + "'\n# " +
+                                          std::string(500, '{') + "\nb: [[[1]]]\n",
+                                      "h.yaml", "/tmp"));
+}
+
 TEST(HostileConfig, OrdinaryAliasesStillWork) {
   const Config c = Config::load_string("a: &x {k: 1}\nb: *x\nc: [*x, *x]\n", "h.yaml", "/tmp");
   EXPECT_EQ(c.root()["b"]["k"].as<int>(), 1);

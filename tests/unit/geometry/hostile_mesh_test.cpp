@@ -62,6 +62,16 @@ TEST_F(HostileMesh, OutOfRangeFaceIndexIsRefused) {
   EXPECT_THAT(r.message, HasSubstr("face 11 names a vertex index out of range (the file has 8 vertices)"));
 }
 
+// assimp 5.2's PLY reader never returned on this header (found by tests/fuzz/fuzz_mesh).
+TEST_F(HostileMesh, MalformedPlyHeaderIsRefusedBeforeAssimp) {
+  const fs::path bad = write("hang.ply", "ply\nformat ascii 1.0\nelement 0 0.04 0\n0 0 0.08\n");
+  EXPECT_THAT(load_mesh(bad).message, HasSubstr("PLY header line 3: expected 'element NAME COUNT'"));
+  const fs::path unended = write("unended.ply", "ply\nformat ascii 1.0\nelement vertex 1\n");
+  EXPECT_THAT(load_mesh(unended).message, HasSubstr("has no end_header line"));
+  const fs::path odd = write("odd.ply", "ply\nformat ascii 1.0\n0 0 0\nend_header\n");
+  EXPECT_THAT(load_mesh(odd).message, HasSubstr("PLY header line 3: unknown keyword '0'"));
+}
+
 // Was "no edge is long enough" from the contact sampling, far from the cause.
 TEST_F(HostileMesh, AbsurdScaleIsRefused) {
   const MeshLoadResult r = load_mesh(write("box.ply", box_ply()), 1e30);
