@@ -124,7 +124,8 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
       }
       if (face.mIndices[0] >= mesh->mNumVertices || face.mIndices[1] >= mesh->mNumVertices ||
           face.mIndices[2] >= mesh->mNumVertices) {
-        // assimp passes such faces on; welding would drop them without a word.
+        // aiProcess_ValidateDataStructure refuses these; kept because welding would otherwise
+        // drop such a face without a word.
         if (info.bad_face < 0) info.bad_face = static_cast<int>(out.triangles.size());
         continue;
       }
@@ -209,7 +210,10 @@ MeshLoadResult load_mesh(const std::filesystem::path& path, double scale,
   // Ask assimp for triangles only where it can (points and lines stay as 1-2 index faces and
   // are counted as dropped).
   const aiScene* scene =
-      importer.ReadFile(path.string(), aiProcess_JoinIdenticalVertices | aiProcess_Triangulate);
+      // ValidateDataStructure runs first: assimp's other steps trust the indices, and an
+      // out-of-range one made them spin forever (found by tests/fuzz/fuzz_mesh).
+      importer.ReadFile(path.string(), aiProcess_ValidateDataStructure |
+                                           aiProcess_JoinIdenticalVertices | aiProcess_Triangulate);
   if (scene == nullptr) {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "assimp could not read it";

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 
@@ -55,11 +56,12 @@ TEST_F(HostileMesh, NanVertexIsRefused) {
   EXPECT_THAT(r.message, HasSubstr("vertex 3 has a coordinate that is not finite"));
 }
 
-// Was: the face was dropped without a word and the box had a hole.
+// Was: the face was dropped without a word and the box had a hole; assimp's own
+// validation (run first now) names it.
 TEST_F(HostileMesh, OutOfRangeFaceIndexIsRefused) {
   const MeshLoadResult r = load_mesh(write("index.ply", box_ply("0 0.04 0", "3 3 4 70")));
   EXPECT_FALSE(r.ok);
-  EXPECT_THAT(r.message, HasSubstr("face 11 names a vertex index out of range (the file has 8 vertices)"));
+  EXPECT_THAT(r.message, HasSubstr("mFaces[11]::mIndices[2] is out of range"));
 }
 
 // assimp 5.2's PLY reader never returned on this header (found by tests/fuzz/fuzz_mesh).
@@ -70,6 +72,20 @@ TEST_F(HostileMesh, MalformedPlyHeaderIsRefusedBeforeAssimp) {
   EXPECT_THAT(load_mesh(unended).message, HasSubstr("has no end_header line"));
   const fs::path odd = write("odd.ply", "ply\nformat ascii 1.0\n0 0 0\nend_header\n");
   EXPECT_THAT(load_mesh(odd).message, HasSubstr("PLY header line 3: unknown keyword '0'"));
+}
+
+// assimp's post-processing spun for minutes on this one (found by tests/fuzz/fuzz_mesh: a face
+// list of 63616 indices, read from a broken line): the file is the fuzz reproducer without its
+// first byte (which picks the extension).
+TEST_F(HostileMesh, FuzzReproducerWithOutOfRangeIndexReturns) {
+  std::ifstream in(std::string(GEOMETRY_REPO_DIR) +
+                       "/tests/fuzz/corpus/mesh/assimp_postprocess_hang_index.bin",
+                   std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 1u);
+  const MeshLoadResult r = load_mesh(write("hang.ply", bytes.substr(1)));
+  EXPECT_FALSE(r.ok);
+  EXPECT_THAT(r.message, HasSubstr("assimp: Validation failed"));
 }
 
 // Was "no edge is long enough" from the contact sampling, far from the cause.
