@@ -118,20 +118,27 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) {
+      if (face.mNumIndices < 3) {
         ++info.dropped_faces;
         continue;
       }
-      if (face.mIndices[0] >= mesh->mNumVertices || face.mIndices[1] >= mesh->mNumVertices ||
-          face.mIndices[2] >= mesh->mNumVertices) {
+      bool in_range = true;
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        in_range = in_range && face.mIndices[k] < mesh->mNumVertices;
+      if (!in_range) {
         // aiProcess_ValidateDataStructure refuses these; kept because welding would otherwise
         // drop such a face without a word.
         if (info.bad_face < 0) info.bad_face = static_cast<int>(out.triangles.size());
         continue;
       }
-      out.triangles.push_back({base + static_cast<int>(face.mIndices[0]),
-                               base + static_cast<int>(face.mIndices[1]),
-                               base + static_cast<int>(face.mIndices[2])});
+      // A fan from the first vertex: exact for triangles and the convex polygons mesh files
+      // hold. (Not assimp's aiProcess_Triangulate: it aborts on some malformed faces, found by
+      // tests/fuzz/fuzz_mesh.)
+      for (unsigned k = 1; k + 1 < face.mNumIndices; ++k) {
+        out.triangles.push_back({base + static_cast<int>(face.mIndices[0]),
+                                 base + static_cast<int>(face.mIndices[k]),
+                                 base + static_cast<int>(face.mIndices[k + 1])});
+      }
     }
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c)
@@ -207,13 +214,12 @@ MeshLoadResult load_mesh(const std::filesystem::path& path, double scale,
   if (!ply.problem.empty()) return fail(path, ply.problem);
 
   Assimp::Importer importer;
-  // Ask assimp for triangles only where it can (points and lines stay as 1-2 index faces and
-  // are counted as dropped).
+  // Points and lines stay 1-2 index faces and are counted as dropped.
   const aiScene* scene =
-      // ValidateDataStructure runs first: assimp's other steps trust the indices, and an
-      // out-of-range one made them spin forever (found by tests/fuzz/fuzz_mesh).
-      importer.ReadFile(path.string(), aiProcess_ValidateDataStructure |
-                                           aiProcess_JoinIdenticalVertices | aiProcess_Triangulate);
+      // Only ValidateDataStructure (it refuses out-of-range indices and absurd faces): assimp's
+      // JoinIdenticalVertices and Triangulate spun for minutes or aborted on malformed faces
+      // (found by tests/fuzz/fuzz_mesh); welding and triangulation are done here.
+      importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
   if (scene == nullptr) {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "assimp could not read it";

@@ -77,15 +77,27 @@ TEST_F(HostileMesh, MalformedPlyHeaderIsRefusedBeforeAssimp) {
 // assimp's post-processing spun for minutes on this one (found by tests/fuzz/fuzz_mesh: a face
 // list of 63616 indices, read from a broken line): the file is the fuzz reproducer without its
 // first byte (which picks the extension).
-TEST_F(HostileMesh, FuzzReproducerWithOutOfRangeIndexReturns) {
-  std::ifstream in(std::string(GEOMETRY_REPO_DIR) +
-                       "/tests/fuzz/corpus/mesh/assimp_postprocess_hang_index.bin",
+std::string corpus_file(const std::string& name) {
+  std::ifstream in(std::string(GEOMETRY_REPO_DIR) + "/tests/fuzz/corpus/mesh/" + name,
                    std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_GT(bytes.size(), 1u);
-  const MeshLoadResult r = load_mesh(write("hang.ply", bytes.substr(1)));
+  return bytes.size() > 1 ? bytes.substr(1) : "";
+}
+
+TEST_F(HostileMesh, FuzzReproducerWithOutOfRangeIndexReturns) {
+  const MeshLoadResult r = load_mesh(write("hang.ply", corpus_file("assimp_postprocess_hang_index.bin")));
   EXPECT_FALSE(r.ok);
   EXPECT_THAT(r.message, HasSubstr("assimp: Validation failed"));
+}
+
+// assimp's aiProcess_Triangulate aborted the process on this one (ai_assert numOut !=
+// mNumFaces; found by tests/fuzz/fuzz_mesh): the loader triangulates itself now.
+TEST_F(HostileMesh, FuzzReproducerThatAbortedAssimpReturns) {
+  const std::string bytes = corpus_file("assimp_triangulate_abort.bin");
+  ASSERT_FALSE(bytes.empty());
+  const MeshLoadResult r = load_mesh(write("abort.ply", bytes));
+  EXPECT_FALSE(r.ok);  // a NaN vertex and broken faces: refused, with a reason
+  EXPECT_FALSE(r.message.empty());
 }
 
 // Was "no edge is long enough" from the contact sampling, far from the cause.
