@@ -123,8 +123,11 @@ void reject_deep_nesting(const std::string& text, const std::string& name) {
       if (!quote) previous = '\n';
     }
     if (quote) {
-      if (c == quote) quote = 0;
-      else if (c == '\\' && quote == '"') ++i;
+      if (c == quote) {
+        quote = 0;
+      } else if (c == '\\' && quote == '"') {
+        ++i;  // an escaped character, e.g. \"
+      }
       previous = c;
       continue;
     }

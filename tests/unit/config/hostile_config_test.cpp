@@ -75,15 +75,16 @@ TEST(HostileConfig, AliasBombIsRefusedQuickly) {
 
 // yaml-cpp's parser recurses once per level with no limit: 100000 brackets overflowed the stack.
 TEST(HostileConfig, DeepNestingIsRefusedBeforeParsing) {
-  EXPECT_THAT(load_error("a: " + std::string(100000, '[')),
-              AllOf(StartsWith("h.yaml:1:204:"), HasSubstr("brackets nest deeper than 200 levels")));
+  EXPECT_THAT(
+      load_error("a: " + std::string(100000, '[')),
+      AllOf(StartsWith("h.yaml:1:204:"), HasSubstr("brackets nest deeper than 200 levels")));
   std::string dashes;
   for (int i = 0; i < 50000; ++i) dashes += "- ";
   EXPECT_THAT(load_error(dashes + "x\n"), HasSubstr("indentation and '- ' entries nest deeper"));
   // Brackets inside quotes and comments do not count; ordinary nesting is fine.
-  EXPECT_NO_THROW(Config::load_string("a: '" + std::string(500, '[') + "'\n# " +
-                                          std::string(500, '{') + "\nb: [[[1]]]\n",
-                                      "h.yaml", "/tmp"));
+  EXPECT_NO_THROW(Config::load_string(
+      "a: '" + std::string(500, '[') + "'\n# " + std::string(500, '{') + "\nb: [[[1]]]\n", "h.yaml",
+      "/tmp"));
 }
 
 TEST(HostileConfig, OrdinaryAliasesStillWork) {

@@ -36,12 +36,16 @@ class HostileMesh : public ::testing::Test {
 };
 
 // A closed 40 x 40 x 80 mm box as ASCII PLY; `vertex3` and `last_face` may be replaced.
-std::string box_ply(const std::string& vertex3 = "0 0.04 0", const std::string& last_face = "3 3 4 7") {
+std::string box_ply(const std::string& vertex3 = "0 0.04 0",
+                    const std::string& last_face = "3 3 4 7") {
   return "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
          "property float z\nelement face 12\nproperty list uchar int vertex_indices\nend_header\n"
-         "0 0 0\n0.04 0 0\n0.04 0.04 0\n" + vertex3 + "\n0 0 0.08\n0.04 0 0.08\n0.04 0.04 0.08\n"
+         "0 0 0\n0.04 0 0\n0.04 0.04 0\n" +
+         vertex3 +
+         "\n0 0 0.08\n0.04 0 0.08\n0.04 0.04 0.08\n"
          "0 0.04 0.08\n3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n"
-         "3 2 3 7\n3 2 7 6\n3 3 0 4\n" + last_face + "\n";
+         "3 2 3 7\n3 2 7 6\n3 3 0 4\n" +
+         last_face + "\n";
 }
 
 TEST_F(HostileMesh, TheBoxItselfLoads) {
@@ -67,7 +71,8 @@ TEST_F(HostileMesh, OutOfRangeFaceIndexIsRefused) {
 // assimp 5.2's PLY reader never returned on this header (found by tests/fuzz/fuzz_mesh).
 TEST_F(HostileMesh, MalformedPlyHeaderIsRefusedBeforeAssimp) {
   const fs::path bad = write("hang.ply", "ply\nformat ascii 1.0\nelement 0 0.04 0\n0 0 0.08\n");
-  EXPECT_THAT(load_mesh(bad).message, HasSubstr("PLY header line 3: expected 'element NAME COUNT'"));
+  EXPECT_THAT(load_mesh(bad).message,
+              HasSubstr("PLY header line 3: expected 'element NAME COUNT'"));
   const fs::path unended = write("unended.ply", "ply\nformat ascii 1.0\nelement vertex 1\n");
   EXPECT_THAT(load_mesh(unended).message, HasSubstr("has no end_header line"));
   const fs::path odd = write("odd.ply", "ply\nformat ascii 1.0\n0 0 0\nend_header\n");
@@ -85,7 +90,8 @@ std::string corpus_file(const std::string& name) {
 }
 
 TEST_F(HostileMesh, FuzzReproducerWithOutOfRangeIndexReturns) {
-  const MeshLoadResult r = load_mesh(write("hang.ply", corpus_file("assimp_postprocess_hang_index.bin")));
+  const MeshLoadResult r =
+      load_mesh(write("hang.ply", corpus_file("assimp_postprocess_hang_index.bin")));
   EXPECT_FALSE(r.ok);
   EXPECT_THAT(r.message, HasSubstr("assimp: Validation failed"));
 }

@@ -38,11 +38,12 @@ struct MeshLoadResult {
 // aiProcess_ValidateDataStructure only (assimp's own post-processing steps hang or abort on some
 // malformed files); polygons become triangle fans. All meshes of the scene are merged, each with
 // its node's accumulated transform, then vertices at exactly equal positions are welded (STL
-// facets carry their own normals and OBJ vertices their UVs, so assimp keeps them apart), then every vertex is scaled by `scale` and mapped by
-// X_OM. Never throws for a bad file: a missing, unreadable or empty file, a file with no
-// triangle, a non-finite coordinate or a non-positive/non-finite scale is a result with ok = false
-// and a message that begins with the path and gives assimp's reason when assimp had one.
-// Triangles are kept as read (also zero-area ones, which check_mesh reports).
+// facets carry their own normals and OBJ vertices their UVs, so assimp keeps them apart), then
+// every vertex is scaled by `scale` and mapped by X_OM. Never throws for a bad file: a missing,
+// unreadable or empty file, a file with no triangle, a non-finite coordinate or a
+// non-positive/non-finite scale is a result with ok = false and a message that begins with the path
+// and gives assimp's reason when assimp had one. Triangles are kept as read (also zero-area ones,
+// which check_mesh reports).
 [[nodiscard]] MeshLoadResult load_mesh(
     const std::filesystem::path& path, double scale = 1.0,
     const Eigen::Isometry3d& X_OM = Eigen::Isometry3d::Identity());
