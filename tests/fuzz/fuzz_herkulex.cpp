@@ -27,8 +27,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       (void)hx::decode_s_jog(p, &why);
       (void)hx::decode_i_jog(p, &why);
-      const hx::Bytes again = hx::encode(p);
-      (void)hx::decode_packet(again, &why);
+      // encode() refuses ids no servo or broadcast has (255) by contract; the parser may pass
+      // such a packet on (decode_ack then refuses it).
+      if (p.id <= hx::kBroadcastId) (void)hx::decode_packet(hx::encode(p), &why);
     }
   };
   for (std::size_t at = 1; at < size; at += chunk) {
