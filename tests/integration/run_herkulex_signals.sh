@@ -15,14 +15,14 @@ stem=$(basename "$config" .yaml)
 rm -rf "$outdir"; mkdir -p "$outdir"
 for sig in INT TERM HUP QUIT; do
   out="$outdir/$sig"
-  # A 2.5 s playtime: the signal lands mid-motion, 0.5 s after the output folder exists (it is
+  # A 2.5 s playtime: the signal lands mid-motion, 1 s after the output folder exists (it is
   # prepared right before the actuator is configured).
   "$graspkit" run "$config" --json --output "$out" --set stages.actuator.plugin=herkulex \
     --set "stages.actuator.with.port=$port" --set execution.duration=2.5 \
     > "$out.json" 2> "$out.err" &
   run=$!
   for _ in $(seq 200); do [ -e "$out/.graspkit-run" ] && break; sleep 0.05; done
-  sleep 0.5
+  sleep 1.0
   kill -"$sig" "$run"
   wait "$run"; code=$?
   expected=$((128 + $(kill -l "$sig")))
