@@ -40,6 +40,13 @@ include(GraspkitWarnings)
 include(GraspkitPlugin)
 include(GraspkitMujoco)
 
+# The fuzz preset builds the libFuzzer targets and the sources they exercise, nothing else.
+option(GRASPKIT_FUZZ "Build only the libFuzzer targets (tests/fuzz; the fuzz preset)" OFF)
+if(GRASPKIT_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 add_subdirectory(interfaces)
 add_subdirectory(core)
 add_subdirectory(drivers/herkulex)

@@ -3,12 +3,15 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
+#include <sstream>
 #include <system_error>
 #include <unordered_map>
 
@@ -24,6 +27,53 @@ MeshLoadResult fail(const std::filesystem::path& path, const std::string& why) {
   r.ok = false;
   r.message = "cannot load mesh " + quoted(path) + ": " + why;
   return r;
+}
+
+// Hand-sized objects: a file in mm read as m is 1000 x too large, but 1e30 is a wrong scale,
+// and sampling or slicing it fails later with a message that names nothing useful.
+constexpr double kMaxExtentM = 100.0;
+constexpr std::uintmax_t kMaxMeshBytes = std::uintmax_t{512} << 20;
+
+// What a PLY header says, read before assimp sees the file: assimp 5.2's PLY reader loops
+// forever on some malformed headers (found by tests/fuzz/fuzz_mesh: "element 0 0.04 0" and no
+// end_header), so a header that is not well-formed is refused here. `faces` is the declared face
+// count: assimp drops some faces without a word, and comparing counts is how the loader notices.
+struct PlyHeader {
+  bool is_ply = false;
+  std::string problem;  // "" when well-formed
+  std::optional<long long> faces;
+};
+
+PlyHeader read_ply_header(const std::filesystem::path& path) {
+  PlyHeader h;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return h;
+  h.is_ply = true;
+  for (int n = 2; n < 2000 && std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "end_header") return h;
+    if (keyword == "element") {
+      std::string name, count, extra;
+      const bool digits = (words >> name >> count) && !(words >> extra) && count.size() < 19 &&
+                          count.find_first_not_of("0123456789") == std::string::npos;
+      if (!digits) {
+        h.problem = "PLY header line " + std::to_string(n) + ": expected 'element NAME COUNT'";
+        return h;
+      }
+      if (name == "face") h.faces = std::stoll(count);
+    } else if (keyword != "format" && keyword != "property" && keyword != "comment" &&
+               keyword != "obj_info") {
+      h.problem = "PLY header line " + std::to_string(n) + ": unknown keyword '" +
+                  keyword.substr(0, 40) + "'";
+      return h;
+    }
+  }
+  h.problem = "the PLY header has no end_header line";
+  return h;
 }
 
 struct PositionKey {
@@ -68,13 +118,27 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) {
+      if (face.mNumIndices < 3) {
         ++info.dropped_faces;
         continue;
       }
-      out.triangles.push_back({base + static_cast<int>(face.mIndices[0]),
-                               base + static_cast<int>(face.mIndices[1]),
-                               base + static_cast<int>(face.mIndices[2])});
+      bool in_range = true;
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        in_range = in_range && face.mIndices[k] < mesh->mNumVertices;
+      if (!in_range) {
+        // aiProcess_ValidateDataStructure refuses these; kept because welding would otherwise
+        // drop such a face without a word.
+        if (info.bad_face < 0) info.bad_face = static_cast<int>(out.triangles.size());
+        continue;
+      }
+      // A fan from the first vertex: exact for triangles and the convex polygons mesh files
+      // hold. (Not assimp's aiProcess_Triangulate: it aborts on some malformed faces, found by
+      // tests/fuzz/fuzz_mesh.)
+      for (unsigned k = 1; k + 1 < face.mNumIndices; ++k) {
+        out.triangles.push_back({base + static_cast<int>(face.mIndices[0]),
+                                 base + static_cast<int>(face.mIndices[k]),
+                                 base + static_cast<int>(face.mIndices[k + 1])});
+      }
     }
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c)
@@ -132,19 +196,30 @@ MeshLoadResult load_mesh(const std::filesystem::path& path, double scale,
   }
   if (!X_OM.matrix().allFinite()) return fail(path, "the pose X_OM is not finite");
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return fail(path, "no such file");
-  if (std::filesystem::is_directory(path, ec)) return fail(path, "is a directory");
+  // Checked before opening: opening a FIFO blocks, a device never ends.
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) return fail(path, "no such file");
+  if (std::filesystem::is_directory(status)) return fail(path, "is a directory");
+  if (!std::filesystem::is_regular_file(status))
+    return fail(path, "not a regular file (a device, FIFO or socket)");
+  if (std::filesystem::file_size(path, ec) > kMaxMeshBytes && !ec)
+    return fail(path, "larger than 512 MiB, the largest mesh graspkit reads");
   {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) return fail(path, "cannot open the file for reading");
   }
   if (std::filesystem::file_size(path, ec) == 0 && !ec) return fail(path, "the file is empty");
 
+  const PlyHeader ply = read_ply_header(path);
+  if (!ply.problem.empty()) return fail(path, ply.problem);
+
   Assimp::Importer importer;
-  // Ask assimp for triangles only where it can (points and lines stay as 1-2 index faces and
-  // are counted as dropped).
+  // Points and lines stay 1-2 index faces and are counted as dropped.
   const aiScene* scene =
-      importer.ReadFile(path.string(), aiProcess_JoinIdenticalVertices | aiProcess_Triangulate);
+      // Only ValidateDataStructure (it refuses out-of-range indices and absurd faces): assimp's
+      // JoinIdenticalVertices and Triangulate spun for minutes or aborted on malformed faces
+      // (found by tests/fuzz/fuzz_mesh); welding and triangulation are done here.
+      importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
   if (scene == nullptr) {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "assimp could not read it";
@@ -157,12 +232,29 @@ MeshLoadResult load_mesh(const std::filesystem::path& path, double scale,
   MeshLoadResult info;
   TriangleMesh raw;
   collect(scene, scene->mRootNode, aiMatrix4x4(), raw, info);
+  if (info.bad_face >= 0) {
+    return fail(path, "face " + std::to_string(info.bad_face) +
+                          " names a vertex index out of range (the file has " +
+                          std::to_string(info.imported_vertices) + " vertices)");
+  }
   if (raw.triangles.empty())
     return fail(path, "the file holds no triangle (" + std::to_string(info.dropped_faces) +
                           " point/line faces, " + std::to_string(info.imported_vertices) +
                           " vertices)");
-  for (const auto& p : raw.vertices_m)
-    if (!p.allFinite()) return fail(path, "a vertex coordinate is not finite");
+  for (std::size_t i = 0; i < raw.vertices_m.size(); ++i) {
+    if (!raw.vertices_m[i].allFinite())
+      return fail(path, "vertex " + std::to_string(i) + " has a coordinate that is not finite");
+  }
+  if (const auto declared = ply.faces) {
+    std::size_t faces = 0;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
+    if (static_cast<long long>(faces) < *declared) {
+      return fail(path, "the header declares " + std::to_string(*declared) + " faces but " +
+                            std::to_string(*declared - static_cast<long long>(faces)) +
+                            " were dropped on reading (a vertex index out of range, or a "
+                            "malformed face)");
+    }
+  }
 
   MeshLoadResult r;
   r.ok = true;
@@ -170,7 +262,19 @@ MeshLoadResult load_mesh(const std::filesystem::path& path, double scale,
   r.dropped_faces = info.dropped_faces;
   r.mesh_count = info.mesh_count;
   r.mesh = weld_exact(raw);
-  for (auto& p : r.mesh.vertices_m) p = X_OM * (scale * p);
+  double extent = 0.0;
+  for (auto& p : r.mesh.vertices_m) {
+    extent = std::max(extent, scale * p.cwiseAbs().maxCoeff());
+    p = X_OM * (scale * p);
+  }
+  if (!(extent <= kMaxExtentM)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "scaled by %g it reaches %.3g m from its origin; objects are at most %g m "
+                  "(check the scale: mm are 0.001)",
+                  scale, extent, kMaxExtentM);
+    return fail(path, buf);
+  }
   return r;
 }
 

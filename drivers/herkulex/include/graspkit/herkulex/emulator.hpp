@@ -10,7 +10,8 @@
 //     range overrun 0x10;
 //   - JOGs move only with torque on (0x60); the position moves linearly from where it is to the
 //     goal over the playtime (scaled by time_scale), with status_detail moving / in position;
-//     read-back positions of 0101/0201 models carry a stray bit 0x1000 (drivers must mask);
+//     read-back positions of 0101/0201 models carry stray bits 0x6000, as real ones do (drivers
+//     must mask to 10 bits); the raw temperature is a room value (0x6F, about 25 C);
 //   - torque on holds the current position; an error bit in the torque policy (overload, driver
 //     fault, voltage, temperature) releases torque and latches it until RAM 48 is cleared.
 // With wire pacing on, bytes take 10 bits / baud to arrive and to be answered, as on a UART.
@@ -20,7 +21,8 @@
 //   kCorruptChecksum its next `count` answers (0: all) carry a wrong cs1;
 //   kDelayedBytes    its answers come in two halves, `delay_s` apart;
 //   kOverload        status_error 0x10 now: torque released and latched off;
-//   kVoltageDrop     input voltage falls to `volts`, status_error 0x01: torque released.
+//   kVoltageDrop     input voltage falls to `volts`, status_error 0x01: torque released;
+//   kStatOnly        it answers STAT but no read (EEP_READ, RAM_READ): half a working line.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -44,7 +46,14 @@ struct EmulatorOptions {
   double volts = 7.4;
 };
 
-enum class FaultKind { kNoAnswer, kCorruptChecksum, kDelayedBytes, kOverload, kVoltageDrop };
+enum class FaultKind {
+  kNoAnswer,
+  kCorruptChecksum,
+  kDelayedBytes,
+  kOverload,
+  kVoltageDrop,
+  kStatOnly
+};
 const char* to_string(FaultKind kind);
 
 struct Fault {
