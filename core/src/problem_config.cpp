@@ -203,7 +203,6 @@ void read_shape(const Config& config, const YAML::Node& node, GraspProblem& prob
   }
 }
 
-}  // namespace
 
 std::vector<Eigen::Vector3d> rotation_axes(const Config& config, const YAML::Node& node) {
   const std::string path = std::string("grasp.") + kRotationAxesKey;
