@@ -25,6 +25,7 @@ find_package(fmt 9 REQUIRED CONFIG)
 find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(assimp 5.2 REQUIRED CONFIG)
 find_package(fcl 0.7 REQUIRED CONFIG)
+find_package(Qhull CONFIG REQUIRED)  # Qhull::qhull_r: the 6-D wrench hull (epsilon_spatial.cpp)
 find_path(CDD_INCLUDE_DIR cdd/cdd.h REQUIRED)
 find_library(CDD_LIBRARY cdd REQUIRED)
 

@@ -58,7 +58,7 @@ target_include_directories(graspkit_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(graspkit_core
   PUBLIC graspkit::interfaces yaml-cpp
-  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt ${CDD_LIBRARY} assimp::assimp fcl ${GRASPKIT_KINEMATICS_LIBRARIES}
+  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt ${CDD_LIBRARY} Qhull::qhull_r assimp::assimp fcl ${GRASPKIT_KINEMATICS_LIBRARIES}
           ${CMAKE_DL_LIBS}
           graspkit_warnings)
 target_compile_definitions(graspkit_core PRIVATE

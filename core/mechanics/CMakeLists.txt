@@ -23,7 +23,9 @@ add_library(graspkit_mechanics OBJECT
   src/spatial_contacts.cpp
   src/spatial_margin.cpp
   src/spatial_forces.cpp
-  src/spatial_torsion_loop.cpp)
+  src/spatial_torsion_loop.cpp
+  src/epsilon_spatial.cpp
+  src/epsilon_expanding.cpp)
 # The objects land in libgraspkit, whose API is exported whole; visibility is decided when the
 # objects are compiled, so a hidden preset at the top level must not apply here.
 set_target_properties(graspkit_mechanics PROPERTIES
@@ -37,6 +39,8 @@ target_include_directories(graspkit_mechanics PUBLIC
 # hands its link dependencies to whoever consumes the objects, so it is linked PUBLIC-ly below.
 target_include_directories(graspkit_mechanics PRIVATE ${CDD_INCLUDE_DIR})
 target_link_libraries(graspkit_mechanics PUBLIC Eigen3::Eigen ${CDD_LIBRARY})
+# qhull (reentrant C library) likewise: only epsilon_spatial.cpp includes it.
+target_link_libraries(graspkit_mechanics PUBLIC Qhull::qhull_r)
 if(TARGET graspkit_warnings)
   target_link_libraries(graspkit_mechanics PRIVATE graspkit_warnings)
 endif()

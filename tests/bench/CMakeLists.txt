@@ -42,3 +42,11 @@ add_dependencies(bench_compare graspkit_fixed graspkit_pinv_polygon graspkit_exa
                  graspkit_ipopt_max_psi graspkit_nlopt_max_psi graspkit_contact_margin
                  graspkit_ferrari_canny graspkit_monte_carlo_contact graspkit_ik_analytic)
 add_test(NAME bench.compare_smoke COMMAND bench_compare --benchmark_min_time=0.001)
+
+# The spatial indices (issue 18): 6-D epsilon, spatial monte_carlo_contact on the YCB scans.
+add_executable(bench_spatial_index bench_spatial_index.cpp)
+target_compile_definitions(bench_spatial_index PRIVATE
+  GRASPKIT_OBJECTS_DIR="${PROJECT_SOURCE_DIR}/../shared/objects")
+target_link_libraries(bench_spatial_index PRIVATE graspkit::core benchmark::benchmark graspkit_warnings)
+add_test(NAME bench.spatial_index_smoke COMMAND bench_spatial_index --benchmark_min_time=0.001
+         --benchmark_filter=-BM_SpatialMonteCarlo_Ycb/[cmp])

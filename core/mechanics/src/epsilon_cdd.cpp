@@ -47,7 +47,9 @@ EpsilonResult epsilon_l1(std::span<const Eigen::Vector2d> p_OC,
     const Eigen::Vector2d t(-n.y(), n.x());
     for (int k = 0; k < edges; ++k) {
       const double a = -half + 2.0 * half * k / (edges - 1);
-      const Eigen::Vector2d f = std::cos(a) * n + std::sin(a) * t;
+      const Eigen::Vector2d f = params.unit_normal
+                                    ? Eigen::Vector2d(n + std::tan(a) * t)
+                                    : Eigen::Vector2d(std::cos(a) * n + std::sin(a) * t);
       const double tau = p_OC[i].x() * f.y() - p_OC[i].y() * f.x();
       dd_set_d(V->matrix[row][0], 1.0);
       dd_set_d(V->matrix[row][1], f.x());

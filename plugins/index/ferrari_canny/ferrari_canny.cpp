@@ -1,45 +1,71 @@
-// IndexEvaluator `ferrari_canny`: the L1 epsilon quality of Ferrari and Canny in the planar
-// wrench space (f_x, f_y, tau / rho) (mechanics/epsilon_quality.hpp; docs/indices.md). It depends
-// on the contacts only, not on the planned forces.
+// IndexEvaluator `ferrari_canny`: the L1 epsilon quality of Ferrari and Canny. Planar problems:
+// the wrench space (f_x, f_y, tau / rho) (mechanics/epsilon_quality.hpp); spatial problems: the
+// 6-D wrench space (f, tau / rho) with soft-finger torsion wrenches when grasp.torsion is soft
+// (mechanics/epsilon_spatial.hpp). docs/indices.md. It depends on the contacts and, for the
+// torsion lever only, on the planned normal forces.
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "graspkit/mechanics/epsilon_quality.hpp"
+#include "graspkit/mechanics/epsilon_spatial.hpp"
 #include "graspkit/mechanics/force_closure.hpp"
+#include "graspkit/mechanics/spatial_contacts.hpp"
 #include "graspkit/plugin.hpp"
 
 namespace graspkit::plugins {
 namespace {
+
+constexpr int kPlanarDefaultEdges = 2;
+constexpr int kSpatialDefaultEdges = 8;
 
 class FerrariCanny final : public IndexEvaluator {
  public:
   static constexpr ParamDecl kParams[] = {
       {.name = "cone_edges",
        .type = ParamType::kInt,
-       .default_yaml = "2",
-       .min = 2,
+       .default_yaml = "0",
+       .min = 0,
        .max = 32,
-       .doc = "unit force directions per friction cone, evenly spaced in angle over the cone (2: "
-              "its two edges; more approach the |f| <= 1 arc)"},
+       .doc = "force directions per friction cone. Planar: evenly spaced in angle over the cone "
+              "(2: its two edges; more approach the arc), >= 2; spatial: evenly spaced around "
+              "the cone's axis, >= 3; 0: 2 planar, 8 spatial"},
       {.name = "torque_scale",
        .type = ParamType::kDouble,
        .default_yaml = "0",
        .unit = "m",
        .min = 0.0,
        .max = 100.0,
-       .doc = "rho of tau / rho; 0: the largest distance from O_obj to a cross-section vertex "
-              "(or to a contact when there is no cross-section)"},
+       .doc = "rho of tau / rho; 0: the largest distance from O_obj to the object (planar: to a "
+              "cross-section vertex, or to a contact when there is no cross-section; spatial: "
+              "to the surface, i.e. to a mesh or prism vertex)"},
+      {.name = "force_normalization",
+       .type = ParamType::kString,
+       .default_yaml = "unit_force",
+       .choices = "unit_force|unit_normal",
+       .doc = "unit_force: each cone edge a unit force (Ferrari-Canny's |f_i| <= 1); "
+              "unit_normal: edges with a unit normal component, n_hat + mu t_hat (GraspIt!, "
+              "Dex-Net)"},
   };
 
   explicit FerrariCanny(const Params& params)
       : edges_(static_cast<int>(params.get_int("cone_edges"))),
-        rho_(params.get_double("torque_scale")) {}
+        rho_(params.get_double("torque_scale")),
+        unit_normal_(params.get_string("force_normalization") == "unit_normal") {
+    if (edges_ == 1) throw ParamError("cone_edges", "must be 0 (default) or >= 2");
+  }
 
   IndexReport evaluate(const GraspProblem& problem, const ContactSet& contacts,
-                       const ForcePlan&) override {
+                       const ForcePlan& forces) override {
+    return problem.model == GraspModel::kSpatial ? evaluate_spatial(problem, contacts, forces)
+                                                 : evaluate_planar(problem, contacts);
+  }
+
+ private:
+  IndexReport evaluate_planar(const GraspProblem& problem, const ContactSet& contacts) const {
     IndexReport report;
     report.primary = "epsilon_l1";
+    const int edges = edges_ == 0 ? kPlanarDefaultEdges : edges_;
     std::vector<Eigen::Vector2d> p, n;
     for (std::size_t i = 0; i < contacts.contacts.size(); ++i) {
       const Contact& c = contacts.contacts[i];
@@ -63,8 +89,9 @@ class FerrariCanny final : public IndexEvaluator {
     }
     mechanics::EpsilonParams params;
     params.friction_coefficient = problem.friction;
-    params.cone_edges = edges_;
+    params.cone_edges = edges;
     params.torque_scale_m = rho;
+    params.unit_normal = unit_normal_;
     const mechanics::EpsilonResult r = mechanics::epsilon_l1(p, n, params);
     if (!r.ok) {
       report.status = StageStatus::kFailed;
@@ -74,14 +101,92 @@ class FerrariCanny final : public IndexEvaluator {
     report.scalars["epsilon_l1"] = r.epsilon;
     report.scalars["torque_scale_m"] = rho;
     report.scalars["hull_facets"] = r.facets;
-    report.scalars["cone_edges"] = edges_;
+    report.scalars["cone_edges"] = edges;
     report.scalars["force_closure"] = mechanics::force_closure(p, n, problem.friction) ? 1.0 : 0.0;
     return report;
   }
 
- private:
+  // The largest distance from O_obj to the object's surface: the farthest point of a polytope
+  // (a prism, each triangle of a mesh) from a point is one of its vertices.
+  static double surface_radius(const GraspProblem& problem) {
+    double rho = 0.0;
+    for (const auto& v : problem.mesh.vertices_O_m) rho = std::max(rho, v.norm());
+    if (problem.mesh.vertices_O_m.empty()) {
+      for (const auto& v : problem.prism.polygon_O_m) {
+        rho =
+            std::max({rho, v.norm(), Eigen::Vector3d(v.x(), v.y(), problem.prism.height_m).norm()});
+      }
+    }
+    return rho;
+  }
+
+  IndexReport evaluate_spatial(const GraspProblem& problem, const ContactSet& contacts,
+                               const ForcePlan& forces) const {
+    IndexReport report;
+    report.primary = "epsilon_l1";
+    const int edges = edges_ == 0 ? kSpatialDefaultEdges : edges_;
+    if (edges < 3) {
+      report.status = StageStatus::kInfeasible;
+      report.reason = "ferrari_canny on a spatial problem needs cone_edges >= 3 (or 0: 8)";
+      return report;
+    }
+    const std::size_t k = contacts.contacts.size();
+    std::vector<Eigen::Vector3d> p, n;
+    for (const Contact& c : contacts.contacts) {
+      p.push_back(c.p_OC);
+      n.push_back(c.n_hat_O);
+    }
+    double rho = rho_;
+    if (rho == 0.0) {
+      rho = surface_radius(problem);
+      for (const auto& q : p) rho = std::max(rho, q.norm());
+      if (!(rho > 0.0)) rho = 1.0;
+    }
+    // Soft torsion: the lever at the depth the planned normal force presses the fingertip
+    // (dr_i = sqrt(n_i / k_e)); without a usable plan, at f_max (the largest lever the problem
+    // allows), so that the index ranks contacts before forces exist.
+    std::vector<double> levers;
+    bool from_plan = false;
+    if (problem.torsion == TorsionModel::kSoft) {
+      from_plan = forces.status == StageStatus::kOk && forces.normal_n.size() == k &&
+                  std::all_of(forces.normal_n.begin(), forces.normal_n.end(),
+                              [](double f) { return std::isfinite(f) && f >= 0.0; });
+      const double k_e = problem.fingertip.stiffness_n_per_m2;
+      for (std::size_t i = 0; i < k; ++i) {
+        const double f = from_plan ? forces.normal_n[i] : problem.f_max_n;
+        levers.push_back(
+            mechanics::torsion_lever_m(problem.fingertip.radius_m, std::sqrt(f / k_e)));
+      }
+    }
+    mechanics::SpatialEpsilonParams params;
+    params.friction_coefficient = problem.friction;
+    params.cone_edges = edges;
+    params.torque_scale_m = rho;
+    params.normalization = unit_normal_ ? mechanics::ForceNormalization::kUnitNormal
+                                        : mechanics::ForceNormalization::kUnitForce;
+    const mechanics::SpatialEpsilonResult r = mechanics::epsilon_l1_spatial(p, n, levers, params);
+    if (!r.ok) {
+      report.status = StageStatus::kFailed;
+      report.reason = "ferrari_canny: " + r.reason;
+      return report;
+    }
+    report.scalars["epsilon_l1"] = r.epsilon;
+    report.scalars["torque_scale_m"] = rho;
+    report.scalars["hull_facets"] = r.facets;
+    report.scalars["cone_edges"] = edges;
+    report.scalars["wrenches"] = r.wrenches;
+    report.scalars["force_closure"] = r.epsilon > 0.0 ? 1.0 : 0.0;
+    report.scalars["torsion"] = levers.empty() ? 0.0 : 1.0;
+    if (!levers.empty()) {
+      report.scalars["torsion_lever_from_plan"] = from_plan ? 1.0 : 0.0;
+      report.per_contact["torsion_lever_m"] = levers;
+    }
+    return report;
+  }
+
   int edges_;
   double rho_;
+  bool unit_normal_;
 };
 
 }  // namespace
@@ -90,4 +195,5 @@ class FerrariCanny final : public IndexEvaluator {
 GRASPKIT_PLUGIN_LIBRARY(GRASPKIT_CLASS(
     graspkit::plugins::FerrariCanny, graspkit::IndexEvaluator, "ferrari_canny",
     "L1 epsilon quality (Ferrari-Canny): largest origin-centred ball in the hull of the contact "
-    "wrenches (f_x, f_y, tau / rho)"))
+    "wrenches ((f_x, f_y, tau / rho) planar; (f, tau / rho) in 6-D for spatial problems, with "
+    "soft-finger torsion)"))

@@ -3,6 +3,9 @@
 graspkit_add_gtest(contacts_mechanics_test
   SOURCES force_closure_test.cpp epsilon_test.cpp candidates_box_test.cpp
   LIBS graspkit_mechanics)
+graspkit_add_gtest(contacts_epsilon_spatial_test
+  SOURCES epsilon_spatial_test.cpp
+  LIBS graspkit_mechanics)
 graspkit_add_gtest(contacts_pose_error_test
   SOURCES pose_error_contact_test.cpp
   LIBS graspkit_mechanics)
@@ -12,3 +15,7 @@ graspkit_add_gtest(contacts_selection_test
 add_dependencies(contacts_selection_test graspkit_fixed graspkit_pinv_polygon
                  graspkit_contact_margin graspkit_ik_analytic graspkit_force_closure
                  graspkit_box_model graspkit_monte_carlo_contact graspkit_ferrari_canny)
+graspkit_add_gtest(contacts_index_spatial_test
+  SOURCES index_plugins_spatial_test.cpp
+  LIBS graspkit::core)
+add_dependencies(contacts_index_spatial_test graspkit_monte_carlo_contact graspkit_ferrari_canny)

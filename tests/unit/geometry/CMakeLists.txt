@@ -16,6 +16,10 @@ graspkit_add_gtest(geometry_collision_test
 graspkit_add_gtest(geometry_ycb_test
   SOURCES ycb_mesh_test.cpp
   LIBS graspkit_geometry)
-foreach(_t geometry_mesh_test geometry_slice_test geometry_collision_test geometry_ycb_test)
+graspkit_add_gtest(geometry_sphere_reach_test
+  SOURCES sphere_reach_test.cpp spatial_pose_error_test.cpp
+  LIBS graspkit_geometry)
+foreach(_t geometry_mesh_test geometry_slice_test geometry_collision_test geometry_ycb_test
+        geometry_sphere_reach_test)
   target_compile_definitions(${_t} PRIVATE ${_geometry_defs})
 endforeach()

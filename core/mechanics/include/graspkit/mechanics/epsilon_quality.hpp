@@ -23,6 +23,9 @@ struct EpsilonParams {
   double friction_coefficient = 0.5;
   int cone_edges = 2;         // per contact, >= 2
   double torque_scale_m = 0;  // rho, > 0
+  // false: unit-magnitude edges (above); true: unit normal component, each edge divided by the
+  // cosine of its angle from n_hat (GraspIt!/Dex-Net's n_hat +- mu t_hat for 2 edges).
+  bool unit_normal = false;
 };
 
 struct EpsilonResult {
