@@ -153,6 +153,7 @@ SpatialEpsilonResult epsilon_l1_spatial(std::span<const Eigen::Vector3d> p_OC,
       spatial_epsilon_wrenches(p_OC, n_hat, torsion_lever_m, params);
   out.wrenches = static_cast<int>(W.cols());
   out.ok = true;
+  out.method_used = params.method;
   // An origin strictly inside needs the wrenches to span R^6 linearly and affinely (not all on
   // one hyperplane, which would miss the origin); otherwise the hull is flat (qhull would stop
   // at a flat initial simplex) and no ball fits: epsilon 0, no facets. Ranks from the 6 x 6

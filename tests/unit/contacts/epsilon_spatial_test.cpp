@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <vector>
 
+#include "../../support/sanitizer.hpp"
 #include "graspkit/mechanics/epsilon_spatial.hpp"
 
 namespace graspkit::mechanics {
@@ -32,7 +34,7 @@ Grasp triangle() {
 
 Grasp tetrahedron() {
   Grasp g;
-  for (const V d : {V(1, 1, 1), V(1, -1, -1), V(-1, 1, -1), V(-1, -1, 1)}) {
+  for (const V& d : {V(1, 1, 1), V(1, -1, -1), V(-1, 1, -1), V(-1, -1, 1)}) {
     g.p.push_back(0.04 * d / std::sqrt(3.0));
     g.n.push_back(-d / std::sqrt(3.0));
   }
@@ -128,6 +130,39 @@ TEST(EpsilonSpatial, ZeroWithoutForceClosure) {
     ASSERT_TRUE(r.ok) << name << ": " << r.reason;
     EXPECT_EQ(r.epsilon, 0.0) << name;
   }
+}
+
+// The two methods (expanding polytope, qhull's full hull) on seeded random grasps: 2 to 5
+// contacts roughly around a 30 mm sphere, normals tilted up to ~17 deg off the centre, random
+// friction, levers and normalization; about half are force closure.
+TEST(EpsilonSpatial, ExpandingPolytopeAgreesWithTheFullHull) {
+  const int cases = test::kSanitized ? 60 : 240;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int closed = 0, fell_back = 0;
+  for (int c = 0; c < cases; ++c) {
+    Grasp g;
+    std::vector<double> levers;
+    for (int i = 0; i < 2 + c % 4; ++i) {
+      const V d = V(u(rng), u(rng), u(rng)).normalized();
+      g.p.push_back(0.03 * d + 0.005 * V(u(rng), u(rng), u(rng)));
+      g.n.push_back((-d + 0.3 * V(u(rng), u(rng), u(rng))).normalized());
+      levers.push_back(0.005 * (1 + u(rng)));
+    }
+    if (c % 3 == 0) levers.clear();
+    SpatialEpsilonParams params{0.2 + 0.4 * (1 + u(rng)), 8, 0.04, c % 2 ? kForce : kNormal};
+    const SpatialEpsilonResult fast = epsilon_l1_spatial(g.p, g.n, levers, params);
+    params.method = EpsilonMethod::kFullHull;
+    const SpatialEpsilonResult hull = epsilon_l1_spatial(g.p, g.n, levers, params);
+    ASSERT_TRUE(fast.ok && hull.ok) << c << ": " << fast.reason << hull.reason;
+    EXPECT_EQ(hull.method_used, EpsilonMethod::kFullHull);
+    EXPECT_NEAR(fast.epsilon, hull.epsilon, 1e-10) << c;
+    closed += hull.epsilon > 0.0;
+    fell_back += fast.method_used == EpsilonMethod::kFullHull;
+  }
+  EXPECT_GT(closed, cases / 4);
+  EXPECT_LT(closed, 3 * cases / 4);
+  EXPECT_LT(fell_back, cases / 20);  // the fallback is for rare degeneracies
 }
 
 TEST(EpsilonSpatial, RejectsBadInput) {

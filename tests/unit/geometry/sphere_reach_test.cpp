@@ -10,6 +10,7 @@
 #include <limits>
 #include <random>
 
+#include "../../support/sanitizer.hpp"
 #include "graspkit/geometry/collision.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/geometry/sphere_reach.hpp"
@@ -135,7 +136,7 @@ TEST(SphereReach, YcbScansMatchBruteForceAndFcl) {
     std::uniform_int_distribution<std::size_t> vertex(0, mesh.vertices_m.size() - 1);
     std::uniform_real_distribution<double> offset(-0.015, 0.015), r(0.002, 0.015);
     int inside = 0, kept = 0;
-    const int n = 250;
+    const int n = test::kSanitized ? 80 : 250;  // brute force: n x 16384 triangles
     for (int k = 0; k < n; ++k) {
       const V3 p = mesh.vertices_m[vertex(rng)] + V3(offset(rng), offset(rng), offset(rng));
       const double radius = r(rng);
