@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -70,8 +71,8 @@ void BM_EpsilonPlanar(benchmark::State& state) {
 BENCHMARK(BM_EpsilonPlanar)->Unit(benchmark::kMicrosecond);
 
 // A YCB scan centred on its bounding box (O_obj at the centre), and three fingertips pressed
-// 2 mm deep at the vertices farthest along three horizontal directions 120 deg apart, normals
-// from the adjacent faces (area-weighted).
+// 2 mm deep at the vertices nearest the centre in three 120 deg sectors about z, normals from the
+// adjacent faces (area-weighted).
 struct YcbGrasp {
   gg::TriangleMesh mesh;
   std::vector<V3> p_OR;
@@ -97,12 +98,18 @@ const YcbGrasp* ycb_grasp(const std::string& file) {
     const V3 area_normal = (b - a).cross(c - a);
     for (int k = 0; k < 3; ++k) normal[t[k]] += area_normal;
   }
+  // In each 120 deg sector about z, the vertex nearest the centre: a grasp around the waist.
   for (int k = 0; k < 3; ++k) {
-    const double a = 2.0 * std::numbers::pi * k / 3.0;
-    const V3 d(std::cos(a), std::sin(a), 0.0);
     std::size_t best = 0;
+    double best_distance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < slot->mesh.vertices_m.size(); ++i) {
-      if (slot->mesh.vertices_m[i].dot(d) > slot->mesh.vertices_m[best].dot(d)) best = i;
+      const V3& v = slot->mesh.vertices_m[i];
+      const double a = std::atan2(v.y(), v.x()) + std::numbers::pi;  // [0, 2 pi]
+      if (static_cast<int>(a / (2.0 * std::numbers::pi / 3.0)) % 3 != k) continue;
+      if (v.norm() < best_distance) {
+        best_distance = v.norm();
+        best = i;
+      }
     }
     const V3 n_hat = -normal[best].normalized();  // into the object
     slot->p_OR.push_back(slot->mesh.vertices_m[best] - (0.012 - 0.002) * n_hat);

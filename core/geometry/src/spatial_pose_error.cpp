@@ -1,6 +1,8 @@
 #include "graspkit/geometry/spatial_pose_error.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace graspkit::geometry {
@@ -48,6 +50,58 @@ Eigen::Matrix3d rotation_transpose(const Eigen::Vector3d& w) {
   return Eigen::AngleAxisd(-angle, w / angle).toRotationMatrix();
 }
 
+// Surface points closer than r to earlier centres of a finger: a later centre within r of one of
+// them keeps contact without a search (the distance to the surface is at most that to the point).
+class WitnessCache {
+ public:
+  bool near(const Eigen::Vector3d& y, double radius_m) const {
+    const double r2 = radius_m * radius_m;
+    for (int k = 0; k < count_; ++k) {
+      if ((points_[k] - y).squaredNorm() < r2) return true;
+    }
+    return false;
+  }
+  void add(const Eigen::Vector3d& q) {
+    points_[next_] = q;
+    next_ = (next_ + 1) % kSize;
+    count_ = std::min(count_ + 1, kSize);
+  }
+
+ private:
+  static constexpr int kSize = 8;
+  std::array<Eigen::Vector3d, kSize> points_;
+  int count_ = 0;
+  int next_ = 0;
+};
+
+// Inside or outside, for centres with no surface within r. Such a centre's open r-ball holds no
+// surface point, so every point in it is on the centre's side (the segment between them stays in
+// the ball and crosses nothing): a later centre within r of a remembered one takes its side
+// without a ray. A finger's centres stay in a ball a few r across, so a few remembered centres
+// answer most of them. Exact, and the same answers as SphereReach::inside alone.
+class SideCache {
+ public:
+  bool inside(const SphereReach& solid, const Eigen::Vector3d& y, double radius_m) {
+    const double r2 = radius_m * radius_m;
+    for (int k = 0; k < count_; ++k) {
+      if ((centres_[k] - y).squaredNorm() < r2) return inside_[k];
+    }
+    const bool in = solid.inside(y);
+    centres_[next_] = y;
+    inside_[next_] = in;
+    next_ = (next_ + 1) % kSize;
+    count_ = std::min(count_ + 1, kSize);
+    return in;
+  }
+
+ private:
+  static constexpr int kSize = 16;
+  std::array<Eigen::Vector3d, kSize> centres_;
+  std::array<bool, kSize> inside_{};
+  int count_ = 0;
+  int next_ = 0;
+};
+
 }  // namespace
 
 double SpatialMonteCarloResult::standard_error() const noexcept {
@@ -67,6 +121,18 @@ std::uint32_t spatial_fingers_in_contact(const SphereReach& solid,
   return mask;
 }
 
+std::vector<SpatialPoseError> spatial_pose_error_samples(const SpatialMonteCarloParams& params) {
+  std::vector<SpatialPoseError> out;
+  SplitMix64 rng{params.seed};
+  for (std::uint64_t k = 0; k < params.samples; ++k) {
+    SpatialPoseError e;
+    e.p_obj = draw_in_ball(rng, params.max_translation_m, params);
+    e.rotation_vector = draw_in_ball(rng, params.phi_rad, params);
+    out.push_back(e);
+  }
+  return out;
+}
+
 SpatialMonteCarloResult spatial_monte_carlo_contact(const SphereReach& solid,
                                                     std::span<const Eigen::Vector3d> p_OR,
                                                     double radius_m,
@@ -78,6 +144,9 @@ SpatialMonteCarloResult spatial_monte_carlo_contact(const SphereReach& solid,
   // Each finger remembers the last triangle that answered yes: consecutive samples put its centre
   // near the same patch, so the first test usually decides (the answer does not depend on it).
   std::vector<std::int32_t> hints(fingers, -1);
+  std::vector<SideCache> sides(fingers);
+  std::vector<WitnessCache> witnesses(fingers);
+  Eigen::Vector3d found;
   SplitMix64 rng{params.seed};
   for (std::uint64_t k = 0; k < params.samples; ++k) {
     SpatialPoseError e;
@@ -86,7 +155,14 @@ SpatialMonteCarloResult spatial_monte_carlo_contact(const SphereReach& solid,
     const Eigen::Matrix3d Rt = rotation_transpose(e.rotation_vector);
     std::uint32_t mask = 0;
     for (std::size_t i = 0; i < fingers; ++i) {
-      if (solid.reaches(Rt * (p_OR[i] - e.p_obj), radius_m, &hints[i])) {
+      const Eigen::Vector3d y = Rt * (p_OR[i] - e.p_obj);
+      bool kept = witnesses[i].near(y, radius_m);
+      if (!kept && solid.surface_within(y, radius_m, &hints[i], &found)) {
+        witnesses[i].add(found);
+        kept = true;
+      }
+      if (!kept) kept = sides[i].inside(solid, y, radius_m);
+      if (kept) {
         mask |= 1u << i;
         ++out.kept_finger[i];
       }

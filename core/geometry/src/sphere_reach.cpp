@@ -94,46 +94,47 @@ void SphereReach::build(std::vector<std::int32_t>& order,
   build(order, centroids, mid, end, left + 1);
 }
 
-double SphereReach::squared_distance_to_triangle(const Eigen::Vector3d& p,
-                                                 std::size_t index) const noexcept {
+Eigen::Vector3d SphereReach::nearest_point_of_triangle(const Eigen::Vector3d& p,
+                                                       std::size_t index) const noexcept {
   // Ericson, Real-Time Collision Detection, 5.1.5 (closest point by Voronoi regions).
   const Triangle& t = tris_[index];
   const Eigen::Vector3d ap = p - t.a;
   const double d1 = t.ab.dot(ap), d2 = t.ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return ap.squaredNorm();
+  if (d1 <= 0.0 && d2 <= 0.0) return t.a;
   const Eigen::Vector3d bp = ap - t.ab;
   const double d3 = t.ab.dot(bp), d4 = t.ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return bp.squaredNorm();
+  if (d3 >= 0.0 && d4 <= d3) return t.a + t.ab;
   const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
-    const double v = d1 / (d1 - d3);
-    return (ap - v * t.ab).squaredNorm();
-  }
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return t.a + (d1 / (d1 - d3)) * t.ab;
   const Eigen::Vector3d cp = ap - t.ac;
   const double d5 = t.ab.dot(cp), d6 = t.ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return cp.squaredNorm();
+  if (d6 >= 0.0 && d5 <= d6) return t.a + t.ac;
   const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
-    const double w = d2 / (d2 - d6);
-    return (ap - w * t.ac).squaredNorm();
-  }
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return t.a + (d2 / (d2 - d6)) * t.ac;
   const double va = d3 * d6 - d5 * d4;
   if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
     const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return (bp - w * (t.ac - t.ab)).squaredNorm();
+    return t.a + t.ab + w * (t.ac - t.ab);
   }
   const double denom = 1.0 / (va + vb + vc);
-  const double v = vb * denom, w = vc * denom;
-  return (ap - v * t.ab - w * t.ac).squaredNorm();
+  return t.a + (vb * denom) * t.ab + (vc * denom) * t.ac;
 }
 
-bool SphereReach::surface_within(const Eigen::Vector3d& c, double radius_m,
-                                 std::int32_t* hint) const noexcept {
+double SphereReach::squared_distance_to_triangle(const Eigen::Vector3d& p,
+                                                 std::size_t index) const noexcept {
+  return (p - nearest_point_of_triangle(p, index)).squaredNorm();
+}
+
+bool SphereReach::surface_within(const Eigen::Vector3d& c, double radius_m, std::int32_t* hint,
+                                 Eigen::Vector3d* witness) const noexcept {
   if (nodes_.empty()) return false;
   const double r2 = radius_m * radius_m;
-  if (hint && *hint >= 0 && static_cast<std::size_t>(*hint) < tris_.size() &&
-      squared_distance_to_triangle(c, static_cast<std::size_t>(*hint)) < r2) {
-    return true;
+  if (hint && *hint >= 0 && static_cast<std::size_t>(*hint) < tris_.size()) {
+    const Eigen::Vector3d q = nearest_point_of_triangle(c, static_cast<std::size_t>(*hint));
+    if ((c - q).squaredNorm() < r2) {
+      if (witness) *witness = q;
+      return true;
+    }
   }
   // Depth first, nearer child first; a box farther than r cannot hold a triangle within r.
   std::int32_t stack[kStackSize];
@@ -144,8 +145,10 @@ bool SphereReach::surface_within(const Eigen::Vector3d& c, double radius_m,
     const Node& node = nodes_[stack[--top]];
     if (node.count > 0) {
       for (std::int32_t i = node.first; i < node.first + node.count; ++i) {
-        if (squared_distance_to_triangle(c, static_cast<std::size_t>(i)) < r2) {
+        const Eigen::Vector3d q = nearest_point_of_triangle(c, static_cast<std::size_t>(i));
+        if ((c - q).squaredNorm() < r2) {
           if (hint) *hint = i;
+          if (witness) *witness = q;
           return true;
         }
       }

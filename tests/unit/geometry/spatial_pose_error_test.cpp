@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <filesystem>
 
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/geometry/spatial_pose_error.hpp"
@@ -46,6 +47,47 @@ TEST(SpatialPoseError, SameSeedSameResultOtherSeedOther) {
   const auto g1 = spatial_monte_carlo_contact(solid, centres(0.002), kR, p);
   const auto g2 = spatial_monte_carlo_contact(solid, centres(0.002), kR, p);
   EXPECT_EQ(g1.kept_finger, g2.kept_finger);
+}
+
+// The sampler's caches (surface points found within r, centres whose side a ray decided) change
+// no answer: the counts equal the plain per-sample test on the same samples, on a prism and on a
+// non-convex scan (the mug, when the YCB folder is there; its handle makes inside/outside matter).
+TEST(SpatialPoseError, CachesChangeNoAnswer) {
+  SpatialMonteCarloParams p;
+  p.samples = 3000;
+  p.max_translation_m = 0.006;
+  p.phi_rad = 0.35;
+  auto check = [&](const SphereReach& solid, const std::vector<V3>& centres, double r) {
+    const auto fast = spatial_monte_carlo_contact(solid, centres, r, p);
+    std::uint64_t kept = 0;
+    std::vector<std::uint64_t> finger(centres.size(), 0);
+    for (const SpatialPoseError& e : spatial_pose_error_samples(p)) {
+      const std::uint32_t mask = spatial_fingers_in_contact(solid, centres, r, e);
+      kept += mask == (1u << centres.size()) - 1;
+      for (std::size_t i = 0; i < centres.size(); ++i) finger[i] += (mask >> i) & 1u;
+    }
+    EXPECT_EQ(fast.kept, kept);
+    EXPECT_EQ(fast.kept_finger, finger);
+    return fast;
+  };
+  const auto cube_result = check(SphereReach(cube()), centres(0.002), kR);
+  EXPECT_GT(cube_result.kept, 0u);
+  EXPECT_LT(cube_result.kept, p.samples);
+  const std::filesystem::path mug = std::filesystem::path(GRASPKIT_OBJECTS_DIR) / "mug.obj";
+  if (!std::filesystem::exists(mug)) GTEST_SKIP() << "no " << mug << ": the prism case ran";
+  const MeshLoadResult loaded = load_mesh(mug);
+  ASSERT_TRUE(loaded.ok) << loaded.message;
+  const TriangleMesh mesh = clean_mesh(loaded.mesh);
+  // Fingertip centres at mesh vertices (half of each sphere inside) and 5 mm off them: samples
+  // put centres inside the wall, the handle and the cup's hollow.
+  std::vector<V3> c;
+  for (std::size_t k :
+       {std::size_t{10}, mesh.vertices_m.size() / 3, 2 * mesh.vertices_m.size() / 3}) {
+    c.push_back(mesh.vertices_m[k] + V3(0.005, 0.0, 0.0));
+  }
+  const auto mug_result = check(SphereReach(mesh), c, 0.008);
+  EXPECT_GT(mug_result.kept_finger[0], 0u);
+  EXPECT_LT(mug_result.kept, p.samples);
 }
 
 // No pose error: pressed fingertips keep contact in every sample, fingertips that stop short

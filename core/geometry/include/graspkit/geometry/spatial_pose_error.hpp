@@ -51,7 +51,14 @@ struct SpatialMonteCarloResult {
                                                        double radius_m,
                                                        const SpatialPoseError& error) noexcept;
 
+// The pose errors spatial_monte_carlo_contact draws for these parameters, in order (tests).
+[[nodiscard]] std::vector<SpatialPoseError> spatial_pose_error_samples(
+    const SpatialMonteCarloParams& params);
+
 // Deterministic for a seed (splitmix64, the same numbers on every platform). At most 32 fingers.
+// Per finger it remembers surface points found closer than r and centres whose side (inside or
+// outside) a ray decided; both answer later samples exactly (see the .cpp), so the counts equal
+// spatial_fingers_in_contact's on spatial_pose_error_samples.
 [[nodiscard]] SpatialMonteCarloResult spatial_monte_carlo_contact(
     const SphereReach& solid, std::span<const Eigen::Vector3d> p_OR, double radius_m,
     const SpatialMonteCarloParams& params);

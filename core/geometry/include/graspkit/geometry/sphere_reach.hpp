@@ -34,15 +34,20 @@ class SphereReach {
   [[nodiscard]] bool reaches(const Eigen::Vector3d& c, double radius_m,
                              std::int32_t* hint = nullptr) const noexcept;
 
-  // Is there a triangle closer than r (the surface part of the test)?
+  // Is there a triangle closer than r (the surface part of the test)? When there is and `witness`
+  // is given, it receives the point of that triangle nearest c: a surface point closer than r.
   [[nodiscard]] bool surface_within(const Eigen::Vector3d& c, double radius_m,
-                                    std::int32_t* hint = nullptr) const noexcept;
+                                    std::int32_t* hint = nullptr,
+                                    Eigen::Vector3d* witness = nullptr) const noexcept;
   // Ray parity: is c inside the closed surface?
   [[nodiscard]] bool inside(const Eigen::Vector3d& c) const noexcept;
 
-  // Exact squared distance from c to triangle t (tests compare it with brute force).
+  // Exact squared distance from c to triangle t (tests compare it with brute force), and the
+  // nearest point of t.
   [[nodiscard]] double squared_distance_to_triangle(const Eigen::Vector3d& c,
                                                     std::size_t t) const noexcept;
+  [[nodiscard]] Eigen::Vector3d nearest_point_of_triangle(const Eigen::Vector3d& c,
+                                                          std::size_t t) const noexcept;
 
  private:
   struct Triangle {
