@@ -1,6 +1,6 @@
 #include "graspkit/mechanics/edge_candidates.hpp"
 
-#include <fmt/format.h>
+#include <cstdio>
 
 #include <algorithm>
 #include <cmath>
@@ -57,10 +57,15 @@ std::vector<EdgeCandidate> sample_edge_candidates(std::span<const Eigen::Vector2
   }
   if (!std::isfinite(total) ||
       (sampling.max_candidates > 0 && total > static_cast<double>(sampling.max_candidates))) {
-    return fail(fmt::format(
-        "spacing {:g} m along a perimeter of {:.4g} m gives {:.3g} candidate contacts, more than "
-        "max_candidates = {} (is the polygon in metres? else raise spacing or max_candidates)",
-        sampling.spacing_m, perimeter, total, sampling.max_candidates));
+    // printf-style: the mechanics objects are linked into tests without fmt.
+    char why[320];
+    std::snprintf(why, sizeof why,
+                  "spacing %g m along a perimeter of %.4g m gives %.3g candidate contacts, more "
+                  "than max_candidates = %lld (is the polygon in metres? else raise spacing or "
+                  "max_candidates)",
+                  sampling.spacing_m, perimeter, total,
+                  static_cast<long long>(sampling.max_candidates));
+    return fail(why);
   }
   out.reserve(static_cast<std::size_t>(total));
   for (int e = 0; e < n; ++e) {
