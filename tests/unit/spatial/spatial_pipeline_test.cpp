@@ -152,8 +152,9 @@ TEST(SpatialPipeline, BadSpatialConfigsAreErrorsNamingTheKey) {
               HasSubstr("grasp.gravity: applies to grasp.model: spatial only"));
   EXPECT_THAT(error_of(kSpatial, {"grasp.rotation_axes=[w]"}), HasSubstr("grasp.rotation_axes[0]"));
   EXPECT_THAT(error_of(kSpatial, {"grasp.torsion=hard"}), HasSubstr("grasp.torsion"));
-  EXPECT_THAT(error_of(kSpatial, {"object={mass: 0.1}"}),
-              HasSubstr("a spatial problem needs a solid"));
+  // A mass needs a shape for every model; without a mass a spatial problem still needs a solid.
+  EXPECT_THAT(error_of(kSpatial, {"object={mass: 0.1}"}), HasSubstr("object.prism or object.mesh"));
+  EXPECT_THAT(error_of(kSpatial, {"object=null"}), HasSubstr("a spatial problem needs a solid"));
   const std::string open_mesh =
       std::string(GRASPKIT_SOURCE_DIR) + "/tests/fixtures/meshes/open_box.obj";
   EXPECT_THAT(error_of(kSpatial, {"object={mass: 0.1, mesh: {file: " + open_mesh + "}}"}),
