@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -84,6 +85,26 @@ void fill_spatial_force_plan(const GraspProblem& problem, const mechanics::Spati
   plan.diagnostics["cone_violation_n"] = std::max(0.0, violation);
   plan.diagnostics["total_normal_force_n"] = total;
   if (spatial) plan.diagnostics["weight_n"] = g.w_ext.head<3>().norm();
+}
+
+ForcePlan distribute_spatial(const GraspProblem& problem, const ContactSet& contacts,
+                             double n_min_N, mechanics::SpatialObjective objective,
+                             bool least_force_tie_break, const std::string& who) {
+  const auto start = std::chrono::steady_clock::now();
+  ForcePlan plan;
+  plan.method_used = who;
+  const SpatialSetup setup = spatial_force_setup(problem, contacts, n_min_N);
+  if (!setup.ok) {
+    plan.status = StageStatus::kInfeasible;
+    plan.reason = who + ": " + setup.reason;
+    return plan;
+  }
+  const mechanics::SpatialSolveResult result = mechanics::solve_spatial_forces(
+      setup.problem, objective, least_force_tie_break, barrier_inner_solver());
+  fill_spatial_force_plan(problem, setup.problem, result, who, plan);
+  plan.diagnostics["solve_time_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return plan;
 }
 
 }  // namespace graspkit
