@@ -120,10 +120,13 @@ def main():
         driver.execute_script("window.graspkitView.setFrame(arguments[0])", frames - 1)
         driver.find_element(By.ID, "play").click()  # from the last frame: restarts at 0 and plays
         WebDriverWait(driver, 10, poll_frequency=0.05).until(lambda d: d.execute_script("return window.graspkitView.run.frame") > 0)
-        play = driver.find_element(By.ID, "play")
-        if play.text == "pause":  # still playing (a short run may have reached its end already)
-            play.click()
-        check(play.text == "play", f"run: play/pause button reads '{play.text}' when paused")
+        # Read and click in one script: the page's animation frames cannot run between the two, so
+        # a run that reaches its end while WebDriver round-trips cannot restart playback here.
+        label = driver.execute_script(
+            "const b = document.getElementById('play');"
+            "if (b.textContent === 'pause') b.click();"  # still playing: pause it
+            "return b.textContent;")
+        check(label == "play", f"run: play/pause button reads '{label}' when paused")
         driver.execute_script("window.graspkitView.setFrame(arguments[0])", frames // 2)
         state = driver.execute_script("return window.graspkitView")
         check(state["run"]["frame"] == frames // 2 and state["errors"] == [],
