@@ -29,6 +29,9 @@ struct Facet {
 // result is exact to ~1e-12 of the wrench scale.
 constexpr double kBeyond = 1e-12;
 // Elimination pivots below this (unit rows) mean a flat (degenerate) facet.
+// A plane from the pencil of its parents must pass through its six vertices to this (relative to
+// the wrench scale), else it is recomputed from the points.
+constexpr double kPencilResidual = 1e-13;
 constexpr double kFlat = 1e-10;
 
 // Unit normal of the hyperplane through six points (apex last), or false when they are
@@ -209,11 +212,30 @@ ExpandingResult epsilon_by_expansion(const Eigen::Matrix<double, 6, Eigen::Dynam
           if (k != j) nf.v[c++] = facets[f].v[k];
         }
         nf.v[5] = apex;
-        if (!hyperplane(pts, nf.v, nf.u)) return fail(out, "a flat new facet");
-        nf.b = nf.u.dot(s);
-        if (nf.b < 0.0) {
-          nf.u = -nf.u;
-          nf.b = -nf.b;
+        // The new plane contains the ridge f and g share, so it is in their pencil:
+        // -h_g (u_f . x - b_f) + h_f (u_g . x - b_g) = 0 passes through the apex too (h = u . s -
+        // b; h_f > 0 >= h_g up to the tolerance, both weights >= 0: no cancellation). Checked on
+        // the facet's vertices; elimination from the points when rounding has drifted.
+        const Facet& vf = facets[f];
+        const Facet& hg = facets[g];
+        const double h_f = vf.u.dot(s) - vf.b, h_g = std::min(0.0, hg.u.dot(s) - hg.b);
+        const Vec6 pencil = -h_g * vf.u + h_f * hg.u;
+        const double length = pencil.norm();
+        bool exact = length > 0.0;
+        if (exact) {
+          nf.u = pencil / length;
+          nf.b = (-h_g * vf.b + h_f * hg.b) / length;
+          for (int k = 0; k < 6 && exact; ++k) {
+            exact = std::abs(nf.u.dot(pts[nf.v[k]]) - nf.b) <= kPencilResidual * scale;
+          }
+        }
+        if (!exact) {
+          if (!hyperplane(pts, nf.v, nf.u)) return fail(out, "a flat new facet");
+          nf.b = nf.u.dot(s);
+          if (nf.b < 0.0) {
+            nf.u = -nf.u;
+            nf.b = -nf.b;
+          }
         }
         if (!(nf.b > 0.5 * seed_distance)) return fail(out, "a new facet through the origin");
         nf.nbr[5] = g;
