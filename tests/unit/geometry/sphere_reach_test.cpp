@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "../../support/sanitizer.hpp"
 #include "graspkit/geometry/collision.hpp"
@@ -124,7 +125,11 @@ TEST(SphereReach, HintDoesNotChangeTheAnswer) {
 TEST(SphereReach, YcbScansMatchBruteForceAndFcl) {
   const std::filesystem::path dir = GRASPKIT_OBJECTS_DIR;
   if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "object meshes not found: " << dir;
-  for (const char* file : {"banana.ply", "mug.obj"}) {
+  // Under ASan the banana only: loading and FCL's build dominate there, not the checks.
+  const std::vector<const char*> files = test::kSanitized
+                                             ? std::vector<const char*>{"banana.ply"}
+                                             : std::vector<const char*>{"banana.ply", "mug.obj"};
+  for (const char* file : files) {
     const MeshLoadResult loaded = load_mesh(dir / file);
     ASSERT_TRUE(loaded.ok) << loaded.message;
     const TriangleMesh mesh = clean_mesh(loaded.mesh);
