@@ -30,17 +30,23 @@ struct SplitMix64 {
 
 // A point of the ball |v| <= bound: uniform (rejection from the cube) or Gaussian per coordinate
 // truncated to the ball.
-Eigen::Vector3d draw_in_ball(SplitMix64& rng, double bound, const SpatialMonteCarloParams& p) {
+Eigen::Vector3d draw_in_ball(SplitMix64& state, double bound, const SpatialMonteCarloParams& p) {
   if (!(bound > 0.0)) return Eigen::Vector3d::Zero();
-  const double sigma = p.sigma_fraction * bound;
-  for (;;) {
-    const Eigen::Vector3d v =
-        p.distribution == SpatialPoseDistribution::kUniform
-            ? Eigen::Vector3d(bound * rng.symmetric(), bound * rng.symmetric(),
-                              bound * rng.symmetric())
-            : Eigen::Vector3d(sigma * rng.normal(), sigma * rng.normal(), sigma * rng.normal());
-    if (v.squaredNorm() <= bound * bound) return v;
+  SplitMix64 rng = state;  // a local copy stays in a register through the rejection loop
+  Eigen::Vector3d v;
+  if (p.distribution == SpatialPoseDistribution::kUniform) {
+    do {
+      v = {rng.symmetric(), rng.symmetric(), rng.symmetric()};
+    } while (v.squaredNorm() > 1.0);
+    v *= bound;
+  } else {
+    const double sigma = p.sigma_fraction * bound;
+    do {
+      v = {sigma * rng.normal(), sigma * rng.normal(), sigma * rng.normal()};
+    } while (v.squaredNorm() > bound * bound);
   }
+  state = rng;
+  return v;
 }
 
 // R^T of R = exp([w]x), by Rodrigues: R^T = exp(-[w]x).
