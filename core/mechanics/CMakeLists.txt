@@ -41,6 +41,8 @@ target_include_directories(graspkit_mechanics PRIVATE ${CDD_INCLUDE_DIR})
 target_link_libraries(graspkit_mechanics PUBLIC Eigen3::Eigen ${CDD_LIBRARY})
 # qhull (reentrant C library) likewise: only epsilon_spatial.cpp includes it.
 target_link_libraries(graspkit_mechanics PUBLIC Qhull::qhull_r)
+# fmt: spatial_forces.cpp formats its reasons with it (the unit tests link these objects alone).
+target_link_libraries(graspkit_mechanics PUBLIC fmt::fmt)
 if(TARGET graspkit_warnings)
   target_link_libraries(graspkit_mechanics PRIVATE graspkit_warnings)
 endif()

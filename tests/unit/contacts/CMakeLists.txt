@@ -3,10 +3,9 @@
 graspkit_add_gtest(contacts_mechanics_test
   SOURCES force_closure_test.cpp epsilon_test.cpp candidates_box_test.cpp
   LIBS graspkit_mechanics)
-# fmt: main's spatial_forces.cpp (in graspkit_mechanics) formats with it.
 graspkit_add_gtest(contacts_epsilon_spatial_test
   SOURCES epsilon_spatial_test.cpp
-  LIBS graspkit_mechanics fmt::fmt)
+  LIBS graspkit_mechanics)
 graspkit_add_gtest(contacts_pose_error_test
   SOURCES pose_error_contact_test.cpp
   LIBS graspkit_mechanics)
