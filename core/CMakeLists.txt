@@ -1,5 +1,5 @@
 # libgraspkit: config, plugin loader, pipeline, reports, and the mechanics of the paper.
-configure_file(include/graspkit/core/version.hpp.in
+configure_file(version.hpp.in
                "${CMAKE_CURRENT_BINARY_DIR}/include/graspkit/core/version.hpp" @ONLY)
 
 add_subdirectory(mechanics)
@@ -7,38 +7,43 @@ add_subdirectory(geometry)
 add_subdirectory(kinematics)
 add_subdirectory(simulation)
 
+# libgraspkit's own parts, one folder per job (docs/architecture.md): the plugin host, config,
+# the pipeline, the building blocks planner plugins share, execution, the comparison, utilities.
+set(GRASPKIT_CORE_PARTS host config pipeline planning execution comparison util)
+set(GRASPKIT_CORE_SOURCES
+  host/src/manifest.cpp
+  host/src/param_binding.cpp
+  host/src/plugin_error.cpp
+  host/src/plugin_loader.cpp
+  host/src/library_registry.cpp
+  host/src/plugin_table_check.cpp
+  config/src/config.cpp
+  config/src/problem_config.cpp
+  config/src/yaml_structure.cpp
+  config/src/polygon_winding.cpp
+  pipeline/src/pipeline.cpp
+  pipeline/src/contact_ranking.cpp
+  pipeline/src/palm_placement.cpp
+  pipeline/src/hand_collision.cpp
+  pipeline/src/plan_report.cpp
+  pipeline/src/spatial_contact_check.cpp
+  planning/src/max_psi_plan.cpp
+  planning/src/planar.cpp
+  planning/src/spatial_plan.cpp
+  planning/src/triple_selection.cpp
+  execution/src/execution.cpp
+  execution/src/execution_report.cpp
+  comparison/src/comparison_spec.cpp
+  comparison/src/comparison_run.cpp
+  comparison/src/comparison_stats.cpp
+  comparison/src/comparison_report.cpp
+  comparison/src/comparison_files.cpp
+  comparison/src/comparison_ompl.cpp
+  comparison/src/ompl_log.cpp
+  util/src/atomic_file.cpp
+  util/src/did_you_mean.cpp)
 add_library(graspkit_core SHARED
-  src/atomic_file.cpp
-  src/config.cpp
-  src/did_you_mean.cpp
-  src/hand_collision.cpp
-  src/execution.cpp
-  src/execution_report.cpp
-  src/library_registry.cpp
-  src/manifest.cpp
-  src/palm_placement.cpp
-  src/param_binding.cpp
-  src/pipeline.cpp
-  src/contact_ranking.cpp
-  src/triple_selection.cpp
-  src/max_psi_plan.cpp
-  src/planar.cpp
-  src/spatial_plan.cpp
-  src/spatial_contact_check.cpp
-  src/plan_report.cpp
-  src/plugin_error.cpp
-  src/plugin_loader.cpp
-  src/plugin_table_check.cpp
-  src/polygon_winding.cpp
-  src/problem_config.cpp
-  src/yaml_structure.cpp
-  src/comparison_spec.cpp
-  src/comparison_run.cpp
-  src/comparison_stats.cpp
-  src/comparison_report.cpp
-  src/comparison_files.cpp
-  src/comparison_ompl.cpp
-  src/ompl_log.cpp
+  ${GRASPKIT_CORE_SOURCES}
   $<TARGET_OBJECTS:graspkit_mechanics>
   $<TARGET_OBJECTS:graspkit_geometry>
   $<TARGET_OBJECTS:graspkit_kinematics>
@@ -54,13 +59,15 @@ set_target_properties(graspkit_core PROPERTIES
   VISIBILITY_INLINES_HIDDEN OFF
   INSTALL_RPATH "$ORIGIN")
 target_include_directories(graspkit_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/mechanics/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/geometry/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/kinematics/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/simulation/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+foreach(part IN LISTS GRASPKIT_CORE_PARTS)
+  target_include_directories(graspkit_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${part}/include>)
+endforeach()
 target_link_libraries(graspkit_core
   PUBLIC graspkit::interfaces yaml-cpp
   PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt ${CDD_LIBRARY} Qhull::qhull_r assimp::assimp fcl ${GRASPKIT_KINEMATICS_LIBRARIES}

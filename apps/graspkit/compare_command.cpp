@@ -7,10 +7,10 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "graspkit/core/comparison_report.hpp"
-#include "graspkit/core/comparison_run.hpp"
-#include "graspkit/core/config.hpp"
-#include "graspkit/core/pipeline.hpp"
+#include "graspkit/comparison/comparison_report.hpp"
+#include "graspkit/comparison/comparison_run.hpp"
+#include "graspkit/config/config.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
 #include "results_dir.hpp"
 #include "sigint_scope.hpp"
 

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "graspkit/core/config.hpp"
-#include "graspkit/core/plugin_error.hpp"
+#include "graspkit/config/config.hpp"
+#include "graspkit/host/plugin_error.hpp"
 #include "graspkit/params.hpp"
 
 namespace graspkit::cli {

@@ -5,10 +5,10 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "graspkit/core/atomic_file.hpp"
-#include "graspkit/core/config.hpp"
-#include "graspkit/core/pipeline.hpp"
-#include "graspkit/core/plan_report.hpp"
+#include "graspkit/util/atomic_file.hpp"
+#include "graspkit/config/config.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
+#include "graspkit/pipeline/plan_report.hpp"
 #include "page.hpp"
 #include "view_document.hpp"
 

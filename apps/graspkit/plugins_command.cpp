@@ -5,9 +5,9 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "graspkit/core/atomic_file.hpp"
-#include "graspkit/core/manifest.hpp"
-#include "graspkit/core/plugin_loader.hpp"
+#include "graspkit/util/atomic_file.hpp"
+#include "graspkit/host/manifest.hpp"
+#include "graspkit/host/plugin_loader.hpp"
 
 namespace graspkit::cli {
 namespace {

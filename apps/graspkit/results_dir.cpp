@@ -13,7 +13,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "graspkit/core/atomic_file.hpp"
+#include "graspkit/util/atomic_file.hpp"
 
 namespace graspkit::cli {
 namespace fs = std::filesystem;

@@ -5,7 +5,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "graspkit/core/atomic_file.hpp"
+#include "graspkit/util/atomic_file.hpp"
 #include "page.hpp"
 #include "view_document.hpp"
 #include "view_error.hpp"

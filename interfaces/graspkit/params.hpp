@@ -47,7 +47,7 @@ struct ParamDecl {
 };
 
 // Parameter tables joined at compile time, for plugins that share part of their table (the
-// triple-based ContactSelectors extend kTripleSelectionParams, graspkit/core/triple_selection.hpp):
+// triple-based ContactSelectors extend kTripleSelectionParams, graspkit/planning/triple_selection.hpp):
 //   static constexpr auto kParams = concat_params(kOwnFirst, kShared, kOwnLast);
 // Each argument is a C array or a std::array of ParamDecl, copied in order; the result is a
 // std::array, which GRASPKIT_CLASS takes like a C array.

@@ -5,9 +5,9 @@
 #include <benchmark/benchmark.h>
 
 #include "../support/paper_example.hpp"
-#include "graspkit/core/comparison_run.hpp"
-#include "graspkit/core/comparison_spec.hpp"
-#include "graspkit/core/pipeline.hpp"
+#include "graspkit/comparison/comparison_run.hpp"
+#include "graspkit/comparison/comparison_spec.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
 #include "graspkit/mechanics/equilibrium.hpp"
 
 namespace {

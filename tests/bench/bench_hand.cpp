@@ -7,9 +7,9 @@
 #include <numbers>
 
 #include "../support/plugin_defaults.hpp"
-#include "graspkit/core/hand_collision.hpp"
-#include "graspkit/core/palm_placement.hpp"
-#include "graspkit/core/pipeline.hpp"
+#include "graspkit/pipeline/hand_collision.hpp"
+#include "graspkit/pipeline/palm_placement.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/geometry/slice.hpp"
 #include "graspkit/kinematics/forward.hpp"

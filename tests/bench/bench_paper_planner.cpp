@@ -10,7 +10,7 @@
 #include "../support/paper_example.hpp"
 #include "../support/plugin_defaults.hpp"
 #include "../support/random_grasps.hpp"
-#include "graspkit/core/pipeline.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
 #include "graspkit/mechanics/contact_margin.hpp"
 #include "graspkit/mechanics/equilibrium.hpp"
 #include "graspkit/mechanics/max_psi_exact.hpp"

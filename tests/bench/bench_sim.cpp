@@ -8,8 +8,8 @@
 #include <string>
 
 #include "../support/paper_example.hpp"
-#include "graspkit/core/execution.hpp"
-#include "graspkit/core/pipeline.hpp"
+#include "graspkit/execution/execution.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
 #include "graspkit/mechanics/equilibrium.hpp"
 #include "graspkit/simulation/sim_setup.hpp"
 #ifdef GRASPKIT_HAVE_MUJOCO

@@ -9,13 +9,13 @@ add_library(graspkit_fuzz_code STATIC
   ${src}/interfaces/src/params.cpp
   ${src}/interfaces/src/actuator.cpp
   ${src}/interfaces/src/types.cpp
-  ${src}/core/src/config.cpp
-  ${src}/core/src/yaml_structure.cpp
-  ${src}/core/src/param_binding.cpp
-  ${src}/core/src/manifest.cpp
-  ${src}/core/src/did_you_mean.cpp
-  ${src}/core/src/plugin_error.cpp
-  ${src}/core/src/plugin_table_check.cpp
+  ${src}/core/config/src/config.cpp
+  ${src}/core/config/src/yaml_structure.cpp
+  ${src}/core/host/src/param_binding.cpp
+  ${src}/core/host/src/manifest.cpp
+  ${src}/core/util/src/did_you_mean.cpp
+  ${src}/core/host/src/plugin_error.cpp
+  ${src}/core/host/src/plugin_table_check.cpp
   ${src}/core/geometry/src/mesh_io.cpp
   ${src}/core/geometry/src/mesh_check.cpp
   ${src}/core/kinematics/src/hand_loader.cpp
@@ -24,7 +24,8 @@ add_library(graspkit_fuzz_code STATIC
   ${src}/drivers/herkulex/src/codec.cpp
   ${src}/drivers/herkulex/src/stream_parser.cpp)
 target_include_directories(graspkit_fuzz_code PUBLIC
-  ${src}/interfaces ${src}/core/include ${src}/core/src ${src}/core/geometry/include
+  ${src}/interfaces ${src}/core/config/include ${src}/core/host/include ${src}/core/util/include
+  ${src}/core/host/src ${src}/core/geometry/include
   ${src}/core/kinematics/include ${src}/drivers/herkulex/include ${urdfdom_INCLUDE_DIRS})
 target_compile_options(graspkit_fuzz_code PUBLIC -fsanitize=fuzzer-no-link)
 target_link_libraries(graspkit_fuzz_code PUBLIC Eigen3::Eigen yaml-cpp assimp::assimp

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "graspkit/core/config.hpp"
-#include "graspkit/core/param_binding.hpp"
+#include "graspkit/config/config.hpp"
+#include "graspkit/host/param_binding.hpp"
 
 namespace {
 

@@ -3,9 +3,9 @@
 #include <cstdint>
 #include <string>
 
-#include "graspkit/core/manifest.hpp"
-#include "graspkit/core/param_binding.hpp"
-#include "graspkit/core/plugin_error.hpp"
+#include "graspkit/host/manifest.hpp"
+#include "graspkit/host/param_binding.hpp"
+#include "graspkit/host/plugin_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "graspkit/core/manifest.hpp"
+#include "graspkit/host/manifest.hpp"
 #include "plugin_table_check.hpp"
 
 namespace {

@@ -8,8 +8,16 @@ rm -rf "$out"
 "$graspkit" run "$config" --json --output "$out" --set stages.actuator.with.hold_time=600 \
   --set execution.timeout=1000 > "$out.json" 2> "$out.err" &
 pid=$!
-sleep 1
-kill -INT "$pid"
+# The handler is installed when the execution starts, after planning (a few seconds under ASan
+# on a loaded machine): a background job started by a script ignores SIGINT until then, so
+# wait for the run's folder (made just before the execution) and repeat the signal until the
+# run ends (the handler takes any number of them).
+for _ in $(seq 600); do [ -d "$out" ] && break; sleep 0.1; done
+for _ in $(seq 120); do
+  kill -INT "$pid" 2>/dev/null || break
+  sleep 0.5
+  kill -0 "$pid" 2>/dev/null || break
+done
 wait "$pid"; code=$?
 cat "$out.err"
 if [ "$code" != 130 ]; then echo "exit code $code, expected 130" >&2; exit 1; fi

@@ -9,8 +9,8 @@
 #include <string>
 #include <string_view>
 
-#include "graspkit/core/param_binding.hpp"
-#include "graspkit/core/plugin_loader.hpp"
+#include "graspkit/host/param_binding.hpp"
+#include "graspkit/host/plugin_loader.hpp"
 
 namespace graspkit::test {
 

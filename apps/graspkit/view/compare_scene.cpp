@@ -6,10 +6,10 @@
 #include <map>
 #include <memory>
 
-#include "graspkit/core/config.hpp"
-#include "graspkit/core/pipeline.hpp"
-#include "graspkit/core/plan_report.hpp"
-#include "graspkit/core/plugin_loader.hpp"
+#include "graspkit/config/config.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
+#include "graspkit/pipeline/plan_report.hpp"
+#include "graspkit/host/plugin_loader.hpp"
 #include "graspkit/kinematics/hand_loader.hpp"
 #include "plan_panel.hpp"
 #include "plan_scene.hpp"

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "graspkit/core/param_binding.hpp"
-#include "graspkit/core/pipeline.hpp"
-#include "graspkit/core/plugin_loader.hpp"
-#include "graspkit/core/problem_config.hpp"
+#include "graspkit/host/param_binding.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
+#include "graspkit/host/plugin_loader.hpp"
+#include "graspkit/config/problem_config.hpp"
 #include "graspkit/interfaces.hpp"
 
 namespace graspkit::view {

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "graspkit/core/config.hpp"
+#include "graspkit/config/config.hpp"
 #include "graspkit/types.hpp"
 
 namespace graspkit::view {

@@ -6,10 +6,10 @@
 #include <sstream>
 
 #include "compare_scene.hpp"
-#include "graspkit/core/config.hpp"
-#include "graspkit/core/pipeline.hpp"
-#include "graspkit/core/plan_report.hpp"
-#include "graspkit/core/problem_config.hpp"
+#include "graspkit/config/config.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
+#include "graspkit/pipeline/plan_report.hpp"
+#include "graspkit/config/problem_config.hpp"
 #include "graspkit/kinematics/hand_loader.hpp"
 #include "plan_epsilon.hpp"
 #include "view_error.hpp"

@@ -22,8 +22,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "graspkit/core/atomic_file.hpp"
-#include "graspkit/core/execution.hpp"
+#include "graspkit/util/atomic_file.hpp"
+#include "graspkit/execution/execution.hpp"
 #include "graspkit/herkulex/bus.hpp"
 #include "graspkit/herkulex/serial_port.hpp"
 #include "graspkit/herkulex/servo_map.hpp"

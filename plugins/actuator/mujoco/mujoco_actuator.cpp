@@ -7,7 +7,7 @@
 #include <optional>
 #include <string_view>
 
-#include "graspkit/core/atomic_file.hpp"
+#include "graspkit/util/atomic_file.hpp"
 #include "graspkit/plugin.hpp"
 #include "graspkit/simulation/sim_params.hpp"
 #include "graspkit/simulation/sim_report.hpp"

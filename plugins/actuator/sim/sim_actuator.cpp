@@ -8,7 +8,7 @@
 #include <memory>
 #include <optional>
 
-#include "graspkit/core/atomic_file.hpp"
+#include "graspkit/util/atomic_file.hpp"
 #include "graspkit/plugin.hpp"
 #include "graspkit/simulation/sim_params.hpp"
 #include "graspkit/simulation/sim_report.hpp"

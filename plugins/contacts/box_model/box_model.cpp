@@ -5,7 +5,7 @@
 // (docs/contacts.md: what is and is not from Harada et al. [5]).
 #include <string>
 
-#include "graspkit/core/triple_selection.hpp"
+#include "graspkit/planning/triple_selection.hpp"
 #include "graspkit/mechanics/box_model.hpp"
 #include "graspkit/mechanics/edge_candidates.hpp"
 #include "graspkit/plugin.hpp"

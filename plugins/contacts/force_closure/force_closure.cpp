@@ -3,7 +3,7 @@
 // (stages.contacts.rank) and filtered by reachability; the best K are returned (docs/contacts.md).
 #include <string>
 
-#include "graspkit/core/triple_selection.hpp"
+#include "graspkit/planning/triple_selection.hpp"
 #include "graspkit/mechanics/edge_candidates.hpp"
 #include "graspkit/plugin.hpp"
 

@@ -3,8 +3,8 @@
 // No general solver; the reference the Ipopt and NLopt planners are tested against.
 #include <chrono>
 
-#include "graspkit/core/max_psi_plan.hpp"
-#include "graspkit/core/planar.hpp"
+#include "graspkit/planning/max_psi_plan.hpp"
+#include "graspkit/planning/planar.hpp"
 #include "graspkit/mechanics/max_psi_exact.hpp"
 #include "graspkit/plugin.hpp"
 

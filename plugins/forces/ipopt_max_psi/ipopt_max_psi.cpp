@@ -19,8 +19,8 @@
 #include <mutex>
 #include <string>
 
-#include "graspkit/core/max_psi_plan.hpp"
-#include "graspkit/core/planar.hpp"
+#include "graspkit/planning/max_psi_plan.hpp"
+#include "graspkit/planning/planar.hpp"
 #include "graspkit/mechanics/pinv_polygon.hpp"
 #include "graspkit/plugin.hpp"
 #include "max_psi_tnlp.hpp"

@@ -2,8 +2,8 @@
 // the soft-finger cones (torsion, gravity) with n_i >= n_min: the classic grasp-force
 // optimisation (Buss, Hashtrudi-Zaad and Moore; Boyd and Wegbreit), the baseline every
 // Psi-planner is compared with. Same interior-point solver and cones as spatial_max_psi.
-#include "graspkit/core/max_psi_plan.hpp"
-#include "graspkit/core/spatial_plan.hpp"
+#include "graspkit/planning/max_psi_plan.hpp"
+#include "graspkit/planning/spatial_plan.hpp"
 #include "graspkit/plugin.hpp"
 
 namespace graspkit::plugins {

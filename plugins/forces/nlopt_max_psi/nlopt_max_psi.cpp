@@ -29,8 +29,8 @@
 #include <string>
 #include <vector>
 
-#include "graspkit/core/max_psi_plan.hpp"
-#include "graspkit/core/planar.hpp"
+#include "graspkit/planning/max_psi_plan.hpp"
+#include "graspkit/planning/planar.hpp"
 #include "graspkit/mechanics/pinv_polygon.hpp"
 #include "graspkit/plugin.hpp"
 #include "nlopt_model.hpp"

@@ -3,7 +3,7 @@
 // interface: planar check, parameters, and the result with its reason.
 #include <string>
 
-#include "graspkit/core/planar.hpp"
+#include "graspkit/planning/planar.hpp"
 #include "graspkit/mechanics/pinv_polygon.hpp"
 #include "graspkit/plugin.hpp"
 

@@ -3,8 +3,8 @@
 // null-space coordinates of the grasp map, exact second-order cones (no linearisation); the
 // torsion lever follows the planned force (mechanics/spatial_forces.hpp). On a planar problem it
 // solves the paper's problem (no gravity, rotations about z) and matches exact_max_psi's Psi.
-#include "graspkit/core/max_psi_plan.hpp"
-#include "graspkit/core/spatial_plan.hpp"
+#include "graspkit/planning/max_psi_plan.hpp"
+#include "graspkit/planning/spatial_plan.hpp"
 #include "graspkit/plugin.hpp"
 
 namespace graspkit::plugins {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "graspkit/core/planar.hpp"
+#include "graspkit/planning/planar.hpp"
 #include "graspkit/mechanics/contact_margin.hpp"
 #include "graspkit/plugin.hpp"
 

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "graspkit/core/planar.hpp"
+#include "graspkit/planning/planar.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/geometry/spatial_pose_error.hpp"
 #include "graspkit/mechanics/fingertip_targets.hpp"

@@ -8,12 +8,12 @@
 #include <sstream>
 
 #include "../../support/temp_dir.hpp"
-#include "graspkit/core/comparison_report.hpp"
-#include "graspkit/core/comparison_run.hpp"
-#include "graspkit/core/comparison_spec.hpp"
-#include "graspkit/core/pipeline.hpp"
-#include "graspkit/core/plugin_error.hpp"
-#include "graspkit/core/problem_config.hpp"
+#include "graspkit/comparison/comparison_report.hpp"
+#include "graspkit/comparison/comparison_run.hpp"
+#include "graspkit/comparison/comparison_spec.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
+#include "graspkit/host/plugin_error.hpp"
+#include "graspkit/config/problem_config.hpp"
 
 namespace graspkit {
 namespace {

@@ -15,7 +15,7 @@
 #include <system_error>
 #include <vector>
 
-#include "graspkit/core/ompl_log.hpp"
+#include "graspkit/comparison/ompl_log.hpp"
 
 namespace graspkit {
 namespace {

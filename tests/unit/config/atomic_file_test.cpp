@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "../../support/temp_dir.hpp"
-#include "graspkit/core/atomic_file.hpp"
+#include "graspkit/util/atomic_file.hpp"
 
 namespace graspkit {
 namespace {

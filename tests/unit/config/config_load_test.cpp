@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "graspkit/core/config.hpp"
+#include "graspkit/config/config.hpp"
 
 namespace graspkit {
 namespace {

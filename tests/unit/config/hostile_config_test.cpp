@@ -7,9 +7,9 @@
 #include <chrono>
 
 #include "../../support/temp_dir.hpp"
-#include "graspkit/core/config.hpp"
-#include "graspkit/core/param_binding.hpp"
-#include "graspkit/core/problem_config.hpp"
+#include "graspkit/config/config.hpp"
+#include "graspkit/host/param_binding.hpp"
+#include "graspkit/config/problem_config.hpp"
 
 namespace graspkit {
 namespace {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "../../support/temp_dir.hpp"
-#include "graspkit/core/problem_config.hpp"
+#include "graspkit/config/problem_config.hpp"
 #include "graspkit/geometry/mesh.hpp"
 
 namespace graspkit {

@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "graspkit/core/param_binding.hpp"
+#include "graspkit/host/param_binding.hpp"
 
 namespace graspkit {
 namespace {

@@ -2,9 +2,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "graspkit/core/pipeline.hpp"
-#include "graspkit/core/plugin_error.hpp"
-#include "graspkit/core/problem_config.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
+#include "graspkit/host/plugin_error.hpp"
+#include "graspkit/config/problem_config.hpp"
 
 namespace graspkit {
 namespace {

@@ -1,4 +1,4 @@
-// make_selection_context (core/src/contact_ranking.cpp): reachable takes the ranking
+// make_selection_context (core/pipeline/src/contact_ranking.cpp): reachable takes the ranking
 // distributor's forces from score when it checks the candidate that score planned last (as the
 // triple search does for each further finger order) instead of planning it again, and answers
 // exactly as a context that never scored it.
@@ -9,9 +9,9 @@
 
 #include "../../support/paper_example.hpp"
 #include "../../support/plugin_defaults.hpp"
-#include "graspkit/core/contact_ranking.hpp"
-#include "graspkit/core/palm_placement.hpp"
-#include "graspkit/core/problem_config.hpp"
+#include "graspkit/pipeline/contact_ranking.hpp"
+#include "graspkit/pipeline/palm_placement.hpp"
+#include "graspkit/config/problem_config.hpp"
 #include "graspkit/kinematics/hand_loader.hpp"
 
 namespace graspkit {

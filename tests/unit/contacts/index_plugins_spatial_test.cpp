@@ -6,8 +6,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "graspkit/core/param_binding.hpp"
-#include "graspkit/core/plugin_loader.hpp"
+#include "graspkit/host/param_binding.hpp"
+#include "graspkit/host/plugin_loader.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/mechanics/epsilon_spatial.hpp"
 #include "graspkit/mechanics/spatial_contacts.hpp"

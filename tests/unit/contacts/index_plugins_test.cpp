@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "graspkit/core/pipeline.hpp"
-#include "graspkit/core/problem_config.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
+#include "graspkit/config/problem_config.hpp"
 
 namespace graspkit {
 namespace {

@@ -7,9 +7,9 @@
 #include <iostream>
 
 #include "../../support/paper_example.hpp"
-#include "graspkit/core/pipeline.hpp"
-#include "graspkit/core/plugin_error.hpp"
-#include "graspkit/core/problem_config.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
+#include "graspkit/host/plugin_error.hpp"
+#include "graspkit/config/problem_config.hpp"
 #include "graspkit/mechanics/force_closure.hpp"
 
 namespace graspkit {

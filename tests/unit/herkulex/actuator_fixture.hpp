@@ -7,8 +7,8 @@
 #include <map>
 #include <thread>
 
-#include "graspkit/core/param_binding.hpp"
-#include "graspkit/core/plugin_loader.hpp"
+#include "graspkit/host/param_binding.hpp"
+#include "graspkit/host/plugin_loader.hpp"
 #include "graspkit/herkulex/emulator.hpp"
 #include "graspkit/herkulex/servo_map.hpp"
 #include "graspkit/kinematics/hand_loader.hpp"

@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "../../support/plugin_defaults.hpp"
-#include "graspkit/core/plugin_loader.hpp"
+#include "graspkit/host/plugin_loader.hpp"
 #include "graspkit/kinematics/forward.hpp"
 #include "graspkit/kinematics/hand_loader.hpp"
 

@@ -10,10 +10,10 @@
 
 #include "../../support/plugin_defaults.hpp"
 #include "../../support/temp_dir.hpp"
-#include "graspkit/core/hand_collision.hpp"
-#include "graspkit/core/palm_placement.hpp"
-#include "graspkit/core/param_binding.hpp"
-#include "graspkit/core/pipeline.hpp"
+#include "graspkit/pipeline/hand_collision.hpp"
+#include "graspkit/pipeline/palm_placement.hpp"
+#include "graspkit/host/param_binding.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/kinematics/forward.hpp"
 

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "graspkit/core/plugin_loader.hpp"
+#include "graspkit/host/plugin_loader.hpp"
 
 namespace {
 std::shared_ptr<graspkit::ForceDistributor> kept_until_exit;

@@ -5,8 +5,8 @@
 #include <stdlib.h>
 
 #include "fixture_plugins.hpp"
-#include "graspkit/core/plugin_error.hpp"
-#include "graspkit/core/plugin_loader.hpp"
+#include "graspkit/host/plugin_error.hpp"
+#include "graspkit/host/plugin_loader.hpp"
 
 namespace graspkit {
 namespace {

@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "fixture_plugins.hpp"
-#include "graspkit/core/plugin_loader.hpp"
+#include "graspkit/host/plugin_loader.hpp"
 
 namespace graspkit {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <limits>
 
-#include "../../../core/src/plugin_table_check.hpp"
+#include "../../../core/host/src/plugin_table_check.hpp"
 
 namespace graspkit {
 namespace {

@@ -25,11 +25,11 @@
 #include <vector>
 
 #include "../../support/sanitizer.hpp"
-#include "graspkit/core/max_psi_plan.hpp"
-#include "graspkit/core/param_binding.hpp"
-#include "graspkit/core/pipeline.hpp"
-#include "graspkit/core/plugin_loader.hpp"
-#include "graspkit/core/problem_config.hpp"
+#include "graspkit/planning/max_psi_plan.hpp"
+#include "graspkit/host/param_binding.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
+#include "graspkit/host/plugin_loader.hpp"
+#include "graspkit/config/problem_config.hpp"
 
 namespace graspkit {
 namespace {

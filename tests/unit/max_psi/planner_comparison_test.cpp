@@ -10,9 +10,9 @@
 #include "../../support/paper_example.hpp"
 #include "../../support/random_grasps.hpp"
 #include "../../support/sanitizer.hpp"
-#include "graspkit/core/max_psi_plan.hpp"
-#include "graspkit/core/param_binding.hpp"
-#include "graspkit/core/plugin_loader.hpp"
+#include "graspkit/planning/max_psi_plan.hpp"
+#include "graspkit/host/param_binding.hpp"
+#include "graspkit/host/plugin_loader.hpp"
 
 namespace graspkit {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "graspkit/core/pipeline.hpp"
-#include "graspkit/core/problem_config.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
+#include "graspkit/config/problem_config.hpp"
 #include "graspkit/kinematics/forward.hpp"
 #include "graspkit/kinematics/hand_loader.hpp"
 

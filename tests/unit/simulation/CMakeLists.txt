@@ -1,4 +1,4 @@
-# The simulator (core/simulation) and the host side of execution (core/src/execution.cpp).
+# The simulator (core/simulation) and the host side of execution (core/execution/src/execution.cpp).
 # Through libgraspkit, which holds the simulation, kinematics and execution objects.
 graspkit_add_gtest(simulation_physics_test
   SOURCES mass_properties_test.cpp contact_geometry_test.cpp dynamics_test.cpp

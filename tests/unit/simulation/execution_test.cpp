@@ -1,11 +1,11 @@
-// The host loop (core/src/execution.cpp) against a fake actuator that logs every lifecycle call:
+// The host loop (core/execution/src/execution.cpp) against a fake actuator that logs every lifecycle call:
 // the order of calls, the timeout, a stop request, a plugin that throws, and an infeasible plan.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
-#include "graspkit/core/execution.hpp"
-#include "graspkit/core/plugin_error.hpp"
+#include "graspkit/execution/execution.hpp"
+#include "graspkit/host/plugin_error.hpp"
 
 namespace graspkit {
 namespace {

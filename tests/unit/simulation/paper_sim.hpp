@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "graspkit/core/execution.hpp"
-#include "graspkit/core/pipeline.hpp"
+#include "graspkit/execution/execution.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
 #include "graspkit/simulation/sim_setup.hpp"
 
 namespace graspkit::simulation::testing {

@@ -19,8 +19,8 @@
 
 #include <cmath>
 
-#include "graspkit/core/pipeline.hpp"
-#include "graspkit/core/plan_report.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
+#include "graspkit/pipeline/plan_report.hpp"
 
 namespace graspkit {
 namespace {

@@ -1,0 +1,294 @@
+// The terminal table and the JSON summary of a comparison.
+#include "graspkit/comparison/comparison_report.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "graspkit/core/version.hpp"
+
+namespace graspkit {
+namespace {
+
+using nlohmann::json;
+
+std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "-"; }
+
+// Every row: a label, then one cell per variant.
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+
+  std::string render() const {
+    std::vector<std::size_t> width(header.size(), 0);
+    auto widen = [&](const std::vector<std::string>& r) {
+      for (std::size_t i = 0; i < r.size() && i < width.size(); ++i)
+        width[i] = std::max(width[i], r[i].size());
+    };
+    widen(header);
+    for (const auto& r : rows) widen(r);
+    std::string out;
+    auto line = [&](const std::vector<std::string>& r) {
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        out += i == 0 ? fmt::format("{:<{}}", r[i], width[i])
+                      : fmt::format("  {:>{}}", r[i], width[i]);
+      }
+      out += "\n";
+    };
+    line(header);
+    for (const auto& r : rows) line(r);
+    return out;
+  }
+};
+
+void add_summary_rows(Table& t, const std::string& label,
+                      const std::vector<std::vector<double>>& values, std::size_t variants,
+                      bool show_range) {
+  std::vector<std::string> med{label + "  median"},
+      range{std::string(label.size(), ' ') + "  range"};
+  for (std::size_t v = 0; v < variants; ++v) {
+    std::vector<double> column;
+    for (const auto& row : values) column.push_back(row[v]);
+    const Summary s = summarize(column);
+    med.push_back(number(s.median));
+    range.push_back(s.count ? number(s.min) + ".." + number(s.max) : "-");
+  }
+  t.rows.push_back(med);
+  if (show_range) t.rows.push_back(range);
+}
+
+json summary_json(const Summary& s) {
+  return {{"count", s.count}, {"median", s.median}, {"min", s.min},
+          {"max", s.max},     {"q1", s.q1},         {"q3", s.q3}};
+}
+
+json correlation_json(const Correlation& c) {
+  return {{"n", c.n},
+          {"pearson", c.pearson},
+          {"spearman", c.spearman},
+          {"pairs", c.pairs},
+          {"concordance", c.concordance}};
+}
+
+std::vector<double> column(const std::vector<std::vector<double>>& values, std::size_t v) {
+  std::vector<double> c;
+  for (const auto& row : values) c.push_back(row[v]);
+  return c;
+}
+
+json cell_json(const ComparisonResult& r, std::size_t p, std::size_t v) {
+  const CellResult& c = r.cell(p, v);
+  json measures = json::object();
+  for (std::size_t m = 0; m < c.measures.size(); ++m) {
+    measures[r.spec.measures[m].name] = {{"status", to_string(c.measures[m].status)},
+                                         {"reason", c.measures[m].reason},
+                                         {"primary", c.measures[m].primary},
+                                         {"scalars", c.measures[m].scalars},
+                                         {"per_contact", c.measures[m].per_contact}};
+  }
+  json times = json::object();
+  for (const auto& [stage, s] : c.time_s) times[stage] = s;
+  json out = {{"problem", r.spec.problems[p].name},
+              {"variant", r.spec.variants[v].name},
+              {"done", c.done},
+              {"planned", c.planned},
+              {"feasible", c.feasible},
+              {"reason", c.reason},
+              {"method_used", c.method_used},
+              {"normal_n", c.normal_n},
+              {"tangential_n", c.tangential_n},
+              {"measures", measures},
+              {"kept_sweep", c.kept_sweep},
+              {"time_s", times}};
+  if (r.spec.simulate.samples > 0) {
+    out["simulation"] = {
+        {"runs", c.sim_runs}, {"held", c.sim_held}, {"lost", c.sim_lost}, {"reason", c.sim_reason}};
+  }
+  if (!c.error.empty()) out["error"] = c.error;
+  return out;
+}
+
+// The timed stages without "total", as the plots stack them.
+std::vector<std::string> plan_stages(const ComparisonResult& r) {
+  std::vector<std::string> stages = r.timed_stages();
+  std::erase(stages, std::string("total"));
+  return stages;
+}
+
+}  // namespace
+
+std::string comparison_table(const ComparisonResult& r) {
+  const auto& spec = r.spec;
+  const std::size_t P = spec.problems.size(), V = spec.variants.size();
+  const bool ranges = P > 1;
+  Table t;
+  t.header.push_back(P > 1 ? fmt::format("over {} problems", P) : spec.problems.front().name);
+  for (const auto& v : spec.variants) t.header.push_back(v.name);
+  std::vector<std::string> planned{"planned"}, feasible{"feasible (with hand)"};
+  for (std::size_t v = 0; v < V; ++v) {
+    std::size_t n_planned = 0, n_feasible = 0, n_done = 0;
+    for (std::size_t p = 0; p < P; ++p) {
+      const CellResult& c = r.cell(p, v);
+      n_done += c.done ? 1 : 0;
+      n_planned += c.planned ? 1 : 0;
+      n_feasible += c.feasible ? 1 : 0;
+    }
+    planned.push_back(fmt::format("{}/{}", n_planned, n_done));
+    feasible.push_back(fmt::format("{}/{}", n_feasible, n_done));
+  }
+  t.rows.push_back(planned);
+  t.rows.push_back(feasible);
+  for (std::size_t m = 0; m < spec.measures.size(); ++m) {
+    const std::string primary = measure_primary(r, m);
+    add_summary_rows(t, spec.measures[m].name + (primary.empty() ? "" : "." + primary),
+                     primary_values(r, m), V, ranges);
+  }
+  for (std::size_t k = 0; k < spec.sweep.translations_m.size(); ++k) {
+    std::vector<std::vector<double>> kept(P, std::vector<double>(V, std::nan("")));
+    for (std::size_t p = 0; p < P; ++p) {
+      for (std::size_t v = 0; v < V; ++v) {
+        const CellResult& c = r.cell(p, v);
+        if (k < c.kept_sweep.size()) kept[p][v] = c.kept_sweep[k];
+      }
+    }
+    add_summary_rows(t, fmt::format("kept @ {:g} mm", spec.sweep.translations_m[k] * 1e3), kept, V,
+                     false);
+  }
+  if (spec.simulate.samples > 0) {
+    std::vector<std::string> held{"sim held (all trials)"};
+    for (std::size_t v = 0; v < V; ++v) {
+      std::int64_t runs = 0, ok = 0;
+      for (std::size_t p = 0; p < P; ++p) {
+        runs += r.cell(p, v).sim_runs;
+        ok += r.cell(p, v).sim_held;
+      }
+      held.push_back(runs ? fmt::format("{}/{} ({:.0f} %)", ok, runs, 100.0 * ok / runs) : "-");
+    }
+    t.rows.push_back(held);
+  }
+  for (const std::string& stage : r.timed_stages()) {
+    add_summary_rows(t, "time " + stage + " [s]", stage_times(r, stage), V, false);
+  }
+  std::string out = fmt::format(
+      "graspkit compare {}: {} variants x {} problems, {}/{} cells, {} threads, {:.2f} s{}\n",
+      spec.name, V, P, r.done(), r.cells.size(), r.threads, r.elapsed_s,
+      r.interrupted ? " (interrupted: the table shows finished cells)" : "");
+  out += t.render();
+  const auto psi = measure_with_primary(r, "psi");
+  const auto kept = measure_with_primary(r, "kept_fraction");
+  if (psi && kept) {
+    const Correlation c = correlate(primary_values(r, *psi), primary_values(r, *kept));
+    out += fmt::format(
+        "psi vs kept: Pearson {}, Spearman {} over {} plans; within a problem the "
+        "higher-psi variant keeps contact more often in {} of {} pairs\n",
+        number(c.pearson), number(c.spearman), c.n,
+        c.pairs ? fmt::format("{:.0f} %", 100 * c.concordance) : "-", c.pairs);
+  }
+  return out;
+}
+
+std::string comparison_json(const ComparisonResult& r) {
+  const auto& spec = r.spec;
+  const std::size_t P = spec.problems.size(), V = spec.variants.size();
+  json variants = json::array(), problems = json::array(), measures = json::array();
+  for (const auto& v : spec.variants)
+    variants.push_back({{"name", v.name}, {"overrides", v.overrides}});
+  for (const auto& p : spec.problems) {
+    problems.push_back({{"name", p.name},
+                        {"kind", p.kind},
+                        {"config", p.config.string()},
+                        {"overrides", p.overrides}});
+  }
+  const auto psi = measure_with_primary(r, "psi");
+  const auto kept = measure_with_primary(r, "kept_fraction");
+  for (std::size_t m = 0; m < spec.measures.size(); ++m) {
+    const std::string primary = measure_primary(r, m);
+    json per_variant = json::object();
+    const auto values = primary_values(r, m);
+    for (std::size_t v = 0; v < V; ++v)
+      per_variant[spec.variants[v].name] = summary_json(summarize(column(values, v)));
+    json params = json::object();
+    for (const auto& [key, value] : spec.measures[m].params.values()) {
+      params[key] = std::visit([](const auto& x) { return json(x); }, value);
+    }
+    measures.push_back({{"name", spec.measures[m].name},
+                        {"plugin", spec.measures[m].plugin},
+                        {"params", params},
+                        {"primary", primary},
+                        {"file", spec.measures[m].name + ".csv"},
+                        {"summary", per_variant}});
+  }
+  json stats = json::object();
+  std::vector<std::pair<std::string, std::vector<std::vector<double>>>> times_by_stage;
+  for (const std::string& stage : r.timed_stages())
+    times_by_stage.emplace_back(stage, stage_times(r, stage));
+  for (std::size_t v = 0; v < V; ++v) {
+    std::size_t n_planned = 0, n_feasible = 0, n_done = 0;
+    std::int64_t runs = 0, held = 0;
+    for (std::size_t p = 0; p < P; ++p) {
+      const CellResult& c = r.cell(p, v);
+      n_done += c.done;
+      n_planned += c.planned;
+      n_feasible += c.feasible;
+      runs += c.sim_runs;
+      held += c.sim_held;
+    }
+    json times = json::object();
+    for (const auto& [stage, values] : times_by_stage) {
+      times[stage] = summary_json(summarize(column(values, v)));
+    }
+    stats[spec.variants[v].name] = {{"done", n_done},         {"planned", n_planned},
+                                    {"feasible", n_feasible}, {"sim_runs", runs},
+                                    {"sim_held", held},       {"time_s", times}};
+  }
+  json correlations = json::object();
+  if (psi && kept)
+    correlations["psi_vs_kept"] =
+        correlation_json(correlate(primary_values(r, *psi), primary_values(r, *kept)));
+  if (psi && spec.simulate.samples > 0) {
+    correlations["psi_vs_hold_rate"] =
+        correlation_json(correlate(primary_values(r, *psi), hold_rates(r)));
+  }
+  json cells = json::array();
+  for (std::size_t p = 0; p < P; ++p) {
+    for (std::size_t v = 0; v < V; ++v) {
+      if (r.cell(p, v).done) cells.push_back(cell_json(r, p, v));
+    }
+  }
+  const json doc = {
+      {"graspkit_version", kVersion},
+      {"config", spec.file.string()},
+      {"started_utc", r.started_utc},
+      {"complete", !r.interrupted},
+      {"interrupted", r.interrupted},
+      {"cells_done", r.done()},
+      {"cells_total", r.cells.size()},
+      {"threads", r.threads},
+      {"elapsed_s", r.elapsed_s},
+      {"repeats", spec.repeats},
+      {"curves_problem", spec.curves_problem.empty() ? json(nullptr) : json(spec.curves_problem)},
+      {"variants", variants},
+      {"problems", problems},
+      {"measures", measures},
+      {"psi_measure", psi ? json(spec.measures[*psi].name) : json(nullptr)},
+      {"kept_measure", kept ? json(spec.measures[*kept].name) : json(nullptr)},
+      {"error_sweep",
+       {{"translations_m", spec.sweep.translations_m},
+        {"samples", spec.sweep.samples},
+        {"phi_rad", spec.sweep.phi_rad},
+        {"seed", spec.sweep.seed}}},
+      {"simulate",
+       {{"samples", spec.simulate.samples},
+        {"seed", spec.simulate.seed},
+        {"max_translation_m", spec.simulate.max_translation_m},
+        {"max_rotation_rad", spec.simulate.max_rotation_rad},
+        {"plugin", spec.simulate.plugin}}},
+      {"timed_stages", plan_stages(r)},
+      {"stats", stats},
+      {"correlations", correlations},
+      {"cells", cells}};
+  return doc.dump(2) + "\n";
+}
+
+}  // namespace graspkit

@@ -1,0 +1,271 @@
+#include "graspkit/host/manifest.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "graspkit/config/config.hpp"
+#include "graspkit/host/plugin_error.hpp"
+#include "graspkit/config/yaml_structure.hpp"
+
+namespace graspkit {
+namespace fs = std::filesystem;
+
+ParamInfo ParamInfo::from_decl(const ParamDecl& decl) {
+  ParamInfo info;
+  info.name = decl.name ? decl.name : "";
+  info.type = decl.type;
+  if (decl.default_yaml) info.default_yaml = decl.default_yaml;
+  info.unit = decl.unit ? decl.unit : "";
+  info.min = decl.min;
+  info.max = decl.max;
+  info.choices = decl.choices ? decl.choices : "";
+  info.doc = decl.doc ? decl.doc : "";
+  return info;
+}
+
+ClassInfo ClassInfo::from_row(const ClassRow& row) {
+  ClassInfo info;
+  info.name = row.name ? row.name : "";
+  info.interface_name = row.interface_name ? row.interface_name : "";
+  info.version_major = row.version_major;
+  info.version_minor = row.version_minor;
+  info.description = row.description ? row.description : "";
+  for (std::size_t i = 0; i < row.param_count; ++i) {
+    info.params.push_back(ParamInfo::from_decl(row.params[i]));
+  }
+  return info;
+}
+
+std::optional<ParamType> param_type_from_string(const std::string& text) {
+  for (ParamType t : {ParamType::kBool, ParamType::kInt, ParamType::kDouble, ParamType::kString,
+                      ParamType::kVector, ParamType::kMatrix}) {
+    if (text == to_string(t)) return t;
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+[[noreturn]] void bad(const fs::path& path, const YAML::Node& node, const std::string& what) {
+  std::ostringstream out;
+  out << path.string();
+  if (node.IsDefined() && node.Mark().line >= 0) {
+    out << ":" << node.Mark().line + 1 << ":" << node.Mark().column + 1;
+  }
+  out << ": malformed plugin manifest: " << what;
+  throw PluginError(PluginError::Kind::kBadManifest, out.str());
+}
+
+YAML::Node require_key(const fs::path& path, const YAML::Node& map, const char* key,
+                       const std::string& where) {
+  if (!map.IsMap()) bad(path, map, where + " is not a mapping");
+  YAML::Node value = map[key];
+  if (!value.IsDefined() || value.IsNull()) bad(path, map, where + " has no '" + key + "'");
+  return value;
+}
+
+template <class T>
+T scalar(const fs::path& path, const YAML::Node& node, const std::string& what) {
+  if (!node.IsScalar()) bad(path, node, what + " is not a scalar");
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    bad(path, node, what + " has an invalid value '" + node.Scalar() + "'");
+  }
+}
+
+double limit(const fs::path& path, const YAML::Node& node, double fallback, const std::string& what) {
+  if (!node.IsDefined()) return fallback;
+  const double value = scalar<double>(path, node, what);
+  if (std::isnan(value)) bad(path, node, what + " is NaN (a range limit is a number or +-.inf)");
+  return value;
+}
+
+void emit_limit(YAML::Emitter& out, const char* key, double value) {
+  out << YAML::Key << key << YAML::Value;
+  if (std::isinf(value)) {
+    out << (value > 0 ? ".inf" : "-.inf");
+  } else {
+    out << YAML::Precision(17) << value;
+  }
+}
+
+}  // namespace
+
+Manifest read_manifest(const fs::path& path) {
+  const auto fail = [&](const std::string& why) {
+    return PluginError(PluginError::Kind::kBadManifest, path.string() + ": " + why);
+  };
+  // Checked before opening: a folder or a FIFO named *.plugin.yaml must not stop the listing.
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) throw fail("cannot read manifest (no such file)");
+  if (!fs::is_regular_file(status)) throw fail("not a regular file, so not a manifest");
+  if (fs::file_size(path, ec) > kMaxManifestBytes && !ec) {
+    throw fail("larger than " + std::to_string(kMaxManifestBytes >> 20) + " MiB, not a manifest");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw fail("cannot read manifest");
+  std::string text(kMaxManifestBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxManifestBytes) throw fail("grew past the manifest size limit");
+  return parse_manifest(text, path);
+}
+
+Manifest parse_manifest(const std::string& text, const fs::path& path) {
+  YAML::Node root;
+  try {
+    check_yaml_structure(text, path.string());
+  } catch (const ConfigError& e) {
+    throw PluginError(PluginError::Kind::kBadManifest,
+                      std::string(e.what()) + " (in a plugin manifest)");
+  }
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    std::ostringstream out;
+    out << path.string() << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
+        << ": malformed plugin manifest: " << e.msg;
+    throw PluginError(PluginError::Kind::kBadManifest, out.str());
+  }
+  if (!root.IsMap()) bad(path, root, "the document is not a mapping");
+  Manifest manifest;
+  manifest.path = path;
+  const int format = scalar<int>(path, require_key(path, root, "graspkit_manifest", "manifest"),
+                                 "graspkit_manifest");
+  if (format != kManifestFormat) {
+    bad(path, root["graspkit_manifest"],
+        "format " + std::to_string(format) + " (this graspkit reads format " +
+            std::to_string(kManifestFormat) + ")");
+  }
+  const auto library = scalar<std::string>(path, require_key(path, root, "library", "manifest"),
+                                           "library");
+  manifest.library_path = fs::absolute(path.parent_path() / library).lexically_normal();
+  manifest.abi = scalar<std::uint32_t>(path, require_key(path, root, "abi", "manifest"), "abi");
+  manifest.build_tag =
+      scalar<std::string>(path, require_key(path, root, "build_tag", "manifest"), "build_tag");
+  const YAML::Node classes = require_key(path, root, "classes", "manifest");
+  if (!classes.IsSequence()) bad(path, classes, "'classes' is not a list");
+  for (std::size_t i = 0; i < classes.size(); ++i) {
+    const YAML::Node c = classes[i];
+    const std::string where = "classes[" + std::to_string(i) + "]";
+    ClassInfo info;
+    info.name = scalar<std::string>(path, require_key(path, c, "name", where), where + ".name");
+    info.interface_name =
+        scalar<std::string>(path, require_key(path, c, "interface", where), where + ".interface");
+    info.version_major = scalar<unsigned>(path, require_key(path, c, "version_major", where),
+                                          where + ".version_major");
+    info.version_minor = scalar<unsigned>(path, require_key(path, c, "version_minor", where),
+                                          where + ".version_minor");
+    if (c["description"].IsDefined()) {
+      info.description = scalar<std::string>(path, c["description"], where + ".description");
+    }
+    const YAML::Node params = c["parameters"];
+    if (params.IsDefined() && !params.IsNull()) {
+      if (!params.IsSequence()) bad(path, params, where + ".parameters is not a list");
+      for (std::size_t j = 0; j < params.size(); ++j) {
+        const YAML::Node p = params[j];
+        const std::string pw = where + ".parameters[" + std::to_string(j) + "]";
+        ParamInfo param;
+        param.name = scalar<std::string>(path, require_key(path, p, "name", pw), pw + ".name");
+        const auto type_text =
+            scalar<std::string>(path, require_key(path, p, "type", pw), pw + ".type");
+        const auto type = param_type_from_string(type_text);
+        if (!type) bad(path, p["type"], pw + ".type '" + type_text + "' is not a parameter type");
+        param.type = *type;
+        if (p["default"].IsDefined() && !p["default"].IsNull()) {
+          param.default_yaml = scalar<std::string>(path, p["default"], pw + ".default");
+        }
+        if (p["unit"].IsDefined()) param.unit = scalar<std::string>(path, p["unit"], pw + ".unit");
+        param.min = limit(path, p["min"], -kNoLimit, pw + ".min");
+        param.max = limit(path, p["max"], kNoLimit, pw + ".max");
+        if (p["choices"].IsDefined()) {
+          param.choices = scalar<std::string>(path, p["choices"], pw + ".choices");
+        }
+        if (p["doc"].IsDefined()) param.doc = scalar<std::string>(path, p["doc"], pw + ".doc");
+        info.params.push_back(std::move(param));
+      }
+    }
+    manifest.classes.push_back(std::move(info));
+  }
+  return manifest;
+}
+
+std::string manifest_text(const PluginTable& table, const std::string& library_file) {
+  YAML::Emitter out;
+  out << YAML::Comment("Generated by `graspkit plugins manifest` from the library's table.");
+  out << YAML::BeginMap;
+  out << YAML::Key << "graspkit_manifest" << YAML::Value << kManifestFormat;
+  out << YAML::Key << "library" << YAML::Value << library_file;
+  out << YAML::Key << "abi" << YAML::Value << table.abi;
+  out << YAML::Key << "build_tag" << YAML::Value << YAML::DoubleQuoted << table.build_tag;
+  out << YAML::Key << "classes" << YAML::Value << YAML::BeginSeq;
+  for (std::size_t i = 0; i < table.class_count; ++i) {
+    const ClassInfo info = ClassInfo::from_row(table.classes[i]);
+    out << YAML::BeginMap;
+    out << YAML::Key << "name" << YAML::Value << info.name;
+    out << YAML::Key << "interface" << YAML::Value << info.interface_name;
+    out << YAML::Key << "version_major" << YAML::Value << info.version_major;
+    out << YAML::Key << "version_minor" << YAML::Value << info.version_minor;
+    out << YAML::Key << "description" << YAML::Value << YAML::DoubleQuoted << info.description;
+    out << YAML::Key << "parameters" << YAML::Value << YAML::BeginSeq;
+    for (const ParamInfo& p : info.params) {
+      out << YAML::BeginMap;
+      out << YAML::Key << "name" << YAML::Value << p.name;
+      out << YAML::Key << "type" << YAML::Value << to_string(p.type);
+      if (p.default_yaml) {
+        out << YAML::Key << "default" << YAML::Value << YAML::DoubleQuoted << *p.default_yaml;
+      }
+      out << YAML::Key << "unit" << YAML::Value << YAML::DoubleQuoted << p.unit;
+      emit_limit(out, "min", p.min);
+      emit_limit(out, "max", p.max);
+      out << YAML::Key << "choices" << YAML::Value << YAML::DoubleQuoted << p.choices;
+      out << YAML::Key << "doc" << YAML::Value << YAML::DoubleQuoted << p.doc;
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+std::string manifest_disagreement(const Manifest& manifest, const PluginTable& table) {
+  std::ostringstream out;
+  if (manifest.abi != table.abi) {
+    out << "abi " << manifest.abi << " in the manifest, " << table.abi << " in the library; ";
+  }
+  if (manifest.build_tag != table.build_tag) {
+    out << "build tag '" << manifest.build_tag << "' in the manifest, '" << table.build_tag
+        << "' in the library; ";
+  }
+  std::vector<ClassInfo> in_table;
+  for (std::size_t i = 0; i < table.class_count; ++i) {
+    in_table.push_back(ClassInfo::from_row(table.classes[i]));
+  }
+  for (const ClassInfo& listed : manifest.classes) {
+    auto it = std::find_if(in_table.begin(), in_table.end(),
+                           [&](const ClassInfo& c) { return c.name == listed.name; });
+    if (it == in_table.end()) {
+      out << "class '" << listed.name << "' is in the manifest but not in the library; ";
+    } else if (!(*it == listed)) {
+      out << "class '" << listed.name << "' differs (interface, version, description or "
+          << "parameters); ";
+    }
+  }
+  for (const ClassInfo& present : in_table) {
+    auto it = std::find_if(manifest.classes.begin(), manifest.classes.end(),
+                           [&](const ClassInfo& c) { return c.name == present.name; });
+    if (it == manifest.classes.end()) {
+      out << "class '" << present.name << "' is in the library but not in the manifest; ";
+    }
+  }
+  std::string text = out.str();
+  if (text.size() >= 2) text.resize(text.size() - 2);
+  return text;
+}
+
+}  // namespace graspkit

@@ -1,0 +1,57 @@
+#pragma once
+// The host's side of contact selection: the SelectionContext a ContactSelector gets.
+//
+// Scoring (stages.contacts.rank): a ForceDistributor, then an IndexEvaluator, whose named scalar
+// is the score (default pinv_polygon + contact_margin + psi). Reachability: with a hand and an ik
+// stage, the fingertip targets of Eq. 9 (from the ranking distributor's normal forces) go to the
+// IK solver in the palm frame, exactly as Pipeline::plan() does for the chosen grasp.
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+
+#include "graspkit/config/config.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
+#include "graspkit/interfaces.hpp"
+
+namespace graspkit {
+
+// stages.contacts.rank, read and checked: the stage nodes (given or the defaults) and the scalar.
+struct RankingSpec {
+  YAML::Node forces;  // {plugin: NAME, with: {...}}
+  YAML::Node index;
+  std::string scalar = "psi";
+};
+
+// Checks the keys of stages.contacts.rank (forces, index, scalar; all optional) and fills in the
+// defaults: forces {plugin: pinv_polygon}, index {plugin: contact_margin, with: {samples: 0}}
+// (no curves: they cost time and nothing ranks by them), scalar psi.
+RankingSpec ranking_spec(const Config& config, const YAML::Node& rank);
+
+struct RankingStages {
+  std::shared_ptr<ForceDistributor> forces;
+  StageInfo forces_stage;
+  std::shared_ptr<IndexEvaluator> index;
+  StageInfo index_stage;
+  std::string scalar = "psi";
+};
+
+// With a collision checker, a reachable candidate must also be collision-free at its joint
+// targets. With palm_auto the palm pose is searched per candidate (on palm_search's grid, which
+// the pipeline makes coarser than the final search's: selection checks many candidates).
+struct ReachabilityStages {
+  std::shared_ptr<const HandModel> hand;
+  std::shared_ptr<IkSolver> ik;
+  StageInfo ik_stage;
+  Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
+  std::shared_ptr<const HandCollisionChecker> collision;
+  bool palm_auto = false;
+  PalmSearchOptions palm_search;
+};
+
+// Either pointer may be null (then that part of the context is empty). The returned functions
+// hold shared_ptr copies of the stages, so they stay valid however long the context lives.
+SelectionContext make_selection_context(const GraspProblem& problem,
+                                        std::shared_ptr<const RankingStages> ranking,
+                                        std::shared_ptr<const ReachabilityStages> reach);
+
+}  // namespace graspkit

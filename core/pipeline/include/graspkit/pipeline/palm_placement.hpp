@@ -1,0 +1,62 @@
+#pragma once
+// Where to put the palm: a grid search over palm yaw and height above the object, for
+// `hand.palm_pose: auto`. The palm faces down (H's z axis along -z of O, roll = pi) above the
+// centroid of the fingertip targets, the usual top grasp of the paper's hand. For each
+// (yaw, height) the IK stage solves all fingers; among the poses where every target is
+// reachable, the one with the largest margin to the joint limits that is collision-free
+// (HandCollisionChecker) wins. Candidates are checked for collision in order of decreasing
+// margin and the search stops at the first collision-free one, so the expensive FCL queries
+// run on few poses. Before IK, a reach prefilter skips the poses where some target is farther from
+// its finger's base than the finger can reach (see PalmSearchOptions::reach_slack_m).
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "graspkit/pipeline/hand_collision.hpp"
+#include "graspkit/interfaces.hpp"
+
+namespace graspkit {
+
+struct PalmSearchOptions {
+  double yaw_step_rad = 0.0872664626;  // 5 degrees; yaw covers [-pi, pi)
+  double height_min_m = 0.05;          // palm origin above z = 0 of O
+  double height_max_m = 0.25;
+  double height_step_m = 0.0025;
+  // Reach prefilter: whatever the joint values, a fingertip centre lies within
+  // sum_k>=1 |X_PJ(k).translation()| + |p_LF| of the finger's base (its first joint's origin, fixed
+  // in H), since the joint rotations keep every link's length. A pose where some target lies
+  // farther than that plus this slack from its base is skipped without IK: the IK stage could
+  // only accept it with a reach tolerance above the slack. The pipeline raises the slack to the
+  // IK stage's `reach_tolerance` when that is larger. +infinity: no prefilter.
+  double reach_slack_m = 1e-3;
+};
+
+struct PalmSearchResult {
+  bool found = false;
+  std::string reason;  // why nothing was found
+  Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
+  IkResult ik;                         // at the chosen pose
+  HandCollisionReport collision;       // at the chosen pose
+  double joint_margin_rad = 0.0;       // smallest distance of a joint to its limit
+  std::size_t poses = 0;               // grid size
+  std::size_t reachable_poses = 0;     // every target reachable
+  std::size_t out_of_reach_poses = 0;  // skipped by the reach prefilter (not in reports)
+  std::size_t collision_checked = 0;
+};
+
+// The smallest distance of any joint to its limits (negative when outside).
+[[nodiscard]] double joint_limit_margin(const HandModel& hand, const std::vector<double>& q_rad);
+
+// X_OH for a palm facing down at (x, y, height) with the given yaw: R = Rz(yaw) Rx(pi).
+[[nodiscard]] Eigen::Isometry3d palm_down_pose(const Eigen::Vector3d& xyz, double yaw_rad);
+
+[[nodiscard]] PalmSearchResult search_palm_pose(const std::shared_ptr<const HandModel>& hand,
+                                                IkSolver& ik, const HandCollisionChecker& collision,
+                                                const std::vector<Eigen::Vector3d>& targets_O,
+                                                const std::vector<double>& tip_deformation_m,
+                                                const PalmSearchOptions& options = {});
+
+}  // namespace graspkit

@@ -1,0 +1,442 @@
+#include "graspkit/pipeline/pipeline.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <variant>
+
+#include "graspkit/pipeline/contact_ranking.hpp"
+#include "graspkit/util/did_you_mean.hpp"
+#include "graspkit/host/param_binding.hpp"
+#include "graspkit/host/plugin_error.hpp"
+#include "graspkit/config/problem_config.hpp"
+#include "graspkit/pipeline/spatial_contact_check.hpp"
+#include "graspkit/host/stage_guard.hpp"
+#include "graspkit/geometry/mesh.hpp"
+#include "graspkit/kinematics/forward.hpp"
+#include "graspkit/kinematics/hand_loader.hpp"
+
+namespace graspkit {
+namespace {
+
+struct StageSpec {
+  const char* name;
+  const char* interface_name;
+  bool required;
+};
+
+// Stages in the order they run; the actuator is only built (validated): execution.cpp runs it.
+constexpr StageSpec kStages[] = {
+    {"contacts", ContactSelector::kInterfaceName, true},
+    {"forces", ForceDistributor::kInterfaceName, true},
+    {"index", IndexEvaluator::kInterfaceName, false},
+    {"ik", IkSolver::kInterfaceName, false},
+    {"actuator", Actuator::kInterfaceName, false},
+};
+
+constexpr ParamDecl kHandKeys[] = {
+    {.name = "model",
+     .type = ParamType::kString,
+     .default_yaml = nullptr,
+     .doc = "hand YAML (names the URDF, the finger chains, fingertips, servos), relative to the "
+            "config"},
+    {.name = "palm_pose",
+     .type = ParamType::kString,
+     .default_yaml = "fixed",
+     .choices = "fixed|auto",
+     .doc = "fixed: palm_xyz and palm_rpy; auto: search palm yaw and height (docs/hand.md)"},
+    {.name = "palm_xyz",
+     .type = ParamType::kVector,
+     .default_yaml = "[]",
+     .unit = "m",
+     .doc = "position of the palm frame H in the object frame O (palm_pose: fixed)"},
+    {.name = "palm_rpy",
+     .type = ParamType::kVector,
+     .default_yaml = "[0, 0, 0]",
+     .unit = "rad",
+     .doc = "roll, pitch, yaw of H in O (fixed axes x, y, z): R_OH = Rz(yaw) Ry(pitch) Rx(roll)"},
+    {.name = "search_yaw_step",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.0872664626",
+     .unit = "rad",
+     .min = 1e-3,
+     .max = 6.2832,
+     .doc = "palm_pose auto: yaw grid step over [-pi, pi)"},
+    {.name = "search_height",
+     .type = ParamType::kVector,
+     .default_yaml = "[0.05, 0.25]",
+     .unit = "m",
+     .doc = "palm_pose auto: [lowest, highest] palm origin above z = 0 of O"},
+    {.name = "search_height_step",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.0025",
+     .unit = "m",
+     .min = 1e-4,
+     .max = 1.0,
+     .doc = "palm_pose auto: height grid step"},
+    {.name = "clearance",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.0005",
+     .unit = "m",
+     .min = 0.0,
+     .max = 0.1,
+     .doc = "smallest gap between the object and any link but the fingertips"},
+    {.name = "support_plane",
+     .type = ParamType::kBool,
+     .default_yaml = "true",
+     .doc = "the object stands on a table at z = 0 of O: no link may go below it"},
+};
+
+Eigen::Vector3d three(const Params& params, const char* key, const Config& config,
+                      const YAML::Node& node) {
+  const std::vector<double>& v = params.get_vector(key);
+  if (v.size() != 3) config.fail(node[key], std::string("hand.") + key, "needs 3 numbers");
+  return {v[0], v[1], v[2]};
+}
+
+template <class Interface>
+std::shared_ptr<Interface> make_stage(const Config& config, const PluginLoader& loader,
+                                      const StageSpec& spec, const YAML::Node& node,
+                                      std::vector<StageInfo>& stages) {
+  const std::string path = std::string("stages.") + spec.name;
+  if (!node.IsMap()) config.fail(node, path, "expected {plugin: NAME, with: {...}}");
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    // The contacts stage also takes `rank:` (contact_ranking.hpp).
+    const bool rank = key == "rank" && std::string(spec.name) == "contacts";
+    if (key != "plugin" && key != "with" && !rank) {
+      config.fail(it->first, path + "." + key,
+                  "unknown key" + did_you_mean(key, {"plugin", "with"}) + "; known: plugin, with" +
+                      (std::string(spec.name) == "contacts" ? ", rank" : ""));
+    }
+  }
+  const YAML::Node plugin_node = node["plugin"];
+  if (!plugin_node.IsDefined() || !plugin_node.IsScalar()) {
+    config.fail(node, path + ".plugin",
+                "missing: the name of a " + std::string(spec.interface_name) + " plugin");
+  }
+  const std::string name = plugin_node.Scalar();
+  const std::string at = config.where(plugin_node, path + ".plugin") + ": " + path + ".plugin: ";
+  ClassInfo info;
+  try {
+    info = loader.load_class(name);
+  } catch (const PluginError& e) {
+    throw PluginError(e.kind(), at + e.what());
+  }
+  if (info.interface_name != spec.interface_name) {
+    std::vector<std::string> fitting;
+    for (const ClassListing& c : loader.list()) {
+      if (c.info.interface_name == spec.interface_name) fitting.push_back(c.info.name);
+    }
+    std::string options;
+    for (const auto& f : fitting) options += (options.empty() ? "" : ", ") + f;
+    throw PluginError(PluginError::Kind::kInterfaceMismatch,
+                      at + "'" + name + "' is a " + info.interface_name + ", but stage '" +
+                          spec.name + "' needs a " + spec.interface_name +
+                          (options.empty() ? "" : " (available: " + options + ")"));
+  }
+  const YAML::Node with = node["with"];
+  StageInfo stage{spec.name, name, loader.find(name).library_path,
+                  bind_params(info.params, with, config, path + ".with")};
+  std::shared_ptr<Interface> instance;
+  try {
+    instance = loader.create<Interface>(name, stage.params);
+  } catch (const ParamError& e) {
+    const std::string key_path = path + ".with." + e.key();
+    const YAML::Node value = with.IsMap() ? with[e.key()] : YAML::Node();
+    config.fail(value.IsDefined() ? value : node, key_path, e.what());
+  } catch (const PluginError& e) {
+    throw PluginError(e.kind(), at + e.what());
+  }
+  stages.push_back(std::move(stage));
+  return instance;
+}
+
+// The object's surface for collision checks: its mesh, or the prism's.
+geometry::TriangleMesh object_surface(const GraspProblem& problem) {
+  geometry::TriangleMesh mesh;
+  if (!problem.mesh.triangles.empty()) {
+    mesh.vertices_m = problem.mesh.vertices_O_m;
+    mesh.triangles = problem.mesh.triangles;
+    return mesh;
+  }
+  return geometry::prism_mesh(problem.prism.polygon_O_m, problem.prism.height_m);
+}
+
+class StageClock {
+ public:
+  explicit StageClock(std::vector<StageTiming>& out, std::string stage)
+      : out_(out), stage_(std::move(stage)), start_(std::chrono::steady_clock::now()) {}
+  ~StageClock() {
+    out_.push_back(
+        {stage_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count()});
+  }
+
+ private:
+  std::vector<StageTiming>& out_;
+  std::string stage_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// The ranking stages of a selector (contact_ranking.hpp), built like any stage; `fixed` takes its
+// contacts verbatim and ranks nothing, so it gets them only when `rank:` is written.
+std::shared_ptr<const RankingStages> make_ranking(const Config& config, const PluginLoader& loader,
+                                                  const YAML::Node& contacts,
+                                                  std::vector<StageInfo>& stages) {
+  const YAML::Node rank = contacts["rank"];
+  if (contacts["plugin"].Scalar() == "fixed" && !rank.IsDefined()) return nullptr;
+  const RankingSpec spec = ranking_spec(config, rank);
+  auto ranking = std::make_shared<RankingStages>();
+  constexpr StageSpec kForces{"contacts.rank.forces", ForceDistributor::kInterfaceName, true};
+  constexpr StageSpec kIndex{"contacts.rank.index", IndexEvaluator::kInterfaceName, true};
+  ranking->forces = make_stage<ForceDistributor>(config, loader, kForces, spec.forces, stages);
+  ranking->forces_stage = stages.back();
+  ranking->index = make_stage<IndexEvaluator>(config, loader, kIndex, spec.index, stages);
+  ranking->index_stage = stages.back();
+  ranking->scalar = spec.scalar;
+  return ranking;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> fingertip_targets(const FingertipModel& tip,
+                                               const ContactSet& contacts,
+                                               const std::vector<double>& normal_n,
+                                               std::vector<double>* deformation_m) {
+  std::vector<Eigen::Vector3d> targets;
+  if (deformation_m) deformation_m->clear();
+  for (std::size_t i = 0; i < contacts.contacts.size() && i < normal_n.size(); ++i) {
+    const double dr = std::sqrt(std::max(0.0, normal_n[i]) / tip.stiffness_n_per_m2);
+    const Contact& c = contacts.contacts[i];
+    targets.push_back(c.p_OC - (tip.radius_m - dr) * c.n_hat_O);
+    if (deformation_m) deformation_m->push_back(dr);
+  }
+  return targets;
+}
+
+const std::vector<std::string>& Pipeline::stage_names() {
+  static const std::vector<std::string> names = {"contacts", "forces", "index", "ik", "actuator"};
+  return names;
+}
+
+LoaderOptions loader_options(const Config& config) {
+  LoaderOptions options;
+  options.config_paths = plugin_paths_from_config(config);
+  return options;
+}
+
+Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
+    : problem_(problem_from_config(config)) {
+  const YAML::Node stages = config.root()["stages"];
+  if (!stages.IsDefined() || stages.IsNull()) {
+    config.fail(stages, "stages", "missing: the pipeline needs at least contacts: and forces:");
+  }
+  if (!stages.IsMap()) config.fail(stages, "stages", "expected a mapping of stage: {plugin, with}");
+  for (auto it = stages.begin(); it != stages.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    const auto& names = stage_names();
+    if (std::find(names.begin(), names.end(), key) == names.end()) {
+      config.fail(it->first, "stages." + key,
+                  "unknown stage" + did_you_mean(key, names) +
+                      "; known: contacts, forces, index, ik, actuator");
+    }
+  }
+  for (const StageSpec& spec : kStages) {
+    const YAML::Node node = stages[spec.name];
+    if (!node.IsDefined() || node.IsNull()) {
+      if (spec.required) {
+        config.fail(stages, std::string("stages.") + spec.name,
+                    std::string("missing required stage (a ") + spec.interface_name + " plugin)");
+      }
+      continue;
+    }
+    const std::string name = spec.name;
+    if (name == "contacts") {
+      contacts_ = make_stage<ContactSelector>(config, loader, spec, node, stages_);
+      ranking_ = make_ranking(config, loader, node, stages_);
+    }
+    if (name == "forces")
+      forces_ = make_stage<ForceDistributor>(config, loader, spec, node, stages_);
+    if (name == "index") index_ = make_stage<IndexEvaluator>(config, loader, spec, node, stages_);
+    if (name == "ik") ik_ = make_stage<IkSolver>(config, loader, spec, node, stages_);
+    if (name == "actuator") actuator_ = make_stage<Actuator>(config, loader, spec, node, stages_);
+  }
+  const YAML::Node hand = config.root()["hand"];
+  const bool has_hand = hand.IsDefined() && !hand.IsNull();
+  if (ik_ && !has_hand) {
+    config.fail(stages["ik"], "stages.ik", "needs a hand: add hand: {model: ..., palm_xyz: ...}");
+  }
+  if (has_hand) {
+    const Params params = bind_params(param_infos(kHandKeys), hand, config, "hand");
+    std::optional<kinematics::HandLoadResult> loaded;
+    hand_file_ = config.resolve_path(params.get_string("model"));
+    try {
+      loaded = kinematics::load_hand(hand_file_);
+    } catch (const kinematics::HandLoadError& e) {
+      config.fail(hand["model"], "hand.model", e.what());
+    }
+    hand_ = std::make_shared<const HandModel>(loaded->hand);
+    palm_auto_ = params.get_string("palm_pose") == "auto";
+    if (palm_auto_) {
+      if (!ik_) config.fail(hand["palm_pose"], "hand.palm_pose", "auto needs an ik stage");
+      if (hand["palm_xyz"].IsDefined() && !hand["palm_xyz"].IsNull()) {
+        config.fail(hand["palm_xyz"], "hand.palm_xyz",
+                    "is searched with palm_pose: auto; remove it");
+      }
+      const std::vector<double>& h = params.get_vector("search_height");
+      if (h.size() != 2 || !(h[0] < h[1])) {
+        config.fail(hand["search_height"], "hand.search_height",
+                    "needs [lowest, highest], lowest < highest");
+      }
+      palm_search_.yaw_step_rad = params.get_double("search_yaw_step");
+      palm_search_.height_min_m = h[0];
+      palm_search_.height_max_m = h[1];
+      palm_search_.height_step_m = params.get_double("search_height_step");
+      // The search's reach prefilter must not skip a pose the IK stage accepts: its slack is at
+      // least the IK stage's reach_tolerance (kinematics::kReachToleranceParam).
+      for (const StageInfo& s : stages_) {
+        const auto tolerance = s.params.values().find(kinematics::kReachToleranceParam.name);
+        if (s.stage != "ik" || tolerance == s.params.values().end()) continue;
+        if (const double* t = std::get_if<double>(&tolerance->second)) {
+          palm_search_.reach_slack_m = std::max(palm_search_.reach_slack_m, *t);
+        }
+      }
+    } else {
+      if (!hand["palm_xyz"].IsDefined() || hand["palm_xyz"].IsNull()) {
+        config.fail(hand, "hand.palm_xyz", "missing: the palm position (or palm_pose: auto)");
+      }
+      const Eigen::Vector3d xyz = three(params, "palm_xyz", config, hand);
+      const Eigen::Vector3d rpy = three(params, "palm_rpy", config, hand);
+      palm_rpy_ = rpy;
+      X_OH_ = Eigen::Translation3d(xyz) * Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+              Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+              Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX());
+    }
+    HandCollisionOptions collision;
+    collision.clearance_m = params.get_double("clearance");
+    collision.support_plane = params.get_bool("support_plane");
+    collision_ =
+        std::make_shared<const HandCollisionChecker>(*loaded, object_surface(problem_), collision);
+  }
+}
+
+PlanResult Pipeline::plan() const {
+  PlanResult result;
+  result.problem = problem_;
+  result.stages = stages_;
+  auto stage = [&](const char* name) -> const StageInfo& {
+    return *std::find_if(stages_.begin(), stages_.end(),
+                         [&](const StageInfo& s) { return s.stage == name; });
+  };
+  {
+    StageClock clock(result.timing, "contacts");
+    std::shared_ptr<ReachabilityStages> reach;
+    if (hand_) {
+      reach = std::make_shared<ReachabilityStages>();
+      reach->hand = hand_;
+      reach->ik = ik_;
+      if (ik_) reach->ik_stage = stage("ik");
+      reach->X_OH = palm_auto_ ? palm_down_pose({0, 0, 0.15}, 0.0) : X_OH_;
+      reach->collision = collision_;
+      reach->palm_auto = palm_auto_;
+      // Per candidate: 15 deg x 1 cm (12 x 21 poses), a sixth of the final search's grid cost.
+      reach->palm_search = palm_search_;
+      reach->palm_search.yaw_step_rad = std::max(palm_search_.yaw_step_rad, 0.2617993877991494);
+      reach->palm_search.height_step_m = std::max(palm_search_.height_step_m, 0.01);
+    }
+    const SelectionContext context = make_selection_context(problem_, ranking_, reach);
+    result.selection =
+        guarded(stage("contacts"), [&] { return contacts_->select(problem_, context); });
+  }
+  if (result.selection.status != StageStatus::kOk || result.selection.candidates.empty()) {
+    result.reason = "contacts: " + (result.selection.reason.empty() ? std::string("no candidates")
+                                                                    : result.selection.reason);
+    return result;
+  }
+  result.contacts = result.selection.candidates.front();
+  if (problem_.model == GraspModel::kSpatial) {
+    if (const std::string bad = check_spatial_contacts(problem_, result.contacts); !bad.empty()) {
+      result.reason = "contacts: " + bad;
+      return result;
+    }
+  }
+  {
+    StageClock clock(result.timing, "forces");
+    result.forces =
+        guarded(stage("forces"), [&] { return forces_->distribute(problem_, result.contacts); });
+  }
+  if (result.forces.status != StageStatus::kOk) {
+    result.reason = "forces: " + result.forces.reason;
+    return result;
+  }
+  {
+    StageClock clock(result.timing, "targets");
+    result.fingertip_targets_O = fingertip_targets(problem_.fingertip, result.contacts,
+                                                   result.forces.normal_n, &result.deformation_m);
+  }
+  if (index_) {
+    StageClock clock(result.timing, "index");
+    result.index = guarded(
+        stage("index"), [&] { return index_->evaluate(problem_, result.contacts, result.forces); });
+  }
+  if (hand_) {
+    result.hand_name = hand_->name;
+    result.hand = hand_;
+    result.hand_file = hand_file_;
+    result.X_OH = X_OH_;
+    result.palm_rpy = palm_rpy_;
+    for (const FingerModel& f : hand_->fingers) result.joints_per_finger.push_back(f.joints.size());
+  }
+  if (ik_ && palm_auto_) {
+    StageClock clock(result.timing, "ik");
+    result.palm_search = guarded(stage("ik"), [&] {
+      return search_palm_pose(hand_, *ik_, *collision_, result.fingertip_targets_O,
+                              result.deformation_m, palm_search_);
+    });
+    if (!result.palm_search->found) {
+      result.reason = "palm: " + result.palm_search->reason;
+      return result;
+    }
+    result.X_OH = result.palm_search->X_OH;
+    result.palm_rpy = result.palm_search->rpy;
+    result.ik = result.palm_search->ik;
+    result.collision = result.palm_search->collision;
+  } else if (ik_) {
+    {
+      StageClock clock(result.timing, "ik");
+      IkRequest request;
+      request.hand = hand_;
+      const Eigen::Isometry3d X_HO = X_OH_.inverse();
+      for (const Eigen::Vector3d& p_OF : result.fingertip_targets_O)
+        request.p_HF_targets.push_back(X_HO * p_OF);
+      result.ik = guarded(stage("ik"), [&] { return ik_->solve(request); });
+    }
+    if (result.ik->status != StageStatus::kOk) {
+      result.reason = "ik: " + result.ik->reason;
+      return result;
+    }
+    StageClock clock(result.timing, "collision");
+    result.collision = collision_->check(X_OH_, result.ik->q_rad, result.deformation_m);
+    if (!result.collision->collision_free) {
+      result.reason = "collision: " + result.collision->reason;
+      return result;
+    }
+  }
+  if (result.ik) {
+    for (std::size_t f = 0; f < hand_->fingers.size(); ++f) {
+      const FingerModel& finger = hand_->fingers[f];
+      const kinematics::FingerPose pose = kinematics::forward_kinematics(
+          finger, std::span<const double>(result.ik->q_rad)
+                      .subspan(kinematics::joint_offset(*hand_, f), finger.joints.size()));
+      std::vector<Eigen::Vector3d> points;
+      for (const Eigen::Isometry3d& X_HJ : pose.X_HJ)
+        points.push_back(result.X_OH * X_HJ.translation());
+      points.push_back(result.X_OH * pose.p_HF);
+      result.finger_points_O.push_back(std::move(points));
+    }
+  }
+  result.feasible = true;
+  return result;
+}
+
+}  // namespace graspkit
