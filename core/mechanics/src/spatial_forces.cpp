@@ -277,6 +277,7 @@ SpatialSolveResult solve_spatial_barrier(const SpatialForceProblem& p, SpatialOb
   }
   psi_ref = std::max(psi_ref, 1e-12);
   constexpr double kGrowth = 50.0;  // t multiplies by this between centrings
+  constexpr double kStartRoomRel = 1e-3;
   int budget = options.max_newton_steps;
 
   // A strictly feasible y: the caller's start, or phase I.
@@ -288,6 +289,14 @@ SpatialSolveResult solve_spatial_barrier(const SpatialForceProblem& p, SpatialOb
     Vec z(d + 1);
     z << y, 0.0;
     have_start = std::isfinite(check.value(z, nullptr, nullptr));
+    // A start on the edge of a bound (the torsion rounds raise n_lo to just below the last
+    // answer) costs hundreds of damped Newton steps from t = 1, more than phase I from scratch:
+    // use it only with some room to every bound.
+    const SpatialForces x = p.x_p + p.Z * y;
+    for (int i = 0; have_start && i < p.grasp.contact_count; ++i) {
+      const double n = x(p.grasp.normal_var(i));
+      have_start = n - p.n_lo[i] > kStartRoomRel * f_max && f_max - n > kStartRoomRel * f_max;
+    }
   }
   if (!have_start) {
     Barrier b{p, Stage::kPhaseOne, d, d + 1, psi_ref};

@@ -37,6 +37,17 @@ double psi_scale(const SpatialForceProblem& p) {
   return s;
 }
 
+// The max-Psi rounds stop once a round raises Psi by less than this, relative. A contact whose
+// lower bound binds (it would press less, but less force means a shorter lever) lets each round
+// move that bound by the 1e-6 relaxation only, so Psi creeps up by ~5e-7 relative a round for as
+// many rounds as one allows; the creep's path depends on which of several optimal force sets
+// the inner solver returned, so two solvers can only agree to about this.
+constexpr double kLoopRiseRel = 1e-6;
+
+double psi_floor_scale(const SpatialForceProblem& p, const SpatialSolveResult& best) {
+  return std::max(std::abs(best.psi_m_rad), 1e-3 * psi_scale(p));
+}
+
 SpatialSolveResult tie_break(const SpatialForceProblem& p, const SpatialSolveResult& best,
                              const SpatialInnerSolver& inner) {
   SpatialForceProblem q = p;
@@ -57,9 +68,11 @@ SpatialSolveResult max_psi(SpatialForceProblem& p, const SpatialInnerSolver& inn
       q.lever_m[i] = lever_at(q, q.n_lo[i]);
     }
     SpatialSolveResult next = inner(q, SpatialObjective::kMaxPsi, &best.x);
-    if (!next.feasible) break;
+    // A solve that did not converge (the barrier's step limit) may end below the last answer,
+    // which stays feasible here: keep that one.
+    if (!next.feasible || !next.converged || next.psi_m_rad < best.psi_m_rad) break;
     next.newton_steps += best.newton_steps;
-    const bool rising = next.psi_m_rad > best.psi_m_rad + 1e-9 * psi_scale(p);
+    const bool rising = next.psi_m_rad - best.psi_m_rad > kLoopRiseRel * psi_floor_scale(p, best);
     p = q;
     best = next;
     if (!rising) break;

@@ -89,7 +89,8 @@ void fill_spatial_force_plan(const GraspProblem& problem, const mechanics::Spati
 
 ForcePlan distribute_spatial(const GraspProblem& problem, const ContactSet& contacts,
                              double n_min_N, mechanics::SpatialObjective objective,
-                             bool least_force_tie_break, const std::string& who) {
+                             bool least_force_tie_break, const std::string& who,
+                             const mechanics::SpatialInnerSolver& inner) {
   const auto start = std::chrono::steady_clock::now();
   ForcePlan plan;
   plan.method_used = who;
@@ -99,8 +100,8 @@ ForcePlan distribute_spatial(const GraspProblem& problem, const ContactSet& cont
     plan.reason = who + ": " + setup.reason;
     return plan;
   }
-  const mechanics::SpatialSolveResult result = mechanics::solve_spatial_forces(
-      setup.problem, objective, least_force_tie_break, barrier_inner_solver());
+  const mechanics::SpatialSolveResult result =
+      mechanics::solve_spatial_forces(setup.problem, objective, least_force_tie_break, inner);
   fill_spatial_force_plan(problem, setup.problem, result, who, plan);
   plan.diagnostics["solve_time_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -2,5 +2,5 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt>=3.11)
 graspkit_add_plugin(graspkit_ipopt_max_psi
-  SOURCES ipopt_max_psi.cpp max_psi_tnlp.cpp
+  SOURCES ipopt_max_psi.cpp max_psi_tnlp.cpp spatial_tnlp.cpp
   LIBRARIES graspkit::core PkgConfig::IPOPT)

@@ -11,6 +11,10 @@
 //    set (as far from every friction-cone edge and force bound as the log barrier puts it). That
 //    is a secondary goal too, and saves the second solve (about 4 ms, the bulk of the cost).
 // The result is projected onto exact equilibrium and checked by fill_force_plan.
+//
+// Spatial problems (grasp.model: spatial): the same torsion-lever loop as spatial_max_psi
+// (solve_spatial_forces) with Ipopt as its convex inner solver (spatial_tnlp.hpp); tie_break
+// least_force adds the same least-total-force solve. Both planners therefore maximise one Psi.
 #include <IpIpoptApplication.hpp>
 #include <algorithm>
 #include <cmath>
@@ -19,11 +23,13 @@
 #include <mutex>
 #include <string>
 
+#include "graspkit/mechanics/pinv_polygon.hpp"
 #include "graspkit/planning/max_psi_plan.hpp"
 #include "graspkit/planning/planar.hpp"
-#include "graspkit/mechanics/pinv_polygon.hpp"
+#include "graspkit/planning/spatial_plan.hpp"
 #include "graspkit/plugin.hpp"
 #include "max_psi_tnlp.hpp"
+#include "spatial_tnlp.hpp"
 
 namespace graspkit::plugins {
 namespace {
@@ -172,19 +178,23 @@ class IpoptMaxPsi final : public ForceDistributor {
   ForcePlan distribute(const GraspProblem& problem, const ContactSet& contacts) override {
     ForcePlan plan;
     plan.method_used = "ipopt_max_psi";
-    if (refuse_spatial(problem, "ipopt_max_psi", plan)) return plan;
+    if (problem.model == GraspModel::kSpatial) {
+      if (init_status_ != Ipopt::Solve_Succeeded) return not_initialized(plan);
+      return distribute_spatial(
+          problem, contacts, n_min_, mechanics::SpatialObjective::kMaxPsi, least_force_,
+          "ipopt_max_psi",
+          [this](const mechanics::SpatialForceProblem& p, mechanics::SpatialObjective objective,
+                 const mechanics::SpatialForces* start) {
+            return solve_spatial(p, objective, start);
+          });
+    }
     const MaxPsiSetup setup = max_psi_setup(problem, contacts, n_min_);
     if (!setup.ok) {
       plan.status = StageStatus::kInfeasible;
       plan.reason = "ipopt_max_psi " + setup.reason;
       return plan;
     }
-    if (init_status_ != Ipopt::Solve_Succeeded) {
-      plan.status = StageStatus::kFailed;
-      plan.solver_status = status_text(init_status_);
-      plan.reason = std::string("Ipopt did not initialize: ") + plan.solver_status;
-      return plan;
-    }
+    if (init_status_ != Ipopt::Solve_Succeeded) return not_initialized(plan);
     const MaxPsiProblem& p = setup.problem;
     bool warm = false;
     const ForceVector f0 = starting_forces(p, &warm);
@@ -229,6 +239,50 @@ class IpoptMaxPsi final : public ForceDistributor {
   }
 
  private:
+  ForcePlan& not_initialized(ForcePlan& plan) const {
+    plan.status = StageStatus::kFailed;
+    plan.solver_status = status_text(init_status_);
+    plan.reason = std::string("Ipopt did not initialize: ") + plan.solver_status;
+    return plan;
+  }
+
+  // One convex solve of the spatial problem (the inner solver of solve_spatial_forces).
+  mechanics::SpatialSolveResult solve_spatial(const mechanics::SpatialForceProblem& p,
+                                              mechanics::SpatialObjective objective,
+                                              const mechanics::SpatialForces* start) {
+    Ipopt::SmartPtr<SpatialTnlp> nlp = new SpatialTnlp(p, objective, start);
+    app_->Options()->SetStringValue("jac_d_constant", "no");
+    app_->Options()->SetStringValue("hessian_constant", "no");
+    app_->Options()->SetStringValue("mu_strategy", "monotone");
+    app_->Options()->SetStringValue("mu_oracle", "quality-function");
+    const Ipopt::ApplicationReturnStatus status = optimize(nlp);
+    mechanics::SpatialSolveResult out;
+    out.newton_steps = nlp->iterations();
+    if (solved(status)) {
+      out.feasible = out.converged = true;
+      out.x = nlp->forces();
+      out.psi_m_rad = mechanics::spatial_psi(p, out.x);
+    } else if (status == Ipopt::Infeasible_Problem_Detected) {
+      out.reason = format(
+          "Ipopt found no balanced force set inside the soft-finger cones (mu = %g) with "
+          "n_min <= n_i <= f_max = %g N (Infeasible_Problem_Detected after %d iterations)",
+          p.limits.mu, p.limits.f_max, out.newton_steps);
+    } else {
+      out.reason = format("Ipopt stopped with %s after %d iterations (max_iter %d)",
+                          status_text(status), out.newton_steps, max_iter_);
+    }
+    return out;
+  }
+
+  // OptimizeTNLP catches Ipopt's and other exceptions and returns them as a status. Ipopt 3.11
+  // (Debian 12) calls MUMPS without a lock of its own and MUMPS keeps Fortran module state, so
+  // instances on different threads (`graspkit compare --threads`) solve one at a time.
+  Ipopt::ApplicationReturnStatus optimize(Ipopt::SmartPtr<Ipopt::TNLP> nlp) {
+    static std::mutex solver_mutex;
+    const std::lock_guard<std::mutex> lock(solver_mutex);
+    return app_->OptimizeTNLP(nlp);
+  }
+
   struct Solve {
     Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
     ForceVector f = ForceVector::Zero();
@@ -247,12 +301,7 @@ class IpoptMaxPsi final : public ForceDistributor {
     app_->Options()->SetStringValue("mu_strategy", lp ? "adaptive" : "monotone");
     app_->Options()->SetStringValue("mu_oracle", lp ? "probing" : "quality-function");
     Solve result;
-    // OptimizeTNLP catches Ipopt's and other exceptions and returns them as a status. Ipopt 3.11
-    // (Debian 12) calls MUMPS without a lock of its own and MUMPS keeps Fortran module state, so
-    // instances on different threads (`graspkit compare --threads`) solve one at a time.
-    static std::mutex solver_mutex;
-    const std::lock_guard<std::mutex> lock(solver_mutex);
-    result.status = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
+    result.status = optimize(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
     result.f = nlp->x().head<6>();
     result.iterations = nlp->iterations();
     return result;
@@ -293,4 +342,4 @@ class IpoptMaxPsi final : public ForceDistributor {
 GRASPKIT_PLUGIN_LIBRARY(GRASPKIT_CLASS(
     graspkit::plugins::IpoptMaxPsi, graspkit::ForceDistributor, "ipopt_max_psi",
     "Maximizes Psi = min_i Phi_i over balanced, friction-feasible forces with Ipopt (interior "
-    "point, exact Hessian)"))
+    "point, exact Hessian); planar and spatial problems"))

@@ -99,6 +99,21 @@ TEST(SpatialPipeline, GravityAndTorsionPlansHoldEveryConstraint) {
   }
 }
 
+TEST(SpatialPipeline, IpoptMaxPsiAgreesWithSpatialMaxPsiOnTheConfig) {
+  const PlanResult barrier = plan(kSpatial, kNoHand);
+  const PlanResult ipopt =
+      plan(kSpatial, kNoHand + std::vector<std::string>{"stages.forces.plugin=ipopt_max_psi"});
+  ASSERT_TRUE(ipopt.feasible) << ipopt.reason;
+  const double psi = barrier.forces.diagnostics.at("psi_m_rad");
+  EXPECT_NEAR(ipopt.forces.diagnostics.at("psi_m_rad"), psi, 1e-6 * psi);
+  EXPECT_EQ(ipopt.forces.torsion_nm.size(), 3u);
+  const PlanResult limit =
+      plan(kSpatial,
+           kNoHand + kPlanarLimit + std::vector<std::string>{"stages.forces.plugin=ipopt_max_psi"});
+  ASSERT_TRUE(limit.feasible) << limit.reason;
+  EXPECT_NEAR(limit.forces.diagnostics.at("psi_m_rad"), kPaperPsi, 1e-7 * kPaperPsi);
+}
+
 TEST(SpatialPipeline, TheHandReachesTheSpatialPlan) {
   const PlanResult r = plan(kSpatial, {"stages.actuator=null"});
   ASSERT_TRUE(r.feasible) << r.reason;
@@ -108,7 +123,7 @@ TEST(SpatialPipeline, TheHandReachesTheSpatialPlan) {
 }
 
 TEST(SpatialPipeline, PlanarOnlyPluginsRefuseNamingThemselves) {
-  for (const char* plugin : {"pinv_polygon", "exact_max_psi", "ipopt_max_psi", "nlopt_max_psi"}) {
+  for (const char* plugin : {"pinv_polygon", "exact_max_psi", "nlopt_max_psi"}) {
     const PlanResult r =
         plan(kSpatial,
              kNoHand + std::vector<std::string>{std::string("stages.forces.plugin=") + plugin});

@@ -41,10 +41,12 @@ void fill_spatial_force_plan(const GraspProblem& problem, const mechanics::Spati
                              const mechanics::SpatialSolveResult& result, const std::string& who,
                              ForcePlan& plan);
 
-// The whole distribute() of a spatial planner: setup, the torsion-lever solves with the barrier
-// solver, the plan filled and timed (diagnostics.solve_time_s); `who` names the plugin.
+// The whole distribute() of a spatial planner: setup, the torsion-lever solves with `inner`
+// (the barrier solver unless given), the plan filled and timed (diagnostics.solve_time_s); `who`
+// names the plugin.
 ForcePlan distribute_spatial(const GraspProblem& problem, const ContactSet& contacts,
                              double n_min_N, mechanics::SpatialObjective objective,
-                             bool least_force_tie_break, const std::string& who);
+                             bool least_force_tie_break, const std::string& who,
+                             const mechanics::SpatialInnerSolver& inner = barrier_inner_solver());
 
 }  // namespace graspkit

@@ -1,0 +1,274 @@
+#include "spatial_tnlp.hpp"
+
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+
+namespace graspkit::plugins {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+using mechanics::SpatialForces;
+
+// Ipopt's default "infinity" (nlp_lower_bound_inf / nlp_upper_bound_inf are +-1e19).
+constexpr Number kInf = 2e19;
+
+}  // namespace
+
+SpatialTnlp::SpatialTnlp(const mechanics::SpatialForceProblem& problem,
+                         mechanics::SpatialObjective objective, const SpatialForces* start)
+    : problem_(problem), objective_(objective) {
+  const mechanics::SpatialGrasp& g = problem_.grasp;
+  const double f_max = problem_.limits.f_max;
+  const double k = problem_.limits.stiffness_N_per_m2;
+  psi_ref_ = 1e-12;
+  for (int i = 0; i < g.contact_count; ++i) {
+    psi_ref_ = std::max(psi_ref_, problem_.margin[i].gain * std::sqrt(f_max / k));
+  }
+  const double mu_f = problem_.limits.mu * f_max;
+  cone_scale_ = 1.0 / (problem_.limits.mu * mu_f);
+  // The complement of Z: the last columns of the full Q of Z's QR.
+  const int m = var_count();
+  const int d = static_cast<int>(problem_.Z.cols());
+  if (d == 0) {
+    B_ = decltype(B_)::Identity(m, m);
+  } else {
+    const Eigen::HouseholderQR<mechanics::NullSpaceBasis> qr(problem_.Z);
+    const mechanics::NullSpaceBasis Q =
+        qr.householderQ() * mechanics::NullSpaceBasis::Identity(m, m);
+    B_ = Q.rightCols(m - d).transpose();
+  }
+  Bx_p_ = B_ * problem_.x_p;
+  scale_ = SpatialForces::Ones(m);
+  for (int i = 0; g.torsion() && i < g.contact_count; ++i)
+    scale_(g.normal_var(i) + 3) = problem_.lever_m[i];
+  B_ = B_ * scale_.asDiagonal();  // the equalities in Ipopt's variables
+  if (start && start->size() == m) {
+    start_ = *start;
+  } else {
+    start_ = SpatialForces::Zero(m);
+    for (int i = 0; i < g.contact_count; ++i) {
+      start_(g.normal_var(i)) = 0.5 * (problem_.n_lo[i] + f_max);
+    }
+    if (d > 0)
+      start_ = problem_.x_p + problem_.Z * (problem_.Z.transpose() * (start_ - problem_.x_p));
+  }
+}
+
+bool SpatialTnlp::psi_rows() const { return epigraph() || std::isfinite(problem_.psi_floor); }
+
+bool SpatialTnlp::get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                               IndexStyleEnum& index_style) {
+  const int k = problem_.grasp.contact_count;
+  n = var_count() + (epigraph() ? 1 : 0);
+  m = eq_rows() + k + (psi_rows() ? k : 0);
+  nnz_jac_g = eq_rows() * var_count() + var_count() + (psi_rows() ? k * (epigraph() ? 2 : 1) : 0);
+  nnz_h_lag = problem_.grasp.contact_count * block_entries();
+  index_style = C_STYLE;
+  return true;
+}
+
+bool SpatialTnlp::get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                                  Number* g_u) {
+  const mechanics::SpatialGrasp& g = problem_.grasp;
+  for (Index j = 0; j < n; ++j) {
+    x_l[j] = -kInf;
+    x_u[j] = kInf;
+  }
+  for (int i = 0; i < g.contact_count; ++i) {
+    x_l[g.normal_var(i)] = problem_.n_lo[i];
+    x_u[g.normal_var(i)] = problem_.limits.f_max;
+  }
+  for (Index r = 0; r < m; ++r) {
+    if (r < eq_rows()) {
+      g_l[r] = g_u[r] = Bx_p_(r);
+    } else if (r < eq_rows() + g.contact_count) {
+      g_l[r] = kConeMargin;
+      g_u[r] = kInf;
+    } else {
+      g_l[r] = 0.0;
+      g_u[r] = kInf;
+    }
+  }
+  return true;
+}
+
+bool SpatialTnlp::get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*,
+                                     Index, bool init_lambda, Number*) {
+  if (!init_x || init_z || init_lambda) return false;  // only a primal start is provided
+  for (int j = 0; j < var_count(); ++j) x[j] = start_(j) / scale_(j);
+  if (epigraph()) x[n - 1] = mechanics::spatial_psi(problem_, start_) / psi_ref_;
+  return true;
+}
+
+bool SpatialTnlp::eval_f(Index n, const Number* x, bool, Number& obj_value) {
+  if (epigraph()) {
+    obj_value = -x[n - 1];
+    return true;
+  }
+  obj_value = 0.0;
+  for (int i = 0; i < problem_.grasp.contact_count; ++i) {
+    obj_value += x[problem_.grasp.normal_var(i)] / problem_.limits.f_max;
+  }
+  return true;
+}
+
+bool SpatialTnlp::eval_grad_f(Index n, const Number*, bool, Number* grad_f) {
+  std::fill(grad_f, grad_f + n, 0.0);
+  if (epigraph()) {
+    grad_f[n - 1] = -1.0;
+    return true;
+  }
+  for (int i = 0; i < problem_.grasp.contact_count; ++i) {
+    grad_f[problem_.grasp.normal_var(i)] = 1.0 / problem_.limits.f_max;
+  }
+  return true;
+}
+
+bool SpatialTnlp::eval_g(Index n, const Number* x, bool, Index, Number* g) {
+  const mechanics::SpatialGrasp& gr = problem_.grasp;
+  const Eigen::Map<const Eigen::VectorXd> xv(x, var_count());
+  for (int r = 0; r < eq_rows(); ++r) g[r] = B_.row(r).dot(xv);
+  const double mu = problem_.limits.mu;
+  const double k = problem_.limits.stiffness_N_per_m2;
+  for (int i = 0; i < gr.contact_count; ++i) {
+    const int v = gr.normal_var(i);
+    if (!(x[v] > 0.0)) return false;  // outside the cone row's domain: Ipopt cuts the step back
+    double q = 0.0;
+    for (int j = 1; j < gr.vars_per_contact; ++j) q += x[v + j] * x[v + j];
+    g[eq_rows() + i] = (mu * mu * x[v] - q / x[v]) * cone_scale_;
+    if (!psi_rows()) continue;
+    if (!(x[v] >= 0.0)) return false;  // outside sqrt's domain: Ipopt cuts the step back
+    const double floor = epigraph() ? 0.0 : problem_.psi_floor;
+    const double phi = problem_.margin[i].gain * std::sqrt(x[v] / k) + problem_.margin[i].offset;
+    g[eq_rows() + gr.contact_count + i] = (phi - floor) / psi_ref_ - (epigraph() ? x[n - 1] : 0.0);
+  }
+  return true;
+}
+
+bool SpatialTnlp::eval_jac_g(Index n, const Number* x, bool, Index, Index, Index* iRow, Index* jCol,
+                             Number* values) {
+  const mechanics::SpatialGrasp& gr = problem_.grasp;
+  const int vpc = gr.vars_per_contact;
+  const double mu = problem_.limits.mu;
+  const double k = problem_.limits.stiffness_N_per_m2;
+  Index e = 0;
+  for (int r = 0; r < eq_rows(); ++r) {
+    for (int j = 0; j < var_count(); ++j, ++e) {
+      if (values) {
+        values[e] = B_(r, j);
+      } else {
+        iRow[e] = r;
+        jCol[e] = j;
+      }
+    }
+  }
+  for (int i = 0; i < gr.contact_count; ++i) {
+    const int v = gr.normal_var(i);
+    if (values && !(x[v] > 0.0)) return false;
+    double q = 0.0;
+    for (int j = 1; values && j < vpc; ++j) q += x[v + j] * x[v + j];
+    for (int j = 0; j < vpc; ++j, ++e) {
+      if (!values) {
+        iRow[e] = eq_rows() + i;
+        jCol[e] = v + j;
+        continue;
+      }
+      // d/dn = mu^2 + |w|^2 / n^2; d/dw_j = -2 w_j / n.
+      const double d = j == 0 ? mu * mu + q / (x[v] * x[v]) : -2.0 * x[v + j] / x[v];
+      values[e] = d * cone_scale_;
+    }
+  }
+  if (!psi_rows()) return true;
+  for (int i = 0; i < gr.contact_count; ++i) {
+    const int v = gr.normal_var(i);
+    const Index row = eq_rows() + gr.contact_count + i;
+    if (values) {
+      if (!(x[v] > 0.0)) return false;
+      values[e] = problem_.margin[i].gain / (2.0 * std::sqrt(k * x[v])) / psi_ref_;
+    } else {
+      iRow[e] = row;
+      jCol[e] = v;
+    }
+    ++e;
+    if (!epigraph()) continue;
+    if (values) {
+      values[e] = -1.0;
+    } else {
+      iRow[e] = row;
+      jCol[e] = n - 1;
+    }
+    ++e;
+  }
+  return true;
+}
+
+bool SpatialTnlp::eval_h(Index, const Number* x, bool, Number, Index, const Number* lambda, bool,
+                         Index, Index* iRow, Index* jCol, Number* values) {
+  const mechanics::SpatialGrasp& gr = problem_.grasp;
+  const int size = block_size();
+  const double k = problem_.limits.stiffness_N_per_m2;
+  Index e = 0;
+  for (int i = 0; i < gr.contact_count; ++i) {
+    const int v = gr.normal_var(i);
+    if (!values) {
+      for (int a = 0; a < size; ++a) {
+        for (int b = 0; b <= a; ++b, ++e) {
+          iRow[e] = v + a;
+          jCol[e] = v + b;
+        }
+      }
+      continue;
+    }
+    const double n = x[v];
+    if (!(n > 0.0)) return false;
+    double q = 0.0;
+    for (int j = 1; j < size; ++j) q += x[v + j] * x[v + j];
+    // The cone row c = mu^2 n - |w|^2 / n: c_nn = -2 |w|^2 / n^3, c_nw = 2 w / n^2,
+    // c_ww = -2 I / n.
+    const double lc = lambda[eq_rows() + i] * cone_scale_;
+    // Phi_i(n) = gain sqrt(n / k) + offset: Phi'' = -gain / (4 sqrt(k) n^1.5).
+    const double h_psi =
+        psi_rows()
+            ? lambda[eq_rows() + gr.contact_count + i] *
+                  (-problem_.margin[i].gain / (4.0 * std::sqrt(k) * n * std::sqrt(n))) / psi_ref_
+            : 0.0;
+    for (int a = 0; a < size; ++a) {
+      for (int b = 0; b <= a; ++b, ++e) {
+        double c = 0.0;
+        if (a == 0) {
+          c = -2.0 * q / (n * n * n);
+        } else if (b == 0) {
+          c = 2.0 * x[v + a] / (n * n);
+        } else if (a == b) {
+          c = -2.0 / n;
+        }
+        values[e] = lc * c + (a == 0 ? h_psi : 0.0);
+      }
+    }
+  }
+  return true;
+}
+
+void SpatialTnlp::finalize_solution(Ipopt::SolverReturn, Index, const Number* x, const Number*,
+                                    const Number*, Index, const Number*, const Number*, Number,
+                                    const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
+  const Eigen::Map<const Eigen::VectorXd> xv(x, var_count());
+  const SpatialForces raw = scale_.cwiseProduct(SpatialForces(xv));
+  // Exact equilibrium: move along the row space only (what Ipopt's tolerance left).
+  forces_ = problem_.Z.cols() > 0
+                ? SpatialForces(problem_.x_p +
+                                problem_.Z * (problem_.Z.transpose() * (raw - problem_.x_p)))
+                : problem_.x_p;
+}
+
+bool SpatialTnlp::intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number,
+                                        Number, Number, Number, Number, Number, Index,
+                                        const Ipopt::IpoptData*,
+                                        Ipopt::IpoptCalculatedQuantities*) {
+  iterations_ = iter;
+  return true;
+}
+
+}  // namespace graspkit::plugins

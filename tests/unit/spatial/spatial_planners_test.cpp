@@ -1,0 +1,139 @@
+// The spatial ForceDistributor plugins against each other, through the plugin loader, on seeded
+// random spatial grasps (random_holdable_spatial_grasps: random prisms with their weight, soft
+// torsion, rotation axes x, y, z).
+//
+// What is checked, and the tolerances:
+// - ipopt_max_psi (Ipopt as the inner solver) and spatial_max_psi (the barrier method): without
+//   torsion the problem is convex and solved once, so their Psi agree to 1e-6 relative (the
+//   issue's bound; each is within ~1e-9 of the optimum: the barrier's gap, Ipopt's tolerance and
+//   cone margin). With soft torsion the lever follows the force, the true problem is not convex,
+//   and the torsion rounds (mechanics/spatial_forces.hpp) can take slightly different paths
+//   from the two solvers' answers (several force sets are optimal in a round; each solver
+//   returns its own): they agree to 1e-5 (the worst of 200 was 6.9e-6; 100 here, for CI time);
+// - every plan holds equilibrium with gravity (residual <= 1e-9), every cone at its own depth and
+//   the force bounds (1e-9 N);
+// - min_force's Psi is not above either max-Psi planner's, and its total normal force is not
+//   above theirs;
+// - the planar limit (no gravity, axes [z], no torsion) of the paper case: ipopt_max_psi gives
+//   the closed-form Eq. 16 optimum (finger 2 at f_max) to 1e-7 relative.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../../support/sanitizer.hpp"
+#include "graspkit/host/param_binding.hpp"
+#include "graspkit/host/plugin_loader.hpp"
+#include "graspkit/mechanics/random_spatial_grasp.hpp"
+
+namespace graspkit {
+namespace {
+
+using V3 = Eigen::Vector3d;
+
+PluginLoader& loader() {
+  static PluginLoader instance([] {
+    LoaderOptions options;
+    options.use_environment = false;
+    return options;
+  }());
+  return instance;
+}
+
+std::shared_ptr<ForceDistributor> make(const std::string& name) {
+  Params params;
+  for (const ParamInfo& p : loader().load_class(name).params) params.set(p.name, parse_default(p));
+  return loader().create<ForceDistributor>(name, params);
+}
+
+GraspProblem problem_of(const mechanics::RandomSpatialGrasp& g, TorsionModel torsion) {
+  GraspProblem p;
+  p.torsion = torsion;
+  p.model = GraspModel::kSpatial;
+  p.prism.polygon_O_m = g.polygon_O_m;
+  p.prism.height_m = g.height_m;
+  p.object_mass_kg = g.mass_kg;
+  p.p_OBcm_m = g.p_OBcm_m;
+  p.friction = 0.5;
+  p.f_max_n = 5.0;
+  return p;
+}
+
+ContactSet contacts_of(const mechanics::RandomSpatialGrasp& g) {
+  ContactSet c;
+  for (std::size_t i = 0; i < g.p_OC.size(); ++i) c.contacts.push_back({g.p_OC[i], g.n_hat[i]});
+  return c;
+}
+
+double total(const ForcePlan& plan) {
+  double sum = 0.0;
+  for (double n : plan.normal_n) sum += n;
+  return sum;
+}
+
+void planners_agree(TorsionModel torsion, double psi_rel, int count) {
+  const auto ipopt = make("ipopt_max_psi");
+  const auto barrier = make("spatial_max_psi");
+  const auto least = make("min_force");
+  mechanics::SpatialForceLimits limits;  // the GraspProblem defaults: mu 0.5, f_max 5 N
+  if (test::kSanitized) count = 10;
+  const bool soft = torsion == TorsionModel::kSoft;
+  const auto grasps =
+      mechanics::random_holdable_spatial_grasps(count, 7, limits, {0, 0, -9.81}, soft);
+  ASSERT_EQ(static_cast<int>(grasps.size()), count);
+  double worst_rel = 0.0;
+  for (std::size_t k = 0; k < grasps.size(); ++k) {
+    const GraspProblem problem = problem_of(grasps[k], torsion);
+    const ContactSet contacts = contacts_of(grasps[k]);
+    const ForcePlan a = ipopt->distribute(problem, contacts);
+    const ForcePlan b = barrier->distribute(problem, contacts);
+    const ForcePlan c = least->distribute(problem, contacts);
+    for (const ForcePlan* plan : {&a, &b, &c}) {
+      ASSERT_EQ(plan->status, StageStatus::kOk) << "grasp " << k << ": " << plan->reason;
+      EXPECT_LE(plan->diagnostics.at("equilibrium_residual_rel"), 1e-9) << "grasp " << k;
+      EXPECT_LE(plan->diagnostics.at("cone_violation_n"), 1e-9) << "grasp " << k;
+      for (double n : plan->normal_n) {
+        EXPECT_GE(n, 0.01 - 1e-9);
+        EXPECT_LE(n, 5.0 + 1e-9);
+      }
+    }
+    const double psi_a = a.diagnostics.at("psi_m_rad"), psi_b = b.diagnostics.at("psi_m_rad");
+    const double rel = std::abs(psi_a - psi_b) / std::abs(psi_b);
+    worst_rel = std::max(worst_rel, rel);
+    EXPECT_LE(rel, psi_rel) << "grasp " << k << ": ipopt " << psi_a << ", barrier " << psi_b;
+    const double psi_c = c.diagnostics.at("psi_m_rad");
+    EXPECT_LE(psi_c, std::max(psi_a, psi_b) + 1e-12) << "grasp " << k;
+    EXPECT_LE(total(c), std::min(total(a), total(b)) + 1e-9) << "grasp " << k;
+  }
+  ::testing::Test::RecordProperty("worst_psi_rel_difference", std::to_string(worst_rel));
+}
+
+TEST(SpatialPlanners, WithoutTorsionIpoptAndTheBarrierAgreeTo1e6) {
+  planners_agree(TorsionModel::kNone, 1e-6, 200);
+}
+
+TEST(SpatialPlanners, WithSoftTorsionTheyAgreeTo1e5AndMinForcePressesLeast) {
+  planners_agree(TorsionModel::kSoft, 1e-5, 100);
+}
+
+TEST(SpatialPlanners, IpoptPlanarLimitIsEquation16) {
+  // Sec. 6 of the paper at the simulation's contact height; finger 2 (p.n = -0.0137 m) binds at
+  // f_max: Psi = 2 sin(phi) sqrt(f_max / k_e) + 2 (phi - sin(phi)) (r - p.n).
+  GraspProblem p;
+  p.model = GraspModel::kSpatial;
+  p.gravity_O_m_s2 = V3::Zero();
+  p.rotation_axes_O = {V3::UnitZ()};
+  p.torsion = TorsionModel::kNone;
+  ContactSet c;
+  c.contacts = {{V3(0.0120, -0.0180, 0.028), V3(-0.663, 0.749, 0).normalized()},
+                {V3(-0.0137, -0.00130, 0.028), V3(1, 0, 0)},
+                {V3(0.00172, 0.0193, 0.028), V3(0, -1, 0)}};
+  const double expected =
+      2 * std::sin(0.25) * std::sqrt(5 / 4.2e5) + 2 * (0.25 - std::sin(0.25)) * (0.012 + 0.0137);
+  const ForcePlan plan = make("ipopt_max_psi")->distribute(p, c);
+  ASSERT_EQ(plan.status, StageStatus::kOk) << plan.reason;
+  EXPECT_EQ(plan.method_used, "ipopt_max_psi");
+  EXPECT_NEAR(plan.diagnostics.at("psi_m_rad"), expected, 1e-7 * expected);
+}
+
+}  // namespace
+}  // namespace graspkit
