@@ -21,6 +21,7 @@ add_library(graspkit_core SHARED
   src/pipeline.cpp
   src/contact_ranking.cpp
   src/triple_selection.cpp
+  src/surface_selection.cpp
   src/max_psi_plan.cpp
   src/planar.cpp
   src/spatial_plan.cpp

@@ -16,6 +16,7 @@ add_subdirectory(actuator/sim)
 add_subdirectory(forces/spatial_max_psi)
 add_subdirectory(forces/min_force)
 add_subdirectory(index/spatial_margin)
+add_subdirectory(contacts/surface_sampler)
 # Optional: only with MuJoCo found (cmake/GraspkitMujoco.cmake).
 if(GRASPKIT_HAVE_MUJOCO)
   add_subdirectory(actuator/mujoco)

@@ -9,7 +9,8 @@ add_library(graspkit_geometry OBJECT
   src/polygon.cpp
   src/collision.cpp
   src/sphere_reach.cpp
-  src/spatial_pose_error.cpp)
+  src/spatial_pose_error.cpp
+  src/surface_sampling.cpp)
 # The objects land in libgraspkit, whose API is exported whole; visibility is decided when the
 # objects are compiled, so a hidden preset at the top level must not apply here.
 set_target_properties(graspkit_geometry PROPERTIES

@@ -26,7 +26,8 @@ add_library(graspkit_mechanics OBJECT
   src/spatial_torsion_loop.cpp
   src/random_spatial_grasp.cpp
   src/epsilon_spatial.cpp
-  src/epsilon_expanding.cpp)
+  src/epsilon_expanding.cpp
+  src/spatial_closure.cpp)
 # The objects land in libgraspkit, whose API is exported whole; visibility is decided when the
 # objects are compiled, so a hidden preset at the top level must not apply here.
 set_target_properties(graspkit_mechanics PROPERTIES

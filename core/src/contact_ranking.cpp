@@ -67,10 +67,16 @@ class LastPlan {
 
 }  // namespace
 
-RankingSpec ranking_spec(const Config& config, const YAML::Node& rank) {
+RankingSpec ranking_spec(const Config& config, const YAML::Node& rank, GraspModel model) {
   RankingSpec spec;
-  spec.forces = YAML::Load("{plugin: pinv_polygon}");
-  spec.index = YAML::Load("{plugin: contact_margin, with: {samples: 0}}");
+  if (model == GraspModel::kSpatial) {  // the planar defaults refuse spatial problems
+    spec.forces = YAML::Load("{plugin: min_force}");
+    spec.index = YAML::Load("{plugin: ferrari_canny}");
+    spec.scalar = "epsilon_l1";
+  } else {
+    spec.forces = YAML::Load("{plugin: pinv_polygon}");
+    spec.index = YAML::Load("{plugin: contact_margin, with: {samples: 0}}");
+  }
   if (!rank.IsDefined() || rank.IsNull()) return spec;
   const std::string path = "stages.contacts.rank";
   if (!rank.IsMap()) {

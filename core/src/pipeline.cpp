@@ -182,10 +182,11 @@ class StageClock {
 // contacts verbatim and ranks nothing, so it gets them only when `rank:` is written.
 std::shared_ptr<const RankingStages> make_ranking(const Config& config, const PluginLoader& loader,
                                                   const YAML::Node& contacts,
-                                                  std::vector<StageInfo>& stages) {
+                                                  std::vector<StageInfo>& stages,
+                                                  GraspModel model) {
   const YAML::Node rank = contacts["rank"];
   if (contacts["plugin"].Scalar() == "fixed" && !rank.IsDefined()) return nullptr;
-  const RankingSpec spec = ranking_spec(config, rank);
+  const RankingSpec spec = ranking_spec(config, rank, model);
   auto ranking = std::make_shared<RankingStages>();
   constexpr StageSpec kForces{"contacts.rank.forces", ForceDistributor::kInterfaceName, true};
   constexpr StageSpec kIndex{"contacts.rank.index", IndexEvaluator::kInterfaceName, true};
@@ -253,7 +254,7 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
     const std::string name = spec.name;
     if (name == "contacts") {
       contacts_ = make_stage<ContactSelector>(config, loader, spec, node, stages_);
-      ranking_ = make_ranking(config, loader, node, stages_);
+      ranking_ = make_ranking(config, loader, node, stages_, problem_.model);
     }
     if (name == "forces")
       forces_ = make_stage<ForceDistributor>(config, loader, spec, node, stages_);

@@ -24,8 +24,10 @@ struct RankingSpec {
 
 // Checks the keys of stages.contacts.rank (forces, index, scalar; all optional) and fills in the
 // defaults: forces {plugin: pinv_polygon}, index {plugin: contact_margin, with: {samples: 0}}
-// (no curves: they cost time and nothing ranks by them), scalar psi.
-RankingSpec ranking_spec(const Config& config, const YAML::Node& rank);
+// (no curves: they cost time and nothing ranks by them), scalar psi; for a spatial problem
+// forces {plugin: min_force}, index {plugin: ferrari_canny}, scalar epsilon_l1.
+RankingSpec ranking_spec(const Config& config, const YAML::Node& rank,
+                         GraspModel model = GraspModel::kPlanar);
 
 struct RankingStages {
   std::shared_ptr<ForceDistributor> forces;

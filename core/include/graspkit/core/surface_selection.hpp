@@ -1,0 +1,133 @@
+#pragma once
+// Contact selection on the surface of a spatial problem's solid (ContactSelector
+// `surface_sampler`, docs/spatial.md "Contact selection on surfaces"):
+//  1. candidate contacts sampled on the surface, area-weighted and seeded, each kept only where
+//     the fingertip's contact disc (radius edge_margin) lies on one near-flat patch: every
+//     triangle within edge_margin of the point has its normal within max_normal_deviation of the
+//     patch's mean normal, which becomes the contact normal (into the solid);
+//  2. every tuple of finger_count (2 or 3) samples through the cheap point-contact tests of
+//     mechanics/spatial_closure.hpp (collinear, cone/plane, planar closure or antipodal) and the
+//     weight bound (the most the cones can lift at f_max, when gravity is on);
+//  3. the survivors, deepest cone margin first, through the 6-D epsilon (> 0: force closure, with
+//     the soft fingertip's torsion when grasp.torsion is soft) and the host's score
+//     (SelectionContext::score: stages.contacts.rank), at most max_scored of them;
+//  4. best score first, near duplicates dropped, reachability (when the host gives it), top_k.
+// Each test counts what it drops (ContactSelection::dropped). Deterministic for a seed unless
+// time_limit stops the scoring early.
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "graspkit/interfaces.hpp"
+#include "graspkit/params.hpp"
+
+namespace graspkit {
+
+inline constexpr auto kSurfaceSelectionParams = std::to_array<ParamDecl>({
+    {.name = "samples",
+     .type = ParamType::kInt,
+     .default_yaml = "150",
+     .min = 3,
+     .max = 2000,
+     .doc = "candidate contacts sampled on the surface (the triples grow as its cube: 150 give "
+            "5.5e5)"},
+    {.name = "seed",
+     .type = ParamType::kInt,
+     .default_yaml = "1",
+     .min = 0,
+     .doc = "sampling seed"},
+    {.name = "edge_margin",
+     .type = ParamType::kDouble,
+     .default_yaml = "-1",
+     .unit = "m",
+     .min = -1.0,
+     .max = 1.0,
+     .doc = "radius of the patch that must be near-flat around a contact; negative: the "
+            "fingertip's contact disc at f_max, sqrt(dr_max (2 r - dr_max)) (8.4 mm for r = 12 mm, "
+            "k_e = 4.2e5 N/m^2, f_max = 5 N)"},
+    {.name = "max_normal_deviation",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.35",
+     .unit = "rad",
+     .min = 0.0,
+     .max = 3.2,
+     .doc = "a patch triangle whose normal turns more than this from the patch's mean normal "
+            "makes the patch an edge or a tight curve: no contact there"},
+    {.name = "min_spacing",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.004",
+     .unit = "m",
+     .min = 0.0,
+     .max = 1.0,
+     .doc =
+         "a sample closer than this to an earlier kept one is drawn again (spreads the samples)"},
+    {.name = "max_scored",
+     .type = ParamType::kInt,
+     .default_yaml = "200",
+     .min = 1,
+     .max = 1000000,
+     .doc = "tuples scored by the host's ranking, deepest cone margin first (each score is a "
+            "force solve and an index)"},
+    {.name = "top_k",
+     .type = ParamType::kInt,
+     .default_yaml = "10",
+     .min = 1,
+     .max = 100000,
+     .doc = "candidates returned, best first"},
+    {.name = "min_separation",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.005",
+     .unit = "m",
+     .min = 0.0,
+     .max = 1.0,
+     .doc = "drop a candidate whose every contact is this close to a better kept one (0: off)"},
+    {.name = "time_limit",
+     .type = ParamType::kDouble,
+     .default_yaml = "0",
+     .unit = "s",
+     .min = 0.0,
+     .max = 1e6,
+     .doc = "stop scoring after this long and keep the best so far (0: no limit)"},
+});
+
+struct SurfaceSelectionSettings {
+  std::size_t samples = 150;
+  std::uint64_t seed = 1;
+  double edge_margin_m = -1.0;  // < 0: the contact disc radius at f_max
+  double max_normal_deviation_rad = 0.35;
+  double min_spacing_m = 0.004;
+  std::size_t max_scored = 200;
+  std::size_t top_k = 10;
+  double min_separation_m = 0.005;
+  double time_limit_s = 0.0;
+};
+SurfaceSelectionSettings surface_selection_settings(const Params& params);
+
+// The radius edge_margin stands for when negative: the contact disc of the fingertip pressed to
+// f_max, sqrt(dr (2r - dr)) with dr = sqrt(f_max / k_e) (m).
+double contact_disc_radius_at_f_max(const GraspProblem& problem);
+
+// A candidate contact on the surface.
+struct SurfaceCandidate {
+  Eigen::Vector3d p_OC;
+  Eigen::Vector3d n_hat;  // patch mean, into the solid
+  int triangle = -1;
+};
+
+// The samples kept for a problem (step 1), and the drops of sampling by reason.
+struct SurfaceSamples {
+  std::vector<SurfaceCandidate> candidates;
+  std::map<std::string, std::size_t> dropped;
+  std::string error;  // non-empty: no surface (why)
+};
+SurfaceSamples sample_surface_candidates(const GraspProblem& problem,
+                                         const SurfaceSelectionSettings& settings);
+
+// The whole selection; `selector` names the plugin in reasons.
+ContactSelection select_on_surface(const GraspProblem& problem, const SelectionContext& context,
+                                   const SurfaceSelectionSettings& settings,
+                                   const char* selector = "surface_sampler");
+
+}  // namespace graspkit

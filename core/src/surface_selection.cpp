@@ -1,0 +1,387 @@
+#include "graspkit/core/surface_selection.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "graspkit/geometry/mesh.hpp"
+#include "graspkit/geometry/surface_sampling.hpp"
+#include "graspkit/mechanics/epsilon_spatial.hpp"
+#include "graspkit/mechanics/spatial_closure.hpp"
+#include "graspkit/mechanics/spatial_contacts.hpp"
+
+namespace graspkit {
+namespace {
+
+constexpr int kMaxFingers = 3;
+// Draws per sample asked for before sampling gives up: a surface where fewer than 1 in 50 points
+// has a flat patch has too few to choose from anyway, and the reason then says how many it found.
+constexpr std::size_t kDrawsPerSample = 50;
+// The closure test's friction cones: 8 edges (ferrari_canny's default); an inner polytope of the
+// cone, so epsilon > 0 with it implies closure with the exact cone.
+constexpr int kClosureConeEdges = 8;
+
+// A drop reason without its per-candidate details: parenthesised parts removed, cut after the
+// second ": " (scores' reasons begin with the plugin's name), so candidates failing alike count
+// together.
+std::string reason_key(const std::string& why) {
+  std::string key;
+  int depth = 0;
+  for (char ch : why) {
+    if (ch == '(' || ch == '[') ++depth;
+    if (depth == 0) key += ch;
+    if ((ch == ')' || ch == ']') && depth > 0) --depth;
+  }
+  std::size_t from = 0;
+  for (int k = 0; k < 2; ++k) {
+    const std::size_t at = key.find(": ", from);
+    if (at == std::string::npos) break;
+    if (k == 1) key.resize(at);
+    from = at + 2;
+  }
+  while (!key.empty() && (key.back() == ' ' || key.back() == ',' || key.back() == ':')) {
+    key.pop_back();
+  }
+  if (key.size() > 120) key.resize(120);
+  return key.empty() ? std::string("no reason given") : key;
+}
+
+geometry::TriangleMesh solid_surface(const GraspProblem& problem) {
+  if (!problem.mesh.triangles.empty()) {
+    geometry::TriangleMesh mesh;
+    mesh.vertices_m = problem.mesh.vertices_O_m;
+    mesh.triangles = problem.mesh.triangles;
+    return mesh;
+  }
+  return geometry::prism_mesh(problem.prism.polygon_O_m, problem.prism.height_m);
+}
+
+struct Tuple {
+  std::array<int, kMaxFingers> index{};
+  double cone_margin_rad = 0.0;
+  double lift_bound_n = 0.0;
+};
+
+struct Scored {
+  double score;
+  std::size_t tuple;  // into the survivors
+  double epsilon;
+};
+
+std::string counts_text(const std::map<std::string, std::size_t>& dropped) {
+  std::string out;
+  for (const auto& [reason, n] : dropped)
+    out += (out.empty() ? "" : "; ") + reason + ": " + std::to_string(n);
+  return out;
+}
+
+ContactSelection infeasible(std::string reason, ContactSelection sel = {}) {
+  sel.status = StageStatus::kInfeasible;
+  sel.reason = std::move(reason);
+  sel.candidates.clear();
+  return sel;
+}
+
+}  // namespace
+
+SurfaceSelectionSettings surface_selection_settings(const Params& params) {
+  SurfaceSelectionSettings s;
+  s.samples = static_cast<std::size_t>(params.get_int("samples"));
+  s.seed = static_cast<std::uint64_t>(params.get_int("seed"));
+  s.edge_margin_m = params.get_double("edge_margin");
+  s.max_normal_deviation_rad = params.get_double("max_normal_deviation");
+  s.min_spacing_m = params.get_double("min_spacing");
+  s.max_scored = static_cast<std::size_t>(params.get_int("max_scored"));
+  s.top_k = static_cast<std::size_t>(params.get_int("top_k"));
+  s.min_separation_m = params.get_double("min_separation");
+  s.time_limit_s = params.get_double("time_limit");
+  return s;
+}
+
+double contact_disc_radius_at_f_max(const GraspProblem& problem) {
+  const double r = problem.fingertip.radius_m;
+  const double dr = std::min(r, std::sqrt(problem.f_max_n / problem.fingertip.stiffness_n_per_m2));
+  return std::sqrt(dr * (2.0 * r - dr));
+}
+
+SurfaceSamples sample_surface_candidates(const GraspProblem& problem,
+                                         const SurfaceSelectionSettings& settings) {
+  SurfaceSamples out;
+  const geometry::SurfaceSampler surface(solid_surface(problem));
+  if (surface.empty()) {
+    out.error = "the object has no surface to sample (no mesh and no prism)";
+    return out;
+  }
+  const double margin =
+      settings.edge_margin_m < 0.0 ? contact_disc_radius_at_f_max(problem) : settings.edge_margin_m;
+  const double spacing2 = settings.min_spacing_m * settings.min_spacing_m;
+  std::mt19937_64 rng(settings.seed);
+  const std::size_t draws = kDrawsPerSample * settings.samples;
+  for (std::size_t d = 0; d < draws && out.candidates.size() < settings.samples; ++d) {
+    const geometry::SurfacePoint s = surface.sample(rng);
+    if (spacing2 > 0.0 &&
+        std::any_of(out.candidates.begin(), out.candidates.end(), [&](const SurfaceCandidate& c) {
+          return (c.p_OC - s.p_O).squaredNorm() < spacing2;
+        })) {
+      ++out.dropped["sample: within min_spacing of another"];
+      continue;
+    }
+    SurfaceCandidate c{s.p_O, s.n_in_O, s.triangle};
+    if (margin > 0.0) {
+      // First pass against the sampled facet's normal finds the mean; the second checks every
+      // facet of the disc against that mean (the contact normal), stopping at the first outlier.
+      const geometry::SurfacePatch first = surface.patch(s.p_O, margin, s.n_in_O);
+      if (first.triangles == 0 || first.n_in_mean_O.isZero()) {
+        ++out.dropped["sample: no patch"];
+        continue;
+      }
+      const geometry::SurfacePatch check =
+          surface.patch(s.p_O, margin, first.n_in_mean_O, settings.max_normal_deviation_rad);
+      if (check.stopped_early) {
+        ++out.dropped["sample: edge or tight curve within edge_margin"];
+        continue;
+      }
+      c.n_hat = first.n_in_mean_O;
+    }
+    out.candidates.push_back(c);
+  }
+  return out;
+}
+
+ContactSelection select_on_surface(const GraspProblem& problem, const SelectionContext& context,
+                                   const SurfaceSelectionSettings& settings, const char* selector) {
+  const auto start = std::chrono::steady_clock::now();
+  ContactSelection sel;
+  if (problem.model != GraspModel::kSpatial) {
+    return infeasible(fmt::format(
+        "{} chooses contacts on a solid's surface for spatial problems (grasp.model: spatial); "
+        "for the planar problem use force_closure or box_model",
+        selector));
+  }
+  const int k = static_cast<int>(problem.finger_count);
+  if (k != 2 && k != 3) {
+    return infeasible(fmt::format("{} chooses two or three contacts; the problem has {} fingers",
+                                  selector, problem.finger_count));
+  }
+  SurfaceSamples sampled = sample_surface_candidates(problem, settings);
+  sel.dropped = sampled.dropped;
+  if (!sampled.error.empty())
+    return infeasible(fmt::format("{}: {}", selector, sampled.error), sel);
+  const std::vector<SurfaceCandidate>& c = sampled.candidates;
+  const int m = static_cast<int>(c.size());
+  if (m < k) {
+    return infeasible(
+        fmt::format("{}: only {} of {} sampled points have a flat patch for the fingertip ({}); "
+                    "lower edge_margin or raise max_normal_deviation",
+                    selector, m, settings.samples, counts_text(sel.dropped)),
+        sel);
+  }
+
+  // The weight and the most any contact can lift against it.
+  const double mu = problem.friction;
+  const double g = problem.gravity_O_m_s2.norm();
+  const double weight = problem.object_mass_kg * g;
+  const Eigen::Vector3d up =
+      g > 0.0 ? Eigen::Vector3d(-problem.gravity_O_m_s2 / g) : Eigen::Vector3d::UnitZ();
+  std::vector<double> lift(static_cast<std::size_t>(m));
+  for (int i = 0; i < m; ++i)
+    lift[i] = mechanics::contact_lift_bound_n(c[i].n_hat, up, mu, problem.f_max_n);
+  if (weight > 0.0) {
+    std::vector<double> best = lift;
+    std::partial_sort(best.begin(), best.begin() + k, best.end(), std::greater<>());
+    double bound = 0.0;
+    for (int i = 0; i < k; ++i) bound += best[i];
+    if (weight > bound) {
+      return infeasible(
+          fmt::format("weight {:.2f} N exceeds the largest vertical force the friction cones allow "
+                      "at f_max: {:.2f} N (any {} of the {} sampled contacts, mu = {:g}, f_max = "
+                      "{:g} N)",
+                      weight, bound, k, m, mu, problem.f_max_n),
+          sel);
+    }
+  }
+
+  // Step 2: every tuple through the point-contact tests and the weight bound.
+  std::vector<Tuple> survivors;
+  double best_lift = 0.0;  // over the tuples that pass the closure tests
+  std::size_t tuples = 0;
+  auto consider = [&](const std::array<int, kMaxFingers>& idx) {
+    ++tuples;
+    std::array<Eigen::Vector3d, kMaxFingers> p, n;
+    for (int f = 0; f < k; ++f) {
+      p[f] = c[idx[f]].p_OC;
+      n[f] = c[idx[f]].n_hat;
+    }
+    const mechanics::TupleTest t =
+        mechanics::point_contact_closure_prune(std::span(p.data(), k), std::span(n.data(), k), mu);
+    if (t.verdict != mechanics::TupleVerdict::kPasses) {
+      ++sel.dropped[mechanics::to_string(t.verdict)];
+      return;
+    }
+    double l = 0.0;
+    for (int f = 0; f < k; ++f) l += lift[idx[f]];
+    best_lift = std::max(best_lift, l);
+    if (weight > 0.0 && l < weight) {
+      ++sel.dropped["cones cannot lift the weight at f_max"];
+      return;
+    }
+    survivors.push_back({idx, t.cone_margin_rad, l});
+  };
+  if (k == 2) {
+    for (int a = 0; a < m; ++a)
+      for (int b = a + 1; b < m; ++b) consider({a, b, -1});
+  } else {
+    for (int a = 0; a < m; ++a)
+      for (int b = a + 1; b < m; ++b)
+        for (int d = b + 1; d < m; ++d) consider({a, b, d});
+  }
+  sel.considered = tuples;
+  if (survivors.empty()) {
+    std::string reason;
+    if (weight > 0.0 && best_lift > 0.0) {
+      reason = fmt::format(
+          "weight {:.2f} N exceeds the largest vertical force the friction cones allow at f_max: "
+          "{:.2f} N (the best force-closure tuple of {} samples; mu = {:g}, f_max = {:g} N)",
+          weight, best_lift, m, mu, problem.f_max_n);
+    } else {
+      reason = fmt::format(
+          "no tuple of {} contacts among {} samples has force closure with mu = "
+          "{:g} ({} tuples; {})",
+          k, m, mu, tuples, counts_text(sel.dropped));
+    }
+    return infeasible(std::move(reason), sel);
+  }
+  // Deepest cone margin first (a contact plane far inside every cone tolerates the most error),
+  // then the most lift, then the indices: a deterministic order.
+  std::sort(survivors.begin(), survivors.end(), [](const Tuple& x, const Tuple& y) {
+    if (x.cone_margin_rad != y.cone_margin_rad) return x.cone_margin_rad > y.cone_margin_rad;
+    if (x.lift_bound_n != y.lift_bound_n) return x.lift_bound_n > y.lift_bound_n;
+    return x.index < y.index;
+  });
+
+  // Step 3: the 6-D closure test and the host's score, best first, within the budgets.
+  mechanics::SpatialEpsilonParams eps;
+  eps.friction_coefficient = mu;
+  eps.cone_edges = kClosureConeEdges;
+  // rho: the largest distance from O_obj to the surface, as ferrari_canny's default.
+  eps.torque_scale_m = 0.0;
+  for (const Eigen::Vector3d& v : solid_surface(problem).vertices_m) {
+    eps.torque_scale_m = std::max(eps.torque_scale_m, v.norm());
+  }
+  if (!(eps.torque_scale_m > 0.0)) eps.torque_scale_m = 1.0;
+  const double dr_max = std::sqrt(problem.f_max_n / problem.fingertip.stiffness_n_per_m2);
+  const double lever = problem.torsion == TorsionModel::kSoft
+                           ? mechanics::torsion_lever_m(problem.fingertip.radius_m, dr_max)
+                           : 0.0;
+  const std::vector<double> levers(problem.torsion == TorsionModel::kSoft ? k : 0, lever);
+  auto fill = [&](ContactSet& set, const Tuple& t) {
+    set.contacts.resize(static_cast<std::size_t>(k));
+    for (int f = 0; f < k; ++f) {
+      set.contacts[f].p_OC = c[t.index[f]].p_OC;
+      set.contacts[f].n_hat_O = c[t.index[f]].n_hat;
+    }
+  };
+  std::vector<Scored> scored;
+  std::string why;
+  ContactSet scratch;
+  std::size_t next = 0;
+  bool out_of_time = false;
+  for (; next < survivors.size() && scored.size() < settings.max_scored; ++next) {
+    if (settings.time_limit_s > 0.0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+            settings.time_limit_s) {
+      out_of_time = true;
+      break;
+    }
+    const Tuple& t = survivors[next];
+    fill(scratch, t);
+    std::array<Eigen::Vector3d, kMaxFingers> p, n;
+    for (int f = 0; f < k; ++f) {
+      p[f] = scratch.contacts[f].p_OC;
+      n[f] = scratch.contacts[f].n_hat_O;
+    }
+    const mechanics::SpatialEpsilonResult e =
+        mechanics::epsilon_l1_spatial(std::span(p.data(), k), std::span(n.data(), k), levers, eps);
+    if (!e.ok || !(e.epsilon > 0.0)) {
+      ++sel.dropped[e.ok ? "not force closure (6-D epsilon 0)"
+                         : "closure test failed: " + reason_key(e.reason)];
+      continue;
+    }
+    double s = e.epsilon;
+    if (context.score) {
+      why.clear();
+      s = context.score(scratch, &why);
+      if (!std::isfinite(s)) {
+        ++sel.dropped["score: " + reason_key(why)];
+        continue;
+      }
+    }
+    scored.push_back({s, next, e.epsilon});
+  }
+  if (next < survivors.size()) {
+    sel.dropped[out_of_time ? "not scored (time_limit)" : "not scored (max_scored)"] +=
+        survivors.size() - next;
+  }
+  std::stable_sort(scored.begin(), scored.end(),
+                   [](const Scored& x, const Scored& y) { return x.score > y.score; });
+
+  // Step 4: near duplicates, reachability, top K.
+  for (std::size_t r = 0; r < scored.size(); ++r) {
+    if (sel.candidates.size() >= settings.top_k) {
+      sel.dropped["below the top K"] += scored.size() - r;
+      break;
+    }
+    const Tuple& t = survivors[scored[r].tuple];
+    ContactSet set;
+    fill(set, t);
+    if (settings.min_separation_m > 0.0 &&
+        std::any_of(sel.candidates.begin(), sel.candidates.end(), [&](const ContactSet& better) {
+          for (int f = 0; f < k; ++f) {
+            if ((better.contacts[f].p_OC - set.contacts[f].p_OC).norm() > settings.min_separation_m)
+              return false;
+          }
+          return true;
+        })) {
+      ++sel.dropped["near duplicate of a better candidate"];
+      continue;
+    }
+    std::string ik_why;
+    if (context.reachable && !context.reachable(set, &ik_why)) {
+      ++sel.dropped["unreachable: " + reason_key(ik_why)];
+      continue;
+    }
+    set.score = scored[r].score;
+    set.scores["score"] = scored[r].score;
+    set.scores["epsilon_l1_closure_test"] = scored[r].epsilon;
+    set.scores["cone_margin_rad"] = t.cone_margin_rad;
+    set.scores["lift_bound_n"] = t.lift_bound_n;
+    for (int f = 0; f < k; ++f) {
+      set.labels.push_back(
+          fmt::format("sample {} (triangle {})", t.index[f] + 1, c[t.index[f]].triangle));
+    }
+    sel.candidates.push_back(std::move(set));
+  }
+  sel.score_name = context.score ? context.score_name
+                                 : "epsilon_l1 (6-D, unit_force, 8 cone edges: the closure test)";
+  if (sel.candidates.empty()) {
+    // With gravity on, say how the weight compares with what the cones could lift: below that
+    // bound the moments (where the contacts are) are what no tuple could balance.
+    const std::string load =
+        weight > 0.0 ? fmt::format(
+                           "; weight {:.2f} N, the best tuple's lift bound at f_max = {:g} "
+                           "N and mu = {:g}: {:.2f} N",
+                           weight, problem.f_max_n, mu, best_lift)
+                     : std::string();
+    return infeasible(fmt::format("no candidate tuple survived ({} tuples of {} samples "
+                                  "considered; {}{})",
+                                  tuples, m, counts_text(sel.dropped), load),
+                      sel);
+  }
+  return sel;
+}
+
+}  // namespace graspkit

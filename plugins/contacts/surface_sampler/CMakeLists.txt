@@ -1,0 +1,1 @@
+graspkit_add_plugin(graspkit_surface_sampler SOURCES surface_sampler.cpp LIBRARIES graspkit::core)
