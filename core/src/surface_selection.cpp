@@ -8,6 +8,7 @@
 #include <limits>
 #include <random>
 
+#include "graspkit/core/load_capacity.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/geometry/surface_sampling.hpp"
 #include "graspkit/mechanics/epsilon_spatial.hpp"
@@ -24,6 +25,9 @@ constexpr std::size_t kDrawsPerSample = 50;
 // The closure test's friction cones: 8 edges (ferrari_canny's default); an inner polytope of the
 // cone, so epsilon > 0 with it implies closure with the exact cone.
 constexpr int kClosureConeEdges = 8;
+// Tuples whose load capacity explains an infeasible selection: a bisection each (~12 force
+// solves), only when nothing survived; the ones with the largest lift bound.
+constexpr std::size_t kCapacityTuples = 8;
 
 // A drop reason without its per-candidate details: parenthesised parts removed, cut after the
 // second ": " (scores' reasons begin with the plugin's name), so candidates failing alike count
@@ -31,7 +35,13 @@ constexpr int kClosureConeEdges = 8;
 std::string reason_key(const std::string& why) {
   std::string key;
   int depth = 0;
-  for (char ch : why) {
+  // The host's score prefixes the plugin's name, which the plugin's reason may repeat.
+  std::string text = why;
+  if (const std::size_t at = text.find(": "); at != std::string::npos) {
+    const std::string prefix = text.substr(0, at + 2);
+    if (text.compare(at + 2, prefix.size(), prefix) == 0) text.erase(0, prefix.size());
+  }
+  for (char ch : text) {
     if (ch == '(' || ch == '[') ++depth;
     if (depth == 0) key += ch;
     if ((ch == ')' || ch == ']') && depth > 0) --depth;
@@ -43,10 +53,11 @@ std::string reason_key(const std::string& why) {
     if (k == 1) key.resize(at);
     from = at + 2;
   }
+  for (std::size_t at; (at = key.find("  ")) != std::string::npos;) key.erase(at, 1);
   while (!key.empty() && (key.back() == ' ' || key.back() == ',' || key.back() == ':')) {
     key.pop_back();
   }
-  if (key.size() > 120) key.resize(120);
+  if (key.size() > 200) key.resize(200);
   return key.empty() ? std::string("no reason given") : key;
 }
 
@@ -64,6 +75,7 @@ struct Tuple {
   std::array<int, kMaxFingers> index{};
   double cone_margin_rad = 0.0;
   double lift_bound_n = 0.0;
+  double priority = 0.0;  // larger first, see the sort
 };
 
 struct Scored {
@@ -93,8 +105,9 @@ SurfaceSelectionSettings surface_selection_settings(const Params& params) {
   s.samples = static_cast<std::size_t>(params.get_int("samples"));
   s.seed = static_cast<std::uint64_t>(params.get_int("seed"));
   s.edge_margin_m = params.get_double("edge_margin");
-  s.max_normal_deviation_rad = params.get_double("max_normal_deviation");
+  s.max_normal_spread_rad = params.get_double("max_normal_spread");
   s.min_spacing_m = params.get_double("min_spacing");
+  s.support_plane = params.get_bool("support_plane");
   s.max_scored = static_cast<std::size_t>(params.get_int("max_scored"));
   s.top_k = static_cast<std::size_t>(params.get_int("top_k"));
   s.min_separation_m = params.get_double("min_separation");
@@ -120,6 +133,7 @@ SurfaceSamples sample_surface_candidates(const GraspProblem& problem,
       settings.edge_margin_m < 0.0 ? contact_disc_radius_at_f_max(problem) : settings.edge_margin_m;
   const double spacing2 = settings.min_spacing_m * settings.min_spacing_m;
   std::mt19937_64 rng(settings.seed);
+  std::vector<std::int32_t> scratch;
   const std::size_t draws = kDrawsPerSample * settings.samples;
   for (std::size_t d = 0; d < draws && out.candidates.size() < settings.samples; ++d) {
     const geometry::SurfacePoint s = surface.sample(rng);
@@ -132,20 +146,26 @@ SurfaceSamples sample_surface_candidates(const GraspProblem& problem,
     }
     SurfaceCandidate c{s.p_O, s.n_in_O, s.triangle};
     if (margin > 0.0) {
-      // First pass against the sampled facet's normal finds the mean; the second checks every
-      // facet of the disc against that mean (the contact normal), stopping at the first outlier.
-      const geometry::SurfacePatch first = surface.patch(s.p_O, margin, s.n_in_O);
-      if (first.triangles == 0 || first.n_in_mean_O.isZero()) {
+      // The contact normal is the patch's mean normal (the disc presses on the patch, not on
+      // one facet). The spread test is on the mean resultant length rather than the largest
+      // facet deviation: a scan's facets are noisy one by one (on mug.obj 6630 of 7346 drawn
+      // 8.4 mm patches had a facet more than 34 deg off their mean) while their mean is smooth;
+      // an edge still fails it as soon as a few percent of the disc lie on the other face.
+      const geometry::SurfacePatch patch = surface.patch_about_mean(s.p_O, margin, scratch);
+      if (patch.n_in_mean_O.isZero()) {
         ++out.dropped["sample: no patch"];
         continue;
       }
-      const geometry::SurfacePatch check =
-          surface.patch(s.p_O, margin, first.n_in_mean_O, settings.max_normal_deviation_rad);
-      if (check.stopped_early) {
+      if (patch.mean_resultant < std::cos(settings.max_normal_spread_rad)) {
         ++out.dropped["sample: edge or tight curve within edge_margin"];
         continue;
       }
-      c.n_hat = first.n_in_mean_O;
+      c.n_hat = patch.n_in_mean_O;
+    }
+    const double r = problem.fingertip.radius_m;
+    if (settings.support_plane && (c.p_OC - r * c.n_hat).z() < r) {
+      ++out.dropped["sample: fingertip would reach below the support plane"];
+      continue;
     }
     out.candidates.push_back(c);
   }
@@ -176,7 +196,7 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
   if (m < k) {
     return infeasible(
         fmt::format("{}: only {} of {} sampled points have a flat patch for the fingertip ({}); "
-                    "lower edge_margin or raise max_normal_deviation",
+                    "lower edge_margin or raise max_normal_spread",
                     selector, m, settings.samples, counts_text(sel.dropped)),
         sel);
   }
@@ -255,13 +275,23 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
     }
     return infeasible(std::move(reason), sel);
   }
-  // Deepest cone margin first (a contact plane far inside every cone tolerates the most error),
-  // then the most lift, then the indices: a deterministic order.
-  std::sort(survivors.begin(), survivors.end(), [](const Tuple& x, const Tuple& y) {
-    if (x.cone_margin_rad != y.cone_margin_rad) return x.cone_margin_rad > y.cone_margin_rad;
-    if (x.lift_bound_n != y.lift_bound_n) return x.lift_bound_n > y.lift_bound_n;
-    return x.index < y.index;
-  });
+  // Most promising first, by the weaker of two dimensionless margins: the cone margin over alpha
+  // (a contact plane deep inside every cone tolerates the most error) and, with gravity on, the
+  // share of the lift bound left over after the weight (tuples that can barely lift it rarely
+  // balance its moment too). Ties by the indices: a deterministic order.
+  const double alpha = std::atan(mu);
+  for (Tuple& t : survivors) {
+    t.priority = t.cone_margin_rad / alpha;
+    if (weight > 0.0) t.priority = std::min(t.priority, (t.lift_bound_n - weight) / t.lift_bound_n);
+  }
+  // Only the first max_scored are ever examined: a partial sort is enough.
+  const auto examined =
+      static_cast<std::ptrdiff_t>(std::min(survivors.size(), settings.max_scored));
+  std::partial_sort(survivors.begin(), survivors.begin() + examined, survivors.end(),
+                    [](const Tuple& x, const Tuple& y) {
+                      if (x.priority != y.priority) return x.priority > y.priority;
+                      return x.index < y.index;
+                    });
 
   // Step 3: the 6-D closure test and the host's score, best first, within the budgets.
   mechanics::SpatialEpsilonParams eps;
@@ -286,11 +316,14 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
     }
   };
   std::vector<Scored> scored;
+  std::vector<std::size_t> closed;  // examined tuples that passed the 6-D epsilon test
   std::string why;
   ContactSet scratch;
   std::size_t next = 0;
   bool out_of_time = false;
-  for (; next < survivors.size() && scored.size() < settings.max_scored; ++next) {
+  // The budget counts every tuple examined here, whether it fails the epsilon test, the score or
+  // neither: a failed force solve (phase I proving infeasibility) costs as much as a good one.
+  for (; next < survivors.size() && next < settings.max_scored; ++next) {
     if (settings.time_limit_s > 0.0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
             settings.time_limit_s) {
@@ -311,6 +344,7 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
                          : "closure test failed: " + reason_key(e.reason)];
       continue;
     }
+    closed.push_back(next);
     double s = e.epsilon;
     if (context.score) {
       why.clear();
@@ -323,7 +357,7 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
     scored.push_back({s, next, e.epsilon});
   }
   if (next < survivors.size()) {
-    sel.dropped[out_of_time ? "not scored (time_limit)" : "not scored (max_scored)"] +=
+    sel.dropped[out_of_time ? "not scored (time_limit)" : "not examined (max_scored)"] +=
         survivors.size() - next;
   }
   std::stable_sort(scored.begin(), scored.end(),
@@ -367,6 +401,29 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
   }
   sel.score_name = context.score ? context.score_name
                                  : "epsilon_l1 (6-D, unit_force, 8 cone edges: the closure test)";
+  if (sel.candidates.empty() && weight > 0.0 && !closed.empty()) {
+    // Gravity on and nothing held: how much could the best force-closed tuples hold?
+    std::stable_sort(closed.begin(), closed.end(), [&](std::size_t x, std::size_t y) {
+      return survivors[x].lift_bound_n > survivors[y].lift_bound_n;
+    });
+    closed.resize(std::min(closed.size(), kCapacityTuples));
+    double holdable = 0.0;
+    for (const std::size_t t : closed) {
+      fill(scratch, survivors[t]);
+      const LoadCapacity capacity = load_capacity(problem, scratch);
+      if (capacity.ok) holdable = std::max(holdable, capacity.holdable_n);
+    }
+    if (holdable < weight) {
+      return infeasible(
+          fmt::format("weight {:.2f} N exceeds the largest load the best {} force-closed tuples "
+                      "can hold at f_max = {:g} N with mu = {:g}: {:.2f} N (balanced forces inside "
+                      "the friction cones{}; the cones alone would lift at most {:.2f} N)",
+                      weight, closed.size(), problem.f_max_n, mu, holdable,
+                      problem.torsion == TorsionModel::kSoft ? " and torsion limits" : "",
+                      best_lift),
+          sel);
+    }
+  }
   if (sel.candidates.empty()) {
     // With gravity on, say how the weight compares with what the cones could lift: below that
     // bound the moments (where the contacts are) are what no tuple could balance.

@@ -189,4 +189,46 @@ SurfacePatch SurfaceSampler::patch(const Eigen::Vector3d& p, double radius_m,
   return out;
 }
 
+SurfacePatch SurfaceSampler::patch_about_mean(const Eigen::Vector3d& p, double radius_m,
+                                              std::vector<std::int32_t>& scratch) const {
+  SurfacePatch out;
+  scratch.clear();
+  if (nodes_.empty()) return out;
+  const double r2 = radius_m * radius_m;
+  std::int32_t stack[kStackSize];
+  int top = 0;
+  if (box_squared_distance(p, nodes_[0].lo, nodes_[0].hi) > r2) return out;
+  stack[top++] = 0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (node.count > 0) {
+      for (std::int32_t i = node.first; i < node.first + node.count; ++i) {
+        const Triangle& t = tris_[leaf_order_[i]];
+        if (squared_distance_point_triangle(p, t.a, t.b, t.c) > r2) continue;
+        scratch.push_back(leaf_order_[i]);
+        sum += t.area * t.n_in;
+        out.area_m2 += t.area;
+      }
+      continue;
+    }
+    for (const std::int32_t child : {node.first, node.first + 1}) {
+      if (box_squared_distance(p, nodes_[child].lo, nodes_[child].hi) <= r2 && top < kStackSize) {
+        stack[top++] = child;
+      }
+    }
+  }
+  out.triangles = static_cast<int>(scratch.size());
+  const double norm = sum.norm();
+  if (!(norm > 0.0)) return out;
+  out.n_in_mean_O = sum / norm;
+  out.mean_resultant = norm / out.area_m2;
+  double min_cos = 1.0;
+  for (const std::int32_t t : scratch) {
+    min_cos = std::min(min_cos, std::clamp(tris_[t].n_in.dot(out.n_in_mean_O), -1.0, 1.0));
+  }
+  out.max_deviation_rad = std::acos(min_cos);
+  return out;
+}
+
 }  // namespace graspkit::geometry

@@ -38,16 +38,18 @@ TupleTest three_contacts(std::span<const Eigen::Vector3d> p, std::span<const Eig
   for (int i = 0; i < 3; ++i) rho = std::max(rho, (p[i] - centre).norm());
   std::array<PlanarWrench, 6> w;
   double margin = alpha;
+  const double sin_alpha = std::sin(alpha);
+  std::array<double, 3> s;
   for (int i = 0; i < 3; ++i) {
-    const double s = std::clamp(n[i].dot(u), -1.0, 1.0);
-    const double theta = std::asin(std::abs(s));
-    if (!(theta < alpha)) {
+    s[i] = std::clamp(n[i].dot(u), -1.0, 1.0);
+    if (!(std::abs(s[i]) < sin_alpha)) {
       out.verdict = TupleVerdict::kConeMissesPlane;
       return out;
     }
-    margin = std::min(margin, alpha - theta);
-    const double cos_theta = std::cos(theta);
-    const Eigen::Vector3d axis = (n[i] - s * u) / cos_theta;  // in-plane, unit
+  }
+  for (int i = 0; i < 3; ++i) {
+    const double cos_theta = std::sqrt(1.0 - s[i] * s[i]);
+    const Eigen::Vector3d axis = (n[i] - s[i] * u) / cos_theta;  // in-plane, unit
     const Eigen::Vector3d side = u.cross(axis);
     const double tan_beta =
         std::sqrt(std::max(0.0, cos_theta * cos_theta - cos_alpha * cos_alpha)) / cos_alpha;
@@ -62,6 +64,7 @@ TupleTest three_contacts(std::span<const Eigen::Vector3d> p, std::span<const Eig
     out.verdict = TupleVerdict::kNoPlanarClosure;
     return out;
   }
+  for (int i = 0; i < 3; ++i) margin = std::min(margin, alpha - std::asin(std::abs(s[i])));
   out.cone_margin_rad = margin;
   return out;
 }

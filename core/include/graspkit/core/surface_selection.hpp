@@ -2,13 +2,14 @@
 // Contact selection on the surface of a spatial problem's solid (ContactSelector
 // `surface_sampler`, docs/spatial.md "Contact selection on surfaces"):
 //  1. candidate contacts sampled on the surface, area-weighted and seeded, each kept only where
-//     the fingertip's contact disc (radius edge_margin) lies on one near-flat patch: every
-//     triangle within edge_margin of the point has its normal within max_normal_deviation of the
-//     patch's mean normal, which becomes the contact normal (into the solid);
+//     the fingertip's contact disc (radius edge_margin) lies on one near-flat patch: the normals
+//     of the triangles within edge_margin of the point spread by at most max_normal_spread about
+//     their area-weighted mean, which becomes the contact normal (into the solid), and the
+//     fingertip stays above the support plane;
 //  2. every tuple of finger_count (2 or 3) samples through the cheap point-contact tests of
 //     mechanics/spatial_closure.hpp (collinear, cone/plane, planar closure or antipodal) and the
 //     weight bound (the most the cones can lift at f_max, when gravity is on);
-//  3. the survivors, deepest cone margin first, through the 6-D epsilon (> 0: force closure, with
+//  3. the survivors, most promising first (cone margin and lift surplus), through the 6-D epsilon (> 0: force closure, with
 //     the soft fingertip's torsion when grasp.torsion is soft) and the host's score
 //     (SelectionContext::score: stages.contacts.rank), at most max_scored of them;
 //  4. best score first, near duplicates dropped, reachability (when the host gives it), top_k.
@@ -47,14 +48,16 @@ inline constexpr auto kSurfaceSelectionParams = std::to_array<ParamDecl>({
      .doc = "radius of the patch that must be near-flat around a contact; negative: the "
             "fingertip's contact disc at f_max, sqrt(dr_max (2 r - dr_max)) (8.4 mm for r = 12 mm, "
             "k_e = 4.2e5 N/m^2, f_max = 5 N)"},
-    {.name = "max_normal_deviation",
+    {.name = "max_normal_spread",
      .type = ParamType::kDouble,
      .default_yaml = "0.35",
      .unit = "rad",
      .min = 0.0,
-     .max = 3.2,
-     .doc = "a patch triangle whose normal turns more than this from the patch's mean normal "
-            "makes the patch an edge or a tight curve: no contact there"},
+     .max = 1.5708,
+     .doc = "how far the normals within edge_margin of a contact may spread: the area-weighted "
+            "mean of their unit normals must be at least cos(this) long (1 on a flat patch; "
+            "cos 0.35 = 0.94 passes cylinders of radius >= 14 mm and spheres >= 17 mm at the "
+            "default edge_margin, and fails a 90 deg edge under more than ~5 % of the disc)"},
     {.name = "min_spacing",
      .type = ParamType::kDouble,
      .default_yaml = "0.004",
@@ -63,13 +66,18 @@ inline constexpr auto kSurfaceSelectionParams = std::to_array<ParamDecl>({
      .max = 1.0,
      .doc =
          "a sample closer than this to an earlier kept one is drawn again (spreads the samples)"},
+    {.name = "support_plane",
+     .type = ParamType::kBool,
+     .default_yaml = "true",
+     .doc = "the object stands on a table at z = 0 of O: no contact whose fingertip sphere "
+            "(centre p - r n_hat) would reach below it"},
     {.name = "max_scored",
      .type = ParamType::kInt,
      .default_yaml = "200",
      .min = 1,
      .max = 1000000,
-     .doc = "tuples scored by the host's ranking, deepest cone margin first (each score is a "
-            "force solve and an index)"},
+     .doc = "tuples past the cheap tests that get the 6-D epsilon test and the host's score, "
+            "most promising first (each score is a force solve and an index)"},
     {.name = "top_k",
      .type = ParamType::kInt,
      .default_yaml = "10",
@@ -96,8 +104,9 @@ struct SurfaceSelectionSettings {
   std::size_t samples = 150;
   std::uint64_t seed = 1;
   double edge_margin_m = -1.0;  // < 0: the contact disc radius at f_max
-  double max_normal_deviation_rad = 0.35;
+  double max_normal_spread_rad = 0.35;
   double min_spacing_m = 0.004;
+  bool support_plane = true;
   std::size_t max_scored = 200;
   std::size_t top_k = 10;
   double min_separation_m = 0.005;

@@ -35,6 +35,9 @@ struct SurfacePatch {
   Eigen::Vector3d n_in_mean_O = Eigen::Vector3d::Zero();  // area-weighted mean, unit (0 if empty)
   double max_deviation_rad = 0.0;  // largest angle of a triangle normal from the reference
   double area_m2 = 0.0;            // total area of the triangles touched (whole triangles)
+  // |sum of area-weighted unit normals| / total area: 1 for a flat patch, cos(spread) for a
+  // patch whose normals spread about their mean (patch_about_mean only).
+  double mean_resultant = 0.0;
   int triangles = 0;
   bool stopped_early = false;  // the walk stopped at a triangle beyond the deviation limit
 };
@@ -62,6 +65,11 @@ class SurfaceSampler {
   [[nodiscard]] SurfacePatch patch(const Eigen::Vector3d& p, double radius_m,
                                    const Eigen::Vector3d& n_ref,
                                    double stop_above_rad = 0.0) const noexcept;
+  // The same triangles in one walk, with max_deviation_rad measured from their own mean normal
+  // (what a contact normal taken as that mean sees). `scratch` holds the touched triangles
+  // between calls (no allocation once it has grown).
+  [[nodiscard]] SurfacePatch patch_about_mean(const Eigen::Vector3d& p, double radius_m,
+                                              std::vector<std::int32_t>& scratch) const;
 
   // Largest distance from the origin of O to a vertex (the torque scale of the 6-D epsilon).
   [[nodiscard]] double max_vertex_distance_m() const noexcept { return max_vertex_distance_m_; }
