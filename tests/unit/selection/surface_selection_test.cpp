@@ -1,0 +1,236 @@
+// core/surface_selection.hpp (the surface_sampler selector) on a box: every kept tuple is
+// force-closed and its planned forces balance the weight to 1e-9, the drop counts add up, a seed
+// gives the same tuples, and an object too heavy for the cones gets the reason with both numbers.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "../../support/sanitizer.hpp"
+#include "graspkit/core/load_capacity.hpp"
+#include "graspkit/core/spatial_plan.hpp"
+#include "graspkit/core/surface_selection.hpp"
+#include "graspkit/mechanics/epsilon_spatial.hpp"
+#include "graspkit/mechanics/spatial_contacts.hpp"
+
+namespace graspkit {
+namespace {
+
+using ::testing::HasSubstr;
+using V3 = Eigen::Vector3d;
+
+// A 40 x 30 x 80 mm box standing on z = 0, gravity on, soft torsion.
+GraspProblem box_problem(double mass_kg) {
+  GraspProblem p;
+  p.model = GraspModel::kSpatial;
+  p.prism.polygon_O_m = {{-0.020, -0.015}, {0.020, -0.015}, {0.020, 0.015}, {-0.020, 0.015}};
+  p.prism.height_m = 0.080;
+  p.object_mass_kg = mass_kg;
+  p.p_OBcm_m = V3(0, 0, 0.040);
+  return p;
+}
+
+SurfaceSelectionSettings small_settings() {
+  SurfaceSelectionSettings s;
+  s.samples = test::kSanitized ? 40 : 80;
+  s.max_scored = test::kSanitized ? 30 : 100;
+  s.top_k = 5;
+  return s;
+}
+
+// The host's score as the pipeline builds it from min_force, here called directly: larger is
+// better, so the negative total normal force.
+SelectionContext min_force_context(const GraspProblem& problem) {
+  SelectionContext context;
+  context.score_name = "-sum n (min_force)";
+  context.score = [problem](const ContactSet& set, std::string* why) {
+    const ForcePlan plan =
+        distribute_spatial(problem, set, 0.01, mechanics::SpatialObjective::kMinForce, false, "mf");
+    if (plan.status != StageStatus::kOk) {
+      if (why) *why = plan.reason;
+      return std::nan("");
+    }
+    return -plan.diagnostics.at("total_normal_force_n");
+  };
+  return context;
+}
+
+std::size_t tuple_drops(const ContactSelection& sel) {
+  std::size_t n = 0;
+  for (const auto& [reason, count] : sel.dropped) {
+    if (reason.rfind("sample: ", 0) != 0) n += count;
+  }
+  return n;
+}
+
+TEST(SurfaceSelection, KeptTuplesAreForceClosedAndTheirForcesBalanceTheWeight) {
+  const GraspProblem problem = box_problem(0.05);
+  const ContactSelection sel =
+      select_on_surface(problem, min_force_context(problem), small_settings());
+  ASSERT_EQ(sel.status, StageStatus::kOk) << sel.reason;
+  ASSERT_EQ(sel.candidates.size(), 5u);
+  EXPECT_EQ(tuple_drops(sel) + sel.candidates.size(), sel.considered);
+  const double dr_max = std::sqrt(problem.f_max_n / problem.fingertip.stiffness_n_per_m2);
+  const double lever = mechanics::torsion_lever_m(problem.fingertip.radius_m, dr_max);
+  mechanics::SpatialEpsilonParams eps;
+  eps.friction_coefficient = problem.friction;
+  eps.torque_scale_m = 0.05;
+  double previous = HUGE_VAL;
+  for (const ContactSet& set : sel.candidates) {
+    ASSERT_EQ(set.contacts.size(), 3u);
+    EXPECT_LE(set.score, previous);  // best first
+    previous = set.score;
+    std::vector<V3> p, n;
+    for (const Contact& c : set.contacts) {
+      p.push_back(c.p_OC);
+      n.push_back(c.n_hat_O);
+      // On the box's surface (one coordinate on a face) with the face's inward normal.
+      const V3 half(0.020, 0.015, 0.040);
+      const V3 q = c.p_OC - V3(0, 0, 0.040);
+      const double on_face = (half - q.cwiseAbs()).cwiseAbs().minCoeff();
+      EXPECT_LT(on_face, 1e-12);
+      EXPECT_NEAR(c.n_hat_O.cwiseAbs().maxCoeff(), 1.0, 1e-12);
+      EXPECT_LT(c.n_hat_O.dot(q), 0.0);
+    }
+    const std::vector<double> levers(3, lever);
+    const mechanics::SpatialEpsilonResult e = mechanics::epsilon_l1_spatial(p, n, levers, eps);
+    ASSERT_TRUE(e.ok);
+    EXPECT_GT(e.epsilon, 0.0);
+    const ForcePlan plan =
+        distribute_spatial(problem, set, 0.01, mechanics::SpatialObjective::kMinForce, false, "mf");
+    ASSERT_EQ(plan.status, StageStatus::kOk) << plan.reason;
+    EXPECT_LE(plan.diagnostics.at("equilibrium_residual_rel"), 1e-9);
+    EXPECT_LE(plan.diagnostics.at("cone_violation_n"), 0.0);
+    EXPECT_NEAR(plan.diagnostics.at("weight_n"), 0.05 * 9.81, 1e-12);
+  }
+}
+
+TEST(SurfaceSelection, ASeedGivesTheSameTuplesAndAnotherSeedOthers) {
+  const GraspProblem problem = box_problem(0.05);
+  SurfaceSelectionSettings s = small_settings();
+  const ContactSelection a = select_on_surface(problem, {}, s);
+  const ContactSelection b = select_on_surface(problem, {}, s);
+  s.seed = 2;
+  const ContactSelection c = select_on_surface(problem, {}, s);
+  ASSERT_EQ(a.status, StageStatus::kOk) << a.reason;
+  ASSERT_EQ(c.status, StageStatus::kOk) << c.reason;
+  ASSERT_EQ(a.candidates.size(), b.candidates.size());
+  EXPECT_EQ(a.dropped, b.dropped);
+  for (std::size_t k = 0; k < a.candidates.size(); ++k) {
+    EXPECT_EQ(a.candidates[k].score, b.candidates[k].score);
+    for (std::size_t f = 0; f < 3; ++f) {
+      EXPECT_EQ(a.candidates[k].contacts[f].p_OC, b.candidates[k].contacts[f].p_OC);
+    }
+  }
+  EXPECT_NE(a.candidates[0].contacts[0].p_OC, c.candidates[0].contacts[0].p_OC);
+  // Without a host score the selector ranks by its own closure test's epsilon.
+  EXPECT_THAT(a.score_name, HasSubstr("epsilon_l1"));
+  EXPECT_EQ(a.candidates[0].score, a.candidates[0].scores.at("epsilon_l1_closure_test"));
+}
+
+TEST(SurfaceSelection, EdgesAndTheSupportPlaneKeepTheFingertipOnOneFace) {
+  const GraspProblem problem = box_problem(0.05);
+  const SurfaceSamples s = sample_surface_candidates(problem, small_settings());
+  ASSERT_FALSE(s.candidates.empty());
+  const double margin = contact_disc_radius_at_f_max(problem);
+  // sqrt(dr (2 r - dr)), dr = sqrt(5 / 4.2e5) = 3.4503 mm: sqrt(3.4503 x 20.5497) = 8.4204 mm.
+  EXPECT_NEAR(margin, std::sqrt(std::sqrt(5 / 4.2e5) * (0.024 - std::sqrt(5 / 4.2e5))), 1e-15);
+  EXPECT_NEAR(margin, 8.4204e-3, 1e-7);
+  for (const SurfaceCandidate& c : s.candidates) {
+    const V3 q = c.p_OC - V3(0, 0, 0.040);
+    const V3 gap = V3(0.020, 0.015, 0.040) - q.cwiseAbs();  // distance to each pair of faces
+    // On one face, and at least ~edge_margin from the others (whole triangles are tested, so
+    // the disc stays off every other face: the gap to an edge is > margin minus nothing).
+    int on = 0;
+    for (int k = 0; k < 3; ++k) {
+      if (gap[k] < 1e-12) {
+        ++on;
+      } else {
+        EXPECT_GT(gap[k], margin * 0.999) << c.p_OC.transpose();
+      }
+    }
+    EXPECT_EQ(on, 1);
+    // The fingertip sphere at the contact stays above the table.
+    EXPECT_GE((c.p_OC - problem.fingertip.radius_m * c.n_hat).z(), problem.fingertip.radius_m);
+  }
+  EXPECT_GT(s.dropped.at("sample: edge or tight curve within edge_margin"), 0u);
+}
+
+TEST(SurfaceSelection, TooHeavyForTheConesNamesTheWeightAndTheBound) {
+  // 1 kg: 9.81 N. The side faces' normals are horizontal: each contact lifts at most
+  // mu f_max = 2.5 N; the top's point down and lift nothing; the base is on the table. Three
+  // contacts: 7.5 N.
+  const GraspProblem problem = box_problem(1.0);
+  const ContactSelection sel = select_on_surface(problem, {}, small_settings());
+  EXPECT_EQ(sel.status, StageStatus::kInfeasible);
+  EXPECT_THAT(sel.reason, HasSubstr("weight 9.81 N exceeds the largest vertical force the "
+                                    "friction cones allow at f_max: 7.50 N"));
+}
+
+TEST(SurfaceSelection, HeavyButWithinTheConesNamesWhatTheTuplesCanHold) {
+  // 0.7 kg = 6.87 N < 7.5 N: the cones alone allow it, the moments decide.
+  const GraspProblem problem = box_problem(0.7);
+  const ContactSelection sel =
+      select_on_surface(problem, min_force_context(problem), small_settings());
+  if (sel.status == StageStatus::kOk) {
+    GTEST_SKIP() << "a tuple holds 6.87 N; nothing to explain";  // not expected on this box
+  }
+  EXPECT_THAT(sel.reason, HasSubstr("weight 6.87 N exceeds the largest load"));
+  EXPECT_THAT(sel.reason, HasSubstr("the cones alone would lift at most 7.50 N"));
+}
+
+TEST(SurfaceSelection, LoadCapacityBracketsTheHoldableWeight) {
+  // Two opposite side contacts and one on an adjacent side, at mid-height.
+  GraspProblem problem = box_problem(2.0);
+  ContactSet set;
+  set.contacts = {{V3(-0.020, 0.0, 0.040), V3::UnitX()},
+                  {V3(0.020, 0.0, 0.040), -V3::UnitX()},
+                  {V3(0.0, -0.015, 0.040), V3::UnitY()}};
+  const LoadCapacity c = load_capacity(problem, set, 14);
+  ASSERT_TRUE(c.ok);
+  EXPECT_LT(c.holdable_n, c.infeasible_n);
+  EXPECT_LE(c.infeasible_n - c.holdable_n, 2.0 * 9.81 / (1 << 14) * 1.0001);
+  // Each side: the holdable load is held, the other not (the solver's own verdict).
+  auto holds = [&](double weight_n) {
+    GraspProblem q = problem;
+    q.object_mass_kg = weight_n / 9.81;
+    return distribute_spatial(q, set, 0.01, mechanics::SpatialObjective::kMinForce, false, "mf")
+               .status == StageStatus::kOk;
+  };
+  EXPECT_TRUE(holds(c.holdable_n));
+  EXPECT_FALSE(holds(c.infeasible_n));
+  // At most the cones' bound: 3 contacts x mu f_max.
+  EXPECT_LE(c.holdable_n, 7.5);
+}
+
+TEST(SurfaceSelection, PlanarProblemsAndOtherFingerCountsAreRefused) {
+  GraspProblem planar = box_problem(0.05);
+  planar.model = GraspModel::kPlanar;
+  const ContactSelection a = select_on_surface(planar, {}, small_settings());
+  EXPECT_EQ(a.status, StageStatus::kInfeasible);
+  EXPECT_THAT(a.reason, HasSubstr("surface_sampler chooses contacts on a solid's surface for "
+                                  "spatial problems"));
+  GraspProblem four = box_problem(0.05);
+  four.finger_count = 4;
+  const ContactSelection b = select_on_surface(four, {}, small_settings());
+  EXPECT_THAT(b.reason, HasSubstr("two or three contacts; the problem has 4 fingers"));
+}
+
+TEST(SurfaceSelection, TwoFingersNeedTorsionToClose) {
+  GraspProblem problem = box_problem(0.05);
+  problem.finger_count = 2;
+  const ContactSelection soft = select_on_surface(problem, {}, small_settings());
+  ASSERT_EQ(soft.status, StageStatus::kOk) << soft.reason;
+  EXPECT_EQ(soft.candidates.front().contacts.size(), 2u);
+  // Point contacts cannot resist a moment about the line through two contacts.
+  problem.torsion = TorsionModel::kNone;
+  const ContactSelection point = select_on_surface(problem, {}, small_settings());
+  EXPECT_EQ(point.status, StageStatus::kInfeasible);
+  EXPECT_GT(point.dropped.at("not force closure (6-D epsilon 0)"), 0u);
+}
+
+}  // namespace
+}  // namespace graspkit
