@@ -61,3 +61,12 @@ target_compile_definitions(bench_spatial_index PRIVATE
 target_link_libraries(bench_spatial_index PRIVATE graspkit::core benchmark::benchmark graspkit_warnings)
 add_test(NAME bench.spatial_index_smoke COMMAND bench_spatial_index --benchmark_min_time=0.001
          --benchmark_filter=-BM_SpatialMonteCarlo_Ycb/[cmp])
+
+# Contact selection on a 16k-triangle YCB scan (issue 19): the selection's part of the 2 s goal.
+add_executable(bench_surface_selection bench_surface_selection.cpp)
+target_compile_definitions(bench_surface_selection PRIVATE
+  GRASPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GRASPKIT_OBJECTS_DIR="${PROJECT_SOURCE_DIR}/../shared/objects")
+target_link_libraries(bench_surface_selection PRIVATE graspkit::core benchmark::benchmark graspkit_warnings)
+add_test(NAME bench.surface_selection_smoke COMMAND bench_surface_selection --benchmark_min_time=0.001
+         --benchmark_filter=-BM_SelectOnSurface|BM_TupleTests)

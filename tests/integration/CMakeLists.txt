@@ -194,3 +194,9 @@ add_test(NAME cli.servo_read_failures
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/servo_read_failures.sh" $<TARGET_FILE:graspkit_app>)
 set_tests_properties(cli.servo_read_failures PROPERTIES TIMEOUT 30
                      PASS_REGULAR_EXPRESSION "failed reads are errors")
+
+# Issue 19: contacts chosen on a mesh's surface for a spatial problem (surface_sampler), ranked
+# by min_force + ferrari_canny; 150 samples, every triple considered.
+graspkit_cli_test(plan_spatial_surface 0
+                  "selection +5 candidates kept of 551300 considered; score = epsilon_l1 \\(min_force \\+ ferrari_canny\\)"
+                  --absent "feasible +no" plan ${PROJECT_SOURCE_DIR}/configs/spatial_surface.yaml)

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <ostream>
 #include <string>
 
 #include "../../support/sanitizer.hpp"
@@ -28,6 +29,8 @@ const Ycb kObjects[] = {{"cracker_box.obj", 0.411},
                         {"mug.obj", 0.118},
                         {"banana.ply", 0.066},
                         {"power_drill.stl", 0.895}};
+
+void PrintTo(const Ycb& y, std::ostream* os) { *os << y.file << ", " << y.mass_kg << " kg"; }
 
 class YcbSelection : public ::testing::TestWithParam<Ycb> {};
 
