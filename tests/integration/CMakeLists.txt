@@ -197,6 +197,9 @@ set_tests_properties(cli.servo_read_failures PROPERTIES TIMEOUT 30
 
 # Issue 19: contacts chosen on a mesh's surface for a spatial problem (surface_sampler), ranked
 # by min_force + ferrari_canny; 150 samples, every triple considered.
-graspkit_cli_test(plan_spatial_surface 0
-                  "selection +5 candidates kept of 551300 considered; score = epsilon_l1 \\(min_force \\+ ferrari_canny\\)"
-                  --absent "feasible +no" plan ${PROJECT_SOURCE_DIR}/configs/spatial_surface.yaml)
+add_test(NAME cli.plan_spatial_surface
+         COMMAND "${expect}" 0
+                 "selection +5 candidates kept of 551300 considered; score = epsilon_l1 \\(min_force \\+ ferrari_canny\\)"
+                 --absent "feasible +no" -- $<TARGET_FILE:graspkit_app> plan
+                 ${PROJECT_SOURCE_DIR}/configs/spatial_surface.yaml)
+set_tests_properties(cli.plan_spatial_surface PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH=")
