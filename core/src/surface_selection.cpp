@@ -414,13 +414,22 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
       if (capacity.ok) holdable = std::max(holdable, capacity.holdable_n);
     }
     if (holdable < weight) {
+      const std::size_t unexamined = survivors.size() - next;
+      const std::string searched =
+          unexamined == 0
+              ? fmt::format("every force-closed tuple of the {} samples was examined", m)
+              : fmt::format(
+                    "{} more tuples passed the cheap tests unexamined: raise max_scored "
+                    "or samples to search further",
+                    unexamined);
       return infeasible(
-          fmt::format("weight {:.2f} N exceeds the largest load the best {} force-closed tuples "
-                      "can hold at f_max = {:g} N with mu = {:g}: {:.2f} N (balanced forces inside "
-                      "the friction cones{}; the cones alone would lift at most {:.2f} N)",
-                      weight, closed.size(), problem.f_max_n, mu, holdable,
+          fmt::format("weight {:.2f} N exceeds the largest load the {} force-closed tuples with "
+                      "the most lift (of {} examined) can hold at f_max = {:g} N with mu = {:g}: "
+                      "{:.2f} N (balanced forces inside the friction cones{}; the cones alone "
+                      "would lift at most {:.2f} N); {}",
+                      weight, closed.size(), next, problem.f_max_n, mu, holdable,
                       problem.torsion == TorsionModel::kSoft ? " and torsion limits" : "",
-                      best_lift),
+                      best_lift, searched),
           sel);
     }
   }
