@@ -22,6 +22,7 @@ add_library(graspkit_core SHARED
   src/contact_ranking.cpp
   src/triple_selection.cpp
   src/surface_selection.cpp
+  src/surface_candidates.cpp
   src/load_capacity.cpp
   src/max_psi_plan.cpp
   src/planar.cpp

@@ -6,11 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <random>
 
 #include "graspkit/core/load_capacity.hpp"
-#include "graspkit/geometry/mesh.hpp"
-#include "graspkit/geometry/surface_sampling.hpp"
 #include "graspkit/mechanics/epsilon_spatial.hpp"
 #include "graspkit/mechanics/spatial_closure.hpp"
 #include "graspkit/mechanics/spatial_contacts.hpp"
@@ -19,9 +16,6 @@ namespace graspkit {
 namespace {
 
 constexpr int kMaxFingers = 3;
-// Draws per sample asked for before sampling gives up: a surface where fewer than 1 in 50 points
-// has a flat patch has too few to choose from anyway, and the reason then says how many it found.
-constexpr std::size_t kDrawsPerSample = 50;
 // The closure test's friction cones: 8 edges (ferrari_canny's default); an inner polytope of the
 // cone, so epsilon > 0 with it implies closure with the exact cone.
 constexpr int kClosureConeEdges = 8;
@@ -59,16 +53,6 @@ std::string reason_key(const std::string& why) {
   }
   if (key.size() > 200) key.resize(200);
   return key.empty() ? std::string("no reason given") : key;
-}
-
-geometry::TriangleMesh solid_surface(const GraspProblem& problem) {
-  if (!problem.mesh.triangles.empty()) {
-    geometry::TriangleMesh mesh;
-    mesh.vertices_m = problem.mesh.vertices_O_m;
-    mesh.triangles = problem.mesh.triangles;
-    return mesh;
-  }
-  return geometry::prism_mesh(problem.prism.polygon_O_m, problem.prism.height_m);
 }
 
 struct Tuple {
@@ -113,63 +97,6 @@ SurfaceSelectionSettings surface_selection_settings(const Params& params) {
   s.min_separation_m = params.get_double("min_separation");
   s.time_limit_s = params.get_double("time_limit");
   return s;
-}
-
-double contact_disc_radius_at_f_max(const GraspProblem& problem) {
-  const double r = problem.fingertip.radius_m;
-  const double dr = std::min(r, std::sqrt(problem.f_max_n / problem.fingertip.stiffness_n_per_m2));
-  return std::sqrt(dr * (2.0 * r - dr));
-}
-
-SurfaceSamples sample_surface_candidates(const GraspProblem& problem,
-                                         const SurfaceSelectionSettings& settings) {
-  SurfaceSamples out;
-  const geometry::SurfaceSampler surface(solid_surface(problem));
-  if (surface.empty()) {
-    out.error = "the object has no surface to sample (no mesh and no prism)";
-    return out;
-  }
-  const double margin =
-      settings.edge_margin_m < 0.0 ? contact_disc_radius_at_f_max(problem) : settings.edge_margin_m;
-  const double spacing2 = settings.min_spacing_m * settings.min_spacing_m;
-  std::mt19937_64 rng(settings.seed);
-  std::vector<std::int32_t> scratch;
-  const std::size_t draws = kDrawsPerSample * settings.samples;
-  for (std::size_t d = 0; d < draws && out.candidates.size() < settings.samples; ++d) {
-    const geometry::SurfacePoint s = surface.sample(rng);
-    if (spacing2 > 0.0 &&
-        std::any_of(out.candidates.begin(), out.candidates.end(), [&](const SurfaceCandidate& c) {
-          return (c.p_OC - s.p_O).squaredNorm() < spacing2;
-        })) {
-      ++out.dropped["sample: within min_spacing of another"];
-      continue;
-    }
-    SurfaceCandidate c{s.p_O, s.n_in_O, s.triangle};
-    if (margin > 0.0) {
-      // The contact normal is the patch's mean normal (the disc presses on the patch, not on
-      // one facet). The spread test is on the mean resultant length rather than the largest
-      // facet deviation: a scan's facets are noisy one by one (on mug.obj 6630 of 7346 drawn
-      // 8.4 mm patches had a facet more than 34 deg off their mean) while their mean is smooth;
-      // an edge still fails it as soon as a few percent of the disc lie on the other face.
-      const geometry::SurfacePatch patch = surface.patch_about_mean(s.p_O, margin, scratch);
-      if (patch.n_in_mean_O.isZero()) {
-        ++out.dropped["sample: no patch"];
-        continue;
-      }
-      if (patch.mean_resultant < std::cos(settings.max_normal_spread_rad)) {
-        ++out.dropped["sample: edge or tight curve within edge_margin"];
-        continue;
-      }
-      c.n_hat = patch.n_in_mean_O;
-    }
-    const double r = problem.fingertip.radius_m;
-    if (settings.support_plane && (c.p_OC - r * c.n_hat).z() < r) {
-      ++out.dropped["sample: fingertip would reach below the support plane"];
-      continue;
-    }
-    out.candidates.push_back(c);
-  }
-  return out;
 }
 
 ContactSelection select_on_surface(const GraspProblem& problem, const SelectionContext& context,
@@ -299,8 +226,13 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
   eps.cone_edges = kClosureConeEdges;
   // rho: the largest distance from O_obj to the surface, as ferrari_canny's default.
   eps.torque_scale_m = 0.0;
-  for (const Eigen::Vector3d& v : solid_surface(problem).vertices_m) {
+  for (const Eigen::Vector3d& v : problem.mesh.vertices_O_m) {
     eps.torque_scale_m = std::max(eps.torque_scale_m, v.norm());
+  }
+  for (const Eigen::Vector2d& v : problem.prism.polygon_O_m) {  // a prism problem: its corners
+    if (!problem.mesh.vertices_O_m.empty()) break;
+    eps.torque_scale_m = std::max({eps.torque_scale_m, v.norm(),
+                                   Eigen::Vector3d(v.x(), v.y(), problem.prism.height_m).norm()});
   }
   if (!(eps.torque_scale_m > 0.0)) eps.torque_scale_m = 1.0;
   const double dr_max = std::sqrt(problem.f_max_n / problem.fingertip.stiffness_n_per_m2);

@@ -145,50 +145,6 @@ SurfacePoint SurfaceSampler::sample(std::mt19937_64& rng) const noexcept {
   return out;
 }
 
-SurfacePatch SurfaceSampler::patch(const Eigen::Vector3d& p, double radius_m,
-                                   const Eigen::Vector3d& n_ref,
-                                   double stop_above_rad) const noexcept {
-  SurfacePatch out;
-  if (nodes_.empty()) return out;
-  const double r2 = radius_m * radius_m;
-  const double stop_cos = stop_above_rad > 0.0 ? std::cos(stop_above_rad) : -2.0;
-  double min_cos = 1.0;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  std::int32_t stack[kStackSize];
-  int top = 0;
-  if (box_squared_distance(p, nodes_[0].lo, nodes_[0].hi) > r2) return out;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (node.count > 0) {
-      for (std::int32_t i = node.first; i < node.first + node.count; ++i) {
-        const Triangle& t = tris_[leaf_order_[i]];
-        if (squared_distance_point_triangle(p, t.a, t.b, t.c) > r2) continue;
-        const double c = std::clamp(t.n_in.dot(n_ref), -1.0, 1.0);
-        min_cos = std::min(min_cos, c);
-        sum += t.area * t.n_in;
-        out.area_m2 += t.area;
-        ++out.triangles;
-        if (c < stop_cos) {
-          out.stopped_early = true;
-          top = 0;
-          break;
-        }
-      }
-      continue;
-    }
-    for (const std::int32_t child : {node.first, node.first + 1}) {
-      if (box_squared_distance(p, nodes_[child].lo, nodes_[child].hi) <= r2 && top < kStackSize) {
-        stack[top++] = child;
-      }
-    }
-  }
-  out.max_deviation_rad = std::acos(min_cos);
-  const double norm = sum.norm();
-  if (norm > 0.0) out.n_in_mean_O = sum / norm;
-  return out;
-}
-
 SurfacePatch SurfaceSampler::patch_about_mean(const Eigen::Vector3d& p, double radius_m,
                                               std::vector<std::int32_t>& scratch) const {
   SurfacePatch out;

@@ -129,9 +129,7 @@ TEST(SurfaceSampling, PatchFindsTheTrianglesABruteForceLoopFinds) {
     const SurfacePatch p = sampler.patch_about_mean(s.p_O, radius, scratch);
     ASSERT_EQ(p.triangles, brute) << q;
     EXPECT_LT((p.n_in_mean_O - sum.normalized()).norm(), 1e-12);
-    const SurfacePatch walk = sampler.patch(s.p_O, radius, p.n_in_mean_O);
-    EXPECT_EQ(walk.triangles, brute);
-    EXPECT_NEAR(walk.max_deviation_rad, p.max_deviation_rad, 1e-12);
+    EXPECT_NEAR(p.mean_resultant, sum.norm() / p.area_m2, 1e-12);
   }
 }
 

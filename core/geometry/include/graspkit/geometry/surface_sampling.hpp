@@ -10,8 +10,8 @@
 //
 // Patch: the triangles whose nearest point is within a radius of p, found through an
 // axis-aligned bounding-box hierarchy (median splits, <= 4 triangles per leaf), never a loop
-// over all triangles. The walk can stop at the first triangle whose normal deviates more than a
-// limit from a reference normal (the edge/curvature test needs only a yes/no).
+// over all triangles. Whole triangles count (their full area), which is what the edge test
+// needs: a triangle of another face within the radius is part of what the disc may touch.
 //
 // Orientation: the inward normal is -(b - a) x (c - a) / |...| for an outward-oriented mesh
 // (positive signed volume), the opposite for an inward-oriented one, so either orientation of a
@@ -33,13 +33,12 @@ struct SurfacePoint {
 
 struct SurfacePatch {
   Eigen::Vector3d n_in_mean_O = Eigen::Vector3d::Zero();  // area-weighted mean, unit (0 if empty)
-  double max_deviation_rad = 0.0;  // largest angle of a triangle normal from the reference
+  double max_deviation_rad = 0.0;  // largest angle of a triangle normal from the mean
   double area_m2 = 0.0;            // total area of the triangles touched (whole triangles)
-  // |sum of area-weighted unit normals| / total area: 1 for a flat patch, cos(spread) for a
-  // patch whose normals spread about their mean (patch_about_mean only).
+  // |sum of area-weighted unit normals| / total area: 1 for a flat patch, less the more its
+  // normals spread about their mean.
   double mean_resultant = 0.0;
   int triangles = 0;
-  bool stopped_early = false;  // the walk stopped at a triangle beyond the deviation limit
 };
 
 class SurfaceSampler {
@@ -59,15 +58,10 @@ class SurfaceSampler {
   // One area-weighted point (the sampler must not be empty).
   [[nodiscard]] SurfacePoint sample(std::mt19937_64& rng) const noexcept;
 
-  // The triangles within radius_m of p (nearest-point distance), their area-weighted mean
-  // inward normal, and the largest angle between a triangle's inward normal and n_ref. With
-  // stop_above_rad > 0 the walk stops at the first triangle deviating more than that.
-  [[nodiscard]] SurfacePatch patch(const Eigen::Vector3d& p, double radius_m,
-                                   const Eigen::Vector3d& n_ref,
-                                   double stop_above_rad = 0.0) const noexcept;
-  // The same triangles in one walk, with max_deviation_rad measured from their own mean normal
-  // (what a contact normal taken as that mean sees). `scratch` holds the touched triangles
-  // between calls (no allocation once it has grown).
+  // The triangles within radius_m of p (nearest-point distance): their area-weighted mean
+  // inward normal, its length over the area (mean_resultant), and the largest angle of a
+  // triangle's normal from that mean. `scratch` holds the touched triangles between calls (no
+  // allocation once it has grown).
   [[nodiscard]] SurfacePatch patch_about_mean(const Eigen::Vector3d& p, double radius_m,
                                               std::vector<std::int32_t>& scratch) const;
 
