@@ -289,7 +289,7 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
     scored.push_back({s, next, e.epsilon});
   }
   if (next < survivors.size()) {
-    sel.dropped[out_of_time ? "not scored (time_limit)" : "not examined (max_scored)"] +=
+    sel.dropped[out_of_time ? "not examined (time_limit)" : "not examined (max_scored)"] +=
         survivors.size() - next;
   }
   std::stable_sort(scored.begin(), scored.end(),

@@ -206,6 +206,16 @@ TEST(SurfaceSelection, LoadCapacityBracketsTheHoldableWeight) {
   EXPECT_LE(c.holdable_n, 7.5);
 }
 
+TEST(SurfaceSelection, TheTimeLimitStopsTheExaminationAndCountsWhatIsLeft) {
+  const GraspProblem problem = box_problem(0.05);
+  SurfaceSelectionSettings s = small_settings();
+  s.time_limit_s = 1e-9;  // already over when the examination starts
+  const ContactSelection sel = select_on_surface(problem, min_force_context(problem), s);
+  EXPECT_EQ(sel.status, StageStatus::kInfeasible);
+  ASSERT_TRUE(sel.dropped.contains("not examined (time_limit)"));
+  EXPECT_EQ(tuple_drops(sel), sel.considered);
+}
+
 TEST(SurfaceSelection, PlanarProblemsAndOtherFingerCountsAreRefused) {
   GraspProblem planar = box_problem(0.05);
   planar.model = GraspModel::kPlanar;
