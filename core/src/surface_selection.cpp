@@ -156,6 +156,11 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
   std::vector<Tuple> survivors;
   double best_lift = 0.0;  // over the tuples that pass the closure tests
   std::size_t tuples = 0;
+  // Counted here and folded into `dropped` once: a map lookup per triple would cost as much as
+  // the tests.
+  std::array<std::size_t, 5> by_verdict{};
+  static_assert(static_cast<std::size_t>(mechanics::TupleVerdict::kNotAntipodal) + 1 == 5);
+  std::size_t cannot_lift = 0;
   auto consider = [&](const std::array<int, kMaxFingers>& idx) {
     ++tuples;
     std::array<Eigen::Vector3d, kMaxFingers> p, n;
@@ -166,14 +171,14 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
     const mechanics::TupleTest t =
         mechanics::point_contact_closure_prune(std::span(p.data(), k), std::span(n.data(), k), mu);
     if (t.verdict != mechanics::TupleVerdict::kPasses) {
-      ++sel.dropped[mechanics::to_string(t.verdict)];
+      ++by_verdict[static_cast<std::size_t>(t.verdict)];
       return;
     }
     double l = 0.0;
     for (int f = 0; f < k; ++f) l += lift[idx[f]];
     best_lift = std::max(best_lift, l);
     if (weight > 0.0 && l < weight) {
-      ++sel.dropped["cones cannot lift the weight at f_max"];
+      ++cannot_lift;
       return;
     }
     survivors.push_back({idx, t.cone_margin_rad, l});
@@ -187,6 +192,12 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
         for (int d = b + 1; d < m; ++d) consider({a, b, d});
   }
   sel.considered = tuples;
+  for (std::size_t v = 1; v < by_verdict.size(); ++v) {
+    if (by_verdict[v] > 0) {
+      sel.dropped[mechanics::to_string(static_cast<mechanics::TupleVerdict>(v))] = by_verdict[v];
+    }
+  }
+  if (cannot_lift > 0) sel.dropped["cones cannot lift the weight at f_max"] = cannot_lift;
   if (survivors.empty()) {
     std::string reason;
     if (weight > 0.0 && best_lift > 0.0) {
