@@ -62,7 +62,7 @@ SurfaceSamples sample_surface_candidates(const GraspProblem& problem,
     if (margin > 0.0) {
       // The contact normal is the patch's mean normal (the disc presses on the patch, not on
       // one facet). The spread test is on the mean resultant length rather than the largest
-      // facet deviation: a scan's facets are noisy one by one (on mug.obj 6630 of 7346 drawn
+      // facet deviation: a scan's facets are noisy one by one (on mug.obj 6630 of 6944 drawn
       // 8.4 mm patches had a facet more than 34 deg off their mean) while their mean is smooth;
       // an edge still fails it as soon as a few percent of the disc lie on the other face.
       const geometry::SurfacePatch patch = surface.patch_about_mean(s.p_O, margin, scratch);
