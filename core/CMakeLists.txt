@@ -31,6 +31,9 @@ set(GRASPKIT_CORE_SOURCES
   planning/src/planar.cpp
   planning/src/spatial_plan.cpp
   planning/src/triple_selection.cpp
+  planning/src/surface_selection.cpp
+  planning/src/surface_candidates.cpp
+  planning/src/load_capacity.cpp
   execution/src/execution.cpp
   execution/src/execution_report.cpp
   comparison/src/comparison_spec.cpp
