@@ -36,8 +36,9 @@ constexpr std::uintmax_t kMaxMeshBytes = std::uintmax_t{512} << 20;
 
 // What a PLY header says, read before assimp sees the file: assimp 5.2's PLY reader loops
 // forever on some malformed headers (found by tests/fuzz/fuzz_mesh: "element 0 0.04 0" and no
-// end_header), so a header that is not well-formed is refused here. `faces` is the declared face
-// count: assimp drops some faces without a word, and comparing counts is how the loader notices.
+// end_header; "end_header" followed by a vertical tab), so a header that is not well-formed is
+// refused here. `faces` is the declared face count: assimp drops some faces without a word, and
+// comparing counts is how the loader notices.
 struct PlyHeader {
   bool is_ply = false;
   std::string problem;  // "" when well-formed
@@ -52,6 +53,21 @@ PlyHeader read_ply_header(const std::filesystem::path& path) {
   h.is_ply = true;
   for (int n = 2; n < 2000 && std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    // assimp separates header words by spaces and tabs only, and ends a line at \r, \f or \0
+    // too: to it "end_header\v0" is one unknown word, so it never finds the end of the header
+    // and reads on forever. istringstream splits at every whitespace; refusing other control
+    // characters makes both read the same words.
+    const auto control = std::find_if(line.begin(), line.end(), [](char c) {
+      const auto u = static_cast<unsigned char>(c);
+      return u < 0x20 && c != '\t';
+    });
+    if (control != line.end()) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned char>(*control));
+      h.problem = "PLY header line " + std::to_string(n) + ": control character " + hex +
+                  " (words are separated by spaces or tabs, lines end with a newline)";
+      return h;
+    }
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;

@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -104,6 +106,31 @@ TEST_F(HostileMesh, FuzzReproducerThatAbortedAssimpReturns) {
   const MeshLoadResult r = load_mesh(write("abort.ply", bytes));
   EXPECT_FALSE(r.ok);  // a NaN vertex and broken faces: refused, with a reason
   EXPECT_FALSE(r.message.empty());
+}
+
+// assimp 5.2.5 never returned on this one (found by a `scripts/fuzz mesh` campaign): its header
+// ends with "end_header\v0 0 0", which assimp reads as one unknown word, so it looks for the end
+// of the header forever. Loaded in a forked child with an alarm, so that the old hang fails
+// the test (killed by SIGALRM) instead of hanging the suite.
+TEST_F(HostileMesh, FuzzReproducerWithVerticalTabInPlyHeaderIsRefused) {
+  const std::string bytes = corpus_file("assimp_ply_vertical_tab_hang.bin");
+  ASSERT_NE(bytes.find("end_header\v"), std::string::npos);
+  const fs::path file = write("vtab.ply", bytes);
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        ::alarm(20);
+        const MeshLoadResult r = load_mesh(file);
+        std::fprintf(stderr, "%s\n", r.message.c_str());
+        std::exit(r.ok ? 1 : 0);
+      },
+      ::testing::ExitedWithCode(0),
+      "cannot load mesh '.*vtab.ply': PLY header line 9: control character 0x0b");
+  // The same header with a newline there is a well-formed PLY again (the box).
+  std::string fixed = bytes;
+  fixed[fixed.find("end_header\v") + 10] = '\n';
+  EXPECT_THAT(load_mesh(write("vtab_fixed.ply", fixed)).message,
+              ::testing::Not(HasSubstr("PLY header")));
 }
 
 // Was "no edge is long enough" from the contact sampling, far from the cause.
