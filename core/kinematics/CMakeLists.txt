@@ -10,6 +10,7 @@ find_package(urdfdom CONFIG REQUIRED GLOBAL)
 set(GRASPKIT_KINEMATICS_LIBRARIES ${urdfdom_LIBRARIES} PARENT_SCOPE)
 
 add_library(graspkit_kinematics OBJECT
+  src/bounded_yaml.cpp
   src/forward.cpp
   src/hand_loader.cpp)
 # The objects land in libgraspkit, whose API is exported whole; visibility is decided when the

@@ -114,31 +114,7 @@ YAML::Node parse(const std::string& text, const std::string& name) {
 }
 
 std::string read_config_text(const fs::path& file) {
-  // Checked before opening: opening a FIFO blocks, and /dev/zero never ends.
-  std::error_code ec;
-  const fs::file_status status = fs::status(file, ec);
-  if (ec || !fs::exists(status)) throw ConfigError(file.string() + ": cannot open config file");
-  if (fs::is_directory(status))
-    throw ConfigError(file.string() + ": is a folder, not a config file");
-  if (!fs::is_regular_file(status)) {
-    throw ConfigError(
-        file.string() +
-        ": is not a regular file (a device, FIFO or socket); a config is a YAML file");
-  }
-  const auto too_big = [&] {
-    return ConfigError(file.string() + ": larger than " + std::to_string(kMaxConfigBytes >> 20) +
-                       " MiB, the largest config graspkit reads");
-  };
-  if (fs::file_size(file, ec) > kMaxConfigBytes && !ec) throw too_big();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError(file.string() + ": cannot open config file");
-  // Read at most one byte past the limit: the file may grow after the size check.
-  std::string text(kMaxConfigBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxConfigBytes) throw too_big();
-  if (in.bad()) throw ConfigError(file.string() + ": read error");
-  return text;
+  return read_yaml_file(file, kMaxConfigBytes, "config");  // a regular file, at most 16 MiB
 }
 
 }  // namespace

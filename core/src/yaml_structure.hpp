@@ -1,21 +1,21 @@
 #pragma once
-// Checks on a YAML text's structure that yaml-cpp does not make, run on the text and the event
-// stream before the text becomes a node tree (so nothing is expanded yet):
-// - at most 200 levels of nesting (yaml-cpp's recursive parser has no limit: "[[[[..." deep
-//   enough overflows the stack);
-// - one document only (yaml-cpp's Load silently drops a second one);
-// - no alias inside the node its anchor names (`loop: &a [*a]`: a cycle that every recursive
-//   walk of the tree follows until the stack overflows);
-// - aliases expand to at most kMaxAliasExpansion nodes in total ("billion laughs": 9 levels of
-//   10 aliases are 10^9 nodes to every walk, from a few hundred bytes of text).
-// Throws ConfigError("name:line:column: ...").
-#include <cstddef>
+// The config loader's and manifest parser's view of the bounded YAML reading in
+// graspkit/kinematics/bounded_yaml.hpp (shared with the hand loader): the same checks, thrown as
+// ConfigError("name:line:column: ..." or "file: ...").
+#include <cstdint>
+#include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace graspkit {
 
-inline constexpr std::size_t kMaxAliasExpansion = 100'000;
-
+// One document, at most 200 levels of nesting, no self-referential alias, aliases expanding to
+// at most kMaxAliasExpansion nodes; checked on the text and the event stream, before anything
+// is expanded.
 void check_yaml_structure(const std::string& text, const std::string& name);
+
+// A regular file of at most max_bytes, read whole; `kind` names it in messages ("config").
+std::string read_yaml_file(const std::filesystem::path& file, std::uintmax_t max_bytes,
+                           std::string_view kind);
 
 }  // namespace graspkit

@@ -18,6 +18,7 @@ add_library(graspkit_fuzz_code STATIC
   ${src}/core/src/plugin_table_check.cpp
   ${src}/core/geometry/src/mesh_io.cpp
   ${src}/core/geometry/src/mesh_check.cpp
+  ${src}/core/kinematics/src/bounded_yaml.cpp
   ${src}/core/kinematics/src/hand_loader.cpp
   ${src}/core/kinematics/src/forward.cpp
   ${src}/drivers/herkulex/src/protocol.cpp

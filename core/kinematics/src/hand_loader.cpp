@@ -5,14 +5,16 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <console_bridge/console.h>
 #include <deque>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <set>
 #include <sstream>
 #include <urdf_parser/urdf_parser.h>
+
+#include "graspkit/kinematics/bounded_yaml.hpp"
 
 namespace graspkit::kinematics {
 namespace {
@@ -145,20 +147,24 @@ class CaptureHandler final : public console_bridge::OutputHandler {
   std::string text_;
 };
 
+// The limits of the config loader (graspkit/kinematics/bounded_yaml.hpp): hand files and URDFs
+// are a few kB; this bounds what a mistaken path (/dev/zero, a FIFO, a log) can cost.
+constexpr std::uintmax_t kMaxHandFileBytes = std::uintmax_t{16} << 20;
+
 urdf::ModelInterfaceSharedPtr parse_urdf(const fs::path& urdf_path, const std::string& context) {
-  std::ifstream in(urdf_path, std::ios::binary);
-  if (!in) {
-    throw HandLoadError(urdf_path.string() + ": cannot open the URDF file (" + context + ")");
+  std::string text;
+  try {
+    text = read_bounded_file(urdf_path, kMaxHandFileBytes, "URDF");
+  } catch (const InputLimitError& e) {
+    throw HandLoadError(std::string(e.what()) + " (" + context + ")");
   }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
   static std::mutex console_mutex;
   const std::lock_guard<std::mutex> lock(console_mutex);
   CaptureHandler capture;
   console_bridge::useOutputHandler(&capture);
   urdf::ModelInterfaceSharedPtr model;
   try {
-    model = urdf::parseURDF(buffer.str());
+    model = urdf::parseURDF(text);
   } catch (const std::exception& e) {
     console_bridge::restorePreviousOutputHandler();
     throw HandLoadError(urdf_path.string() + ": not a valid URDF: " + e.what());
@@ -246,7 +252,13 @@ HandLoadResult load_hand(const fs::path& hand_yaml) {
   }
   YAML::Node root;
   try {
-    root = YAML::LoadFile(yaml_path.string());
+    // Bounded as a config is: a regular file of at most 16 MiB, one document, no alias cycle
+    // or alias bomb, no nesting deep enough to overflow yaml-cpp's recursive parser.
+    const std::string text = read_bounded_file(yaml_path, kMaxHandFileBytes, "hand");
+    check_yaml_limits(text, yaml_path.string());
+    root = YAML::Load(text);
+  } catch (const InputLimitError& e) {
+    throw HandLoadError(e.what());
   } catch (const YAML::Exception& e) {
     throw HandLoadError(yaml_path.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
                         std::to_string(e.mark.column + 1) + ": " + e.msg);

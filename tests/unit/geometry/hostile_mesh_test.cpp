@@ -116,7 +116,6 @@ TEST_F(HostileMesh, FuzzReproducerWithVerticalTabInPlyHeaderIsRefused) {
   const std::string bytes = corpus_file("assimp_ply_vertical_tab_hang.bin");
   ASSERT_NE(bytes.find("end_header\v"), std::string::npos);
   const fs::path file = write("vtab.ply", bytes);
-  GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_EXIT(
       {
         ::alarm(20);

@@ -1,6 +1,7 @@
 # Hand loading, forward kinematics, and the two IK plugins (loaded from the build tree).
 get_filename_component(_kinematics_repo "${CMAKE_CURRENT_SOURCE_DIR}/../../.." ABSOLUTE)
-graspkit_add_gtest(kinematics_hand_test SOURCES hand_loader_test.cpp LIBS graspkit_kinematics)
+graspkit_add_gtest(kinematics_hand_test SOURCES hand_loader_test.cpp hostile_hand_test.cpp
+                   LIBS graspkit_kinematics)
 graspkit_add_gtest(kinematics_fk_test SOURCES forward_test.cpp LIBS graspkit_kinematics)
 # The IK test uses kinematics through libgraspkit, as the plugins do (the objects are in it).
 graspkit_add_gtest(kinematics_ik_test SOURCES ik_test.cpp LIBS graspkit::core)
