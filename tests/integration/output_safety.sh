@@ -2,7 +2,8 @@
 # output_safety.sh GRASPKIT SOURCE_DIR OUT (issue 14): run and compare never delete or mix what
 # they did not write. compare replaces only a folder it wrote (its marker lists the files);
 # default run folders are unique; a run refuses a foreign --output before running and replaces
-# an older run's files cleanly; a folder that cannot take the files fails before the run.
+# an older run's files cleanly; a folder that cannot take the files (in the way, impossible,
+# read-only) fails before the run.
 set -uo pipefail
 graspkit=$1; src=$2; out=$3
 paper="$src/configs/paper_pentagon.yaml"
@@ -70,4 +71,36 @@ echo file > "$out/plainfile"
 [ "$code" = 3 ] || fail "run into an impossible folder exited $code, expected 3"
 grep -q "cannot create" "$out/nodir.err" || fail "message: $(cat "$out/nodir.err")"
 [ ! -s "$out/nodir.out" ] || fail "the run ran although its folder cannot exist"
+
+# 7. A read-only --output: refused before the run (exit 3, "cannot write into it"), nothing
+#    written (was: exit 2 "plugin 'sim' report() threw" after the run). Root may write anywhere,
+#    so as root the case runs as the unprivileged user nobody (setpriv, from util-linux).
+as_user=()
+if [ "$(id -u)" = 0 ]; then
+  command -v setpriv > /dev/null || fail "as root a read-only folder needs setpriv (util-linux) to test"
+  as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups)
+fi
+mkdir -p "$out/readonly"; chmod 555 "$out/readonly"
+"${as_user[@]}" "$graspkit" run "$paper" "${fast[@]}" --output "$out/readonly" \
+  > "$out/readonly.out" 2> "$out/readonly.err"; code=$?
+[ "$code" = 3 ] || fail "run into a read-only folder exited $code, expected 3: $(cat "$out/readonly.err")"
+grep -qF -- "--output $out/readonly: cannot write into it: Permission denied" "$out/readonly.err" \
+  || fail "message: $(cat "$out/readonly.err")"
+[ ! -s "$out/readonly.out" ] || fail "the run ran although its folder is read-only"
+[ -z "$(ls -A "$out/readonly")" ] || fail "files appeared in the read-only folder: $(ls -A "$out/readonly")"
+# A new --output inside a read-only folder cannot be created: refused before the run too.
+"${as_user[@]}" "$graspkit" run "$paper" "${fast[@]}" --output "$out/readonly/sub" \
+  > "$out/rosub.out" 2> "$out/rosub.err"; code=$?
+[ "$code" = 3 ] || fail "run into a folder under a read-only one exited $code, expected 3"
+grep -qF -- "--output $out/readonly/sub: cannot create: Permission denied" "$out/rosub.err" \
+  || fail "message: $(cat "$out/rosub.err")"
+[ ! -s "$out/rosub.out" ] && [ -z "$(ls -A "$out/readonly")" ] || fail "the run ran or wrote"
+chmod 755 "$out/readonly"
+# The same user into a folder it may write: the run works, so the refusals above were the folder's.
+mkdir -p "$out/writable"
+[ "$(id -u)" != 0 ] || chown 65534:65534 "$out/writable"
+"${as_user[@]}" "$graspkit" run "$paper" "${fast[@]}" --output "$out/writable" > /dev/null \
+  2> "$out/writable.err" || fail "the same run into a writable folder failed: $(cat "$out/writable.err")"
+[ -s "$out/writable/paper_pentagon-run.json" ] || fail "no run.json in the writable folder"
+
 echo "output folders: foreign files kept, own folders replaced, default folders unique"
