@@ -212,8 +212,8 @@ std::string read_bounded_file(const std::filesystem::path& file, std::uintmax_t 
   if (ec || !fs::exists(status)) throw fail("cannot open " + k + " file");
   if (fs::is_directory(status)) throw fail("is a folder, not a " + k + " file");
   if (!fs::is_regular_file(status)) {
-    throw fail("is not a regular file (a device, FIFO or socket); a " + k +
-               " file is a regular file");
+    throw fail("is not a regular file (a device, FIFO or socket); give the path of a " + k +
+               " file");
   }
   const auto too_big = [&] {
     return fail("larger than " + std::to_string(max_bytes >> 20) + " MiB, the largest " + k +
