@@ -1,7 +1,8 @@
 #include "yaml_structure.hpp"
 
-#include "graspkit/core/config.hpp"
 #include "graspkit/kinematics/bounded_yaml.hpp"
+
+#include "graspkit/core/config.hpp"
 
 namespace graspkit {
 
