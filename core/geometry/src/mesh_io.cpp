@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -49,7 +50,13 @@ PlyHeader read_ply_header(const std::filesystem::path& path) {
   PlyHeader h;
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return h;
+  // assimp takes "ply" in any case as the magic ("pLy" too, a fuzz find that looped as well).
+  const auto lower = [](char c) {
+    return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  };
+  if (!std::getline(in, line) || line.size() < 3 || lower(line[0]) != 'p' ||
+      lower(line[1]) != 'l' || lower(line[2]) != 'y')
+    return h;
   h.is_ply = true;
   for (int n = 2; n < 2000 && std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();

@@ -108,14 +108,10 @@ TEST_F(HostileMesh, FuzzReproducerThatAbortedAssimpReturns) {
   EXPECT_FALSE(r.message.empty());
 }
 
-// assimp 5.2.5 never returned on this one (found by a `scripts/fuzz mesh` campaign): its header
-// ends with "end_header\v0 0 0", which assimp reads as one unknown word, so it looks for the end
-// of the header forever. Loaded in a forked child with an alarm, so that the old hang fails
-// the test (killed by SIGALRM) instead of hanging the suite.
-TEST_F(HostileMesh, FuzzReproducerWithVerticalTabInPlyHeaderIsRefused) {
-  const std::string bytes = corpus_file("assimp_ply_vertical_tab_hang.bin");
-  ASSERT_NE(bytes.find("end_header\v"), std::string::npos);
-  const fs::path file = write("vtab.ply", bytes);
+// Loads `file` in a forked child with an alarm, so that a load that never returns (assimp
+// 5.2.5's PLY reader on some headers) fails the test, killed by SIGALRM, instead of hanging the
+// suite.
+void expect_refused_promptly(const fs::path& file, const std::string& message_regex) {
   EXPECT_EXIT(
       {
         ::alarm(20);
@@ -123,13 +119,33 @@ TEST_F(HostileMesh, FuzzReproducerWithVerticalTabInPlyHeaderIsRefused) {
         std::fprintf(stderr, "%s\n", r.message.c_str());
         std::exit(r.ok ? 1 : 0);
       },
-      ::testing::ExitedWithCode(0),
+      ::testing::ExitedWithCode(0), message_regex);
+}
+
+// assimp never returned on this one (found by a `scripts/fuzz mesh` campaign): its header ends
+// with "end_header\v0 0 0", which assimp reads as one unknown word, so it looks for the end of
+// the header forever.
+TEST_F(HostileMesh, FuzzReproducerWithVerticalTabInPlyHeaderIsRefused) {
+  const std::string bytes = corpus_file("assimp_ply_vertical_tab_hang.bin");
+  ASSERT_NE(bytes.find("end_header\v"), std::string::npos);
+  expect_refused_promptly(
+      write("vtab.ply", bytes),
       "cannot load mesh '.*vtab.ply': PLY header line 9: control character 0x0b");
   // The same header with a newline there is a well-formed PLY again (the box).
   std::string fixed = bytes;
   fixed[fixed.find("end_header\v") + 10] = '\n';
   EXPECT_THAT(load_mesh(write("vtab_fixed.ply", fixed)).message,
               ::testing::Not(HasSubstr("PLY header")));
+}
+
+// Nor on this one (the next campaign's find): the magic is "pLy", which assimp accepts in any
+// case but the header check took for "not a PLY" and skipped; its header runs into the face
+// list (there is no end_header).
+TEST_F(HostileMesh, FuzzReproducerWithMixedCaseMagicIsCheckedAsPly) {
+  const std::string bytes = corpus_file("assimp_ply_uppercase_magic_hang.bin");
+  ASSERT_EQ(bytes.substr(0, 4), "pLy\n");
+  expect_refused_promptly(write("magic.ply", bytes),
+                          "cannot load mesh '.*magic.ply': PLY header line 9: unknown keyword '3'");
 }
 
 // Was "no edge is long enough" from the contact sampling, far from the cause.
