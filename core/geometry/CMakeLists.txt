@@ -4,6 +4,7 @@
 # assimp and fcl are found at the top level, so that libgraspkit can link them too.
 add_library(graspkit_geometry OBJECT
   src/mesh_io.cpp
+  src/ply_list_check.cpp
   src/mesh_check.cpp
   src/slice.cpp
   src/polygon.cpp

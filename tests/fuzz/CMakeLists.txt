@@ -17,6 +17,7 @@ add_library(graspkit_fuzz_code STATIC
   ${src}/core/src/plugin_error.cpp
   ${src}/core/src/plugin_table_check.cpp
   ${src}/core/geometry/src/mesh_io.cpp
+  ${src}/core/geometry/src/ply_list_check.cpp
   ${src}/core/geometry/src/mesh_check.cpp
   ${src}/core/kinematics/src/bounded_yaml.cpp
   ${src}/core/kinematics/src/hand_loader.cpp

@@ -17,6 +17,7 @@
 #include <unordered_map>
 
 #include "graspkit/geometry/mesh.hpp"
+#include "ply_list_check.hpp"
 
 namespace graspkit::geometry {
 namespace {
@@ -39,7 +40,8 @@ constexpr std::uintmax_t kMaxMeshBytes = std::uintmax_t{512} << 20;
 // forever on some malformed headers (found by tests/fuzz/fuzz_mesh: "element 0 0.04 0" and no
 // end_header; "end_header" followed by a vertical tab), so a header that is not well-formed is
 // refused here. `faces` is the declared face count: assimp drops some faces without a word, and
-// comparing counts is how the loader notices.
+// comparing counts is how the loader notices. An ASCII body's list counts are checked too
+// (ply_list_check.hpp).
 struct PlyHeader {
   bool is_ply = false;
   std::string problem;  // "" when well-formed
@@ -58,6 +60,8 @@ PlyHeader read_ply_header(const std::filesystem::path& path) {
       lower(line[1]) != 'l' || lower(line[2]) != 'y')
     return h;
   h.is_ply = true;
+  bool ascii = false;
+  std::vector<PlyElement> elements;
   for (int n = 2; n < 2000 && std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     // assimp separates header words by spaces and tabs only, and ends a line at \r, \f or \0
@@ -78,8 +82,24 @@ PlyHeader read_ply_header(const std::filesystem::path& path) {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
-    if (keyword == "end_header") return h;
-    if (keyword == "element") {
+    if (keyword == "end_header") {
+      if (ascii) h.problem = check_ascii_ply_lists(in, n, elements);
+      return h;
+    }
+    if (keyword == "format") {
+      std::string format;
+      words >> format;
+      ascii = format == "ascii";
+    } else if (keyword == "property" && !elements.empty()) {
+      std::string type, count_type;
+      words >> type;
+      PlyProperty property;
+      if (type == "list" && (words >> count_type)) {
+        property.is_list = true;
+        property.max_count = ply_type_max(count_type);
+      }
+      elements.back().properties.push_back(property);
+    } else if (keyword == "element") {
       std::string name, count, extra;
       const bool digits = (words >> name >> count) && !(words >> extra) && count.size() < 19 &&
                           count.find_first_not_of("0123456789") == std::string::npos;
@@ -88,8 +108,8 @@ PlyHeader read_ply_header(const std::filesystem::path& path) {
         return h;
       }
       if (name == "face") h.faces = std::stoll(count);
-    } else if (keyword != "format" && keyword != "property" && keyword != "comment" &&
-               keyword != "obj_info") {
+      elements.push_back({name, std::stoll(count), {}});
+    } else if (keyword != "property" && keyword != "comment" && keyword != "obj_info") {
       h.problem = "PLY header line " + std::to_string(n) + ": unknown keyword '" +
                   keyword.substr(0, 40) + "'";
       return h;

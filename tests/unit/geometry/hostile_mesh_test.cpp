@@ -95,7 +95,31 @@ TEST_F(HostileMesh, FuzzReproducerWithOutOfRangeIndexReturns) {
   const MeshLoadResult r =
       load_mesh(write("hang.ply", corpus_file("assimp_postprocess_hang_index.bin")));
   EXPECT_FALSE(r.ok);
-  EXPECT_THAT(r.message, HasSubstr("assimp: Validation failed"));
+  // Refused before assimp now (was "assimp: Validation failed"): the broken line is short.
+  EXPECT_THAT(r.message, HasSubstr("PLY line 24: element 'face' has a list of 3 values, but "
+                                   "the line holds only 2 more"));
+}
+
+// assimp sized a face's index list by the count in the file, 1111111111111111111111111111110
+// for a `uchar` count: 26 GB (an out-of-memory crash under the fuzzer's ASan, "assimp:
+// std::bad_alloc" without it, found by a 10-minute `scripts/fuzz mesh` campaign).
+TEST_F(HostileMesh, FuzzReproducerWithHugeListCountIsRefusedBeforeAssimp) {
+  const MeshLoadResult r =
+      load_mesh(write("huge.ply", corpus_file("assimp_ply_huge_list_count.bin")));
+  EXPECT_FALSE(r.ok);
+  // Its first broken face ("3(0 2 1": a count of 3, two values) comes before the huge one.
+  EXPECT_THAT(r.message, HasSubstr("huge.ply': PLY line 18: element 'face' has a list of 3 "
+                                   "values, but the line holds only 2 more"));
+  // The huge count alone, in the box's last face (line 29).
+  const MeshLoadResult huge =
+      load_mesh(write("huge_only.ply", box_ply("0 0.04 0", " 1111111111111111111111111111110 4")));
+  EXPECT_THAT(huge.message, HasSubstr("PLY line 29: element 'face' has a list of "
+                                      "11111111111111111111 values, more than its count type "
+                                      "holds (255)"));
+  // A count that fits its type but not the line.
+  const MeshLoadResult longer = load_mesh(write("long.ply", box_ply("0 0.04 0", "200 3 4 7")));
+  EXPECT_THAT(longer.message, HasSubstr("PLY line 29: element 'face' has a list of 200 values, "
+                                        "but the line holds only 3 more"));
 }
 
 // assimp's aiProcess_Triangulate aborted the process on this one (ai_assert numOut !=
