@@ -90,13 +90,28 @@ PlyHeader read_ply_header(const std::filesystem::path& path) {
       std::string format;
       words >> format;
       ascii = format == "ascii";
-    } else if (keyword == "property" && !elements.empty()) {
-      std::string type, count_type;
+    } else if (keyword == "property") {
+      // "property TYPE NAME" or "property list COUNT_TYPE TYPE NAME", with PLY's types: assimp
+      // reads on with a type it does not know (a fuzz input with "property floy" preceded an
+      // assimp heap corruption, tests/fuzz/unfixed/).
+      std::string type, count_type, value_type, name, extra;
       words >> type;
       PlyProperty property;
-      if (type == "list" && (words >> count_type)) {
+      bool well_formed = false;
+      if (type == "list") {
+        well_formed = (words >> count_type >> value_type >> name) && !(words >> extra) &&
+                      ply_type_max(count_type) > 0 && ply_type_max(value_type) > 0;
         property.is_list = true;
         property.max_count = ply_type_max(count_type);
+      } else {
+        well_formed = (words >> name) && !(words >> extra) && ply_type_max(type) > 0;
+      }
+      if (!well_formed || elements.empty()) {
+        h.problem = "PLY header line " + std::to_string(n) +
+                    ": expected 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME' "
+                    "after an element, with PLY types (char, uchar, short, ushort, int, uint, "
+                    "float, double, int8, ..., float64)";
+        return h;
       }
       elements.back().properties.push_back(property);
     } else if (keyword == "element") {

@@ -163,13 +163,27 @@ TEST_F(HostileMesh, FuzzReproducerWithVerticalTabInPlyHeaderIsRefused) {
 }
 
 // Nor on this one (the next campaign's find): the magic is "pLy", which assimp accepts in any
-// case but the header check took for "not a PLY" and skipped; its header runs into the face
-// list (there is no end_header).
+// case but the header check took for "not a PLY" and skipped. Its header is broken from line 6
+// (a property type with two bytes flipped; then it runs into the face list, no end_header).
 TEST_F(HostileMesh, FuzzReproducerWithMixedCaseMagicIsCheckedAsPly) {
   const std::string bytes = corpus_file("assimp_ply_uppercase_magic_hang.bin");
   ASSERT_EQ(bytes.substr(0, 4), "pLy\n");
   expect_refused_promptly(write("magic.ply", bytes),
-                          "cannot load mesh '.*magic.ply': PLY header line 9: unknown keyword '3'");
+                          "cannot load mesh '.*magic.ply': PLY header line 6: expected 'property "
+                          "TYPE NAME'");
+}
+
+// A property of a type PLY does not have, or without a name: assimp read on (one such header
+// preceded the heap corruption in tests/fuzz/unfixed/).
+TEST_F(HostileMesh, PlyPropertyOfUnknownTypeIsRefused) {
+  std::string text = box_ply();
+  text.replace(text.find("property float y"), 16, "property floy");
+  EXPECT_THAT(load_mesh(write("floy.ply", text)).message,
+              HasSubstr("PLY header line 5: expected 'property TYPE NAME'"));
+  text = box_ply();
+  text.replace(text.find("property list uchar int"), 23, "property list uchar integer");
+  EXPECT_THAT(load_mesh(write("integer.ply", text)).message,
+              HasSubstr("PLY header line 8: expected 'property TYPE NAME' or 'property list"));
 }
 
 // Was "no edge is long enough" from the contact sampling, far from the cause.
