@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include <unordered_map>
 
 #include "graspkit/geometry/mesh.hpp"
+#include "ply_list_check.hpp"
 
 namespace graspkit::geometry {
 namespace {
@@ -36,8 +38,10 @@ constexpr std::uintmax_t kMaxMeshBytes = std::uintmax_t{512} << 20;
 
 // What a PLY header says, read before assimp sees the file: assimp 5.2's PLY reader loops
 // forever on some malformed headers (found by tests/fuzz/fuzz_mesh: "element 0 0.04 0" and no
-// end_header), so a header that is not well-formed is refused here. `faces` is the declared face
-// count: assimp drops some faces without a word, and comparing counts is how the loader notices.
+// end_header; "end_header" followed by a vertical tab), so a header that is not well-formed is
+// refused here. `faces` is the declared face count: assimp drops some faces without a word, and
+// comparing counts is how the loader notices. An ASCII body's list counts are checked too
+// (ply_list_check.hpp).
 struct PlyHeader {
   bool is_ply = false;
   std::string problem;  // "" when well-formed
@@ -48,15 +52,69 @@ PlyHeader read_ply_header(const std::filesystem::path& path) {
   PlyHeader h;
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return h;
+  // assimp takes "ply" in any case as the magic ("pLy" too, a fuzz find that looped as well).
+  const auto lower = [](char c) {
+    return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  };
+  if (!std::getline(in, line) || line.size() < 3 || lower(line[0]) != 'p' ||
+      lower(line[1]) != 'l' || lower(line[2]) != 'y')
+    return h;
   h.is_ply = true;
+  bool ascii = false;
+  std::vector<PlyElement> elements;
   for (int n = 2; n < 2000 && std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    // assimp separates header words by spaces and tabs only, and ends a line at \r, \f or \0
+    // too: to it "end_header\v0" is one unknown word, so it never finds the end of the header
+    // and reads on forever. istringstream splits at every whitespace; refusing other control
+    // characters makes both read the same words.
+    const auto control = std::find_if(line.begin(), line.end(), [](char c) {
+      const auto u = static_cast<unsigned char>(c);
+      return u < 0x20 && c != '\t';
+    });
+    if (control != line.end()) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned char>(*control));
+      h.problem = "PLY header line " + std::to_string(n) + ": control character " + hex +
+                  " (words are separated by spaces or tabs, lines end with a newline)";
+      return h;
+    }
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
-    if (keyword == "end_header") return h;
-    if (keyword == "element") {
+    if (keyword == "end_header") {
+      if (ascii) h.problem = check_ascii_ply_lists(in, n, elements);
+      return h;
+    }
+    if (keyword == "format") {
+      std::string format;
+      words >> format;
+      ascii = format == "ascii";
+    } else if (keyword == "property") {
+      // "property TYPE NAME" or "property list COUNT_TYPE TYPE NAME", with PLY's types: assimp
+      // reads on with a type it does not know (a fuzz input with "property floy" preceded an
+      // assimp heap corruption, tests/fuzz/unfixed/).
+      std::string type, count_type, value_type, name, extra;
+      words >> type;
+      PlyProperty property;
+      bool well_formed = false;
+      if (type == "list") {
+        well_formed = (words >> count_type >> value_type >> name) && !(words >> extra) &&
+                      ply_type_max(count_type) > 0 && ply_type_max(value_type) > 0;
+        property.is_list = true;
+        property.max_count = ply_type_max(count_type);
+      } else {
+        well_formed = (words >> name) && !(words >> extra) && ply_type_max(type) > 0;
+      }
+      if (!well_formed || elements.empty()) {
+        h.problem = "PLY header line " + std::to_string(n) +
+                    ": expected 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME' "
+                    "after an element, with PLY types (char, uchar, short, ushort, int, uint, "
+                    "float, double, int8, ..., float64)";
+        return h;
+      }
+      elements.back().properties.push_back(property);
+    } else if (keyword == "element") {
       std::string name, count, extra;
       const bool digits = (words >> name >> count) && !(words >> extra) && count.size() < 19 &&
                           count.find_first_not_of("0123456789") == std::string::npos;
@@ -65,8 +123,8 @@ PlyHeader read_ply_header(const std::filesystem::path& path) {
         return h;
       }
       if (name == "face") h.faces = std::stoll(count);
-    } else if (keyword != "format" && keyword != "property" && keyword != "comment" &&
-               keyword != "obj_info") {
+      elements.push_back({name, std::stoll(count), {}});
+    } else if (keyword != "property" && keyword != "comment" && keyword != "obj_info") {
       h.problem = "PLY header line " + std::to_string(n) + ": unknown keyword '" +
                   keyword.substr(0, 40) + "'";
       return h;

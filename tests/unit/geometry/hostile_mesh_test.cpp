@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -93,7 +95,31 @@ TEST_F(HostileMesh, FuzzReproducerWithOutOfRangeIndexReturns) {
   const MeshLoadResult r =
       load_mesh(write("hang.ply", corpus_file("assimp_postprocess_hang_index.bin")));
   EXPECT_FALSE(r.ok);
-  EXPECT_THAT(r.message, HasSubstr("assimp: Validation failed"));
+  // Refused before assimp now (was "assimp: Validation failed"): the broken line is short.
+  EXPECT_THAT(r.message, HasSubstr("PLY line 24: element 'face' has a list of 3 values, but "
+                                   "the line holds only 2 more"));
+}
+
+// assimp sized a face's index list by the count in the file, 1111111111111111111111111111110
+// for a `uchar` count: 26 GB (an out-of-memory crash under the fuzzer's ASan, "assimp:
+// std::bad_alloc" without it, found by a 10-minute `scripts/fuzz mesh` campaign).
+TEST_F(HostileMesh, FuzzReproducerWithHugeListCountIsRefusedBeforeAssimp) {
+  const MeshLoadResult r =
+      load_mesh(write("huge.ply", corpus_file("assimp_ply_huge_list_count.bin")));
+  EXPECT_FALSE(r.ok);
+  // Its first broken face ("3(0 2 1": a count of 3, two values) comes before the huge one.
+  EXPECT_THAT(r.message, HasSubstr("huge.ply': PLY line 18: element 'face' has a list of 3 "
+                                   "values, but the line holds only 2 more"));
+  // The huge count alone, in the box's last face (line 29).
+  const MeshLoadResult huge =
+      load_mesh(write("huge_only.ply", box_ply("0 0.04 0", " 1111111111111111111111111111110 4")));
+  EXPECT_THAT(huge.message, HasSubstr("PLY line 29: element 'face' has a list of "
+                                      "11111111111111111111 values, more than its count type "
+                                      "holds (255)"));
+  // A count that fits its type but not the line.
+  const MeshLoadResult longer = load_mesh(write("long.ply", box_ply("0 0.04 0", "200 3 4 7")));
+  EXPECT_THAT(longer.message, HasSubstr("PLY line 29: element 'face' has a list of 200 values, "
+                                        "but the line holds only 3 more"));
 }
 
 // assimp's aiProcess_Triangulate aborted the process on this one (ai_assert numOut !=
@@ -104,6 +130,60 @@ TEST_F(HostileMesh, FuzzReproducerThatAbortedAssimpReturns) {
   const MeshLoadResult r = load_mesh(write("abort.ply", bytes));
   EXPECT_FALSE(r.ok);  // a NaN vertex and broken faces: refused, with a reason
   EXPECT_FALSE(r.message.empty());
+}
+
+// Loads `file` in a forked child with an alarm, so that a load that never returns (assimp
+// 5.2.5's PLY reader on some headers) fails the test, killed by SIGALRM, instead of hanging the
+// suite.
+void expect_refused_promptly(const fs::path& file, const std::string& message_regex) {
+  EXPECT_EXIT(
+      {
+        ::alarm(20);
+        const MeshLoadResult r = load_mesh(file);
+        std::fprintf(stderr, "%s\n", r.message.c_str());
+        std::exit(r.ok ? 1 : 0);
+      },
+      ::testing::ExitedWithCode(0), message_regex);
+}
+
+// assimp never returned on this one (found by a `scripts/fuzz mesh` campaign): its header ends
+// with "end_header\v0 0 0", which assimp reads as one unknown word, so it looks for the end of
+// the header forever.
+TEST_F(HostileMesh, FuzzReproducerWithVerticalTabInPlyHeaderIsRefused) {
+  const std::string bytes = corpus_file("assimp_ply_vertical_tab_hang.bin");
+  ASSERT_NE(bytes.find("end_header\v"), std::string::npos);
+  expect_refused_promptly(
+      write("vtab.ply", bytes),
+      "cannot load mesh '.*vtab.ply': PLY header line 9: control character 0x0b");
+  // The same header with a newline there is a well-formed PLY again (the box).
+  std::string fixed = bytes;
+  fixed[fixed.find("end_header\v") + 10] = '\n';
+  EXPECT_THAT(load_mesh(write("vtab_fixed.ply", fixed)).message,
+              ::testing::Not(HasSubstr("PLY header")));
+}
+
+// Nor on this one (the next campaign's find): the magic is "pLy", which assimp accepts in any
+// case but the header check took for "not a PLY" and skipped. Its header is broken from line 6
+// (a property type with two bytes flipped; then it runs into the face list, no end_header).
+TEST_F(HostileMesh, FuzzReproducerWithMixedCaseMagicIsCheckedAsPly) {
+  const std::string bytes = corpus_file("assimp_ply_uppercase_magic_hang.bin");
+  ASSERT_EQ(bytes.substr(0, 4), "pLy\n");
+  expect_refused_promptly(write("magic.ply", bytes),
+                          "cannot load mesh '.*magic.ply': PLY header line 6: expected 'property "
+                          "TYPE NAME'");
+}
+
+// A property of a type PLY does not have, or without a name: assimp read on (one such header
+// preceded the heap corruption in tests/fuzz/unfixed/).
+TEST_F(HostileMesh, PlyPropertyOfUnknownTypeIsRefused) {
+  std::string text = box_ply();
+  text.replace(text.find("property float y"), 16, "property floy");
+  EXPECT_THAT(load_mesh(write("floy.ply", text)).message,
+              HasSubstr("PLY header line 5: expected 'property TYPE NAME'"));
+  text = box_ply();
+  text.replace(text.find("property list uchar int"), 23, "property list uchar integer");
+  EXPECT_THAT(load_mesh(write("integer.ply", text)).message,
+              HasSubstr("PLY header line 8: expected 'property TYPE NAME' or 'property list"));
 }
 
 // Was "no edge is long enough" from the contact sampling, far from the cause.
