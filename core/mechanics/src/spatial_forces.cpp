@@ -289,13 +289,15 @@ SpatialSolveResult solve_spatial_barrier(const SpatialForceProblem& p, SpatialOb
     Vec z(d + 1);
     z << y, 0.0;
     have_start = std::isfinite(check.value(z, nullptr, nullptr));
-    // A start on the edge of a bound (the torsion rounds raise n_lo to just below the last
-    // answer) costs hundreds of damped Newton steps from t = 1, more than phase I from scratch:
-    // use it only with some room to every bound.
+    // For max-Psi, a start on the edge of its lower bound (the torsion rounds raise n_lo to just
+    // below the last answer) cost up to 400 damped Newton steps from t = 1 here, more than
+    // phase I from scratch, so such a start is dropped. A min-force start is always kept: the
+    // tie-break's set Psi >= Psi* (1 - 1e-9) is too thin for phase I, which ignores Psi.
     const SpatialForces x = p.x_p + p.Z * y;
-    for (int i = 0; have_start && i < p.grasp.contact_count; ++i) {
-      const double n = x(p.grasp.normal_var(i));
-      have_start = n - p.n_lo[i] > kStartRoomRel * f_max && f_max - n > kStartRoomRel * f_max;
+    for (int i = 0; have_start && objective == SpatialObjective::kMaxPsi &&
+                    i < p.grasp.contact_count;
+         ++i) {
+      have_start = x(p.grasp.normal_var(i)) - p.n_lo[i] > kStartRoomRel * f_max;
     }
   }
   if (!have_start) {
