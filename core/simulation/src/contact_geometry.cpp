@@ -44,6 +44,8 @@ SurfaceContact from_distance(double signed_distance, const Eigen::Vector3d& p_OC
 }  // namespace
 
 SurfaceContact sphere_prism(const PrismShape& prism, const Eigen::Vector3d& p_OS, double r) {
+  // Closer than this to the surface counts as on it (1e-12 m: rounding of mm-scale coordinates).
+  constexpr double kOnSurface_m = 1e-12;
   const auto& v = prism.polygon_O_m;
   const Eigen::Vector2d p2 = p_OS.head<2>();
   const double h = prism.height_m;
@@ -77,9 +79,25 @@ SurfaceContact sphere_prism(const PrismShape& prism, const Eigen::Vector3d& p_OS
     const Eigen::Vector3d q(q2.x(), q2.y(), qz);
     const Eigen::Vector3d d = p_OS - q;
     const double dist = d.norm();
-    // dist == 0 only on the surface itself: any supporting normal will do; take the edge's.
-    const Eigen::Vector3d n =
-        dist > 0 ? Eigen::Vector3d(d / dist) : Eigen::Vector3d(n2_inside.x(), n2_inside.y(), 0);
+    if (dist > kOnSurface_m) return from_distance(dist, q, d / dist, r);
+    // On the surface (a contact point given on a face, rounded to either side of it): d is
+    // rounding noise, so the normal is the face's: the cap or the side the point is closest to.
+    double best = std::numeric_limits<double>::infinity();
+    Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const Eigen::Vector2d e = v[(i + 1) % v.size()] - v[i];
+      const Eigen::Vector2d n_out = Eigen::Vector2d(e.y(), -e.x()) / e.norm();
+      const double off = std::abs(n_out.dot(p2 - v[i]));
+      if (off < best) {
+        best = off;
+        n = Eigen::Vector3d(n_out.x(), n_out.y(), 0.0);
+      }
+    }
+    if (std::abs(h - p_OS.z()) < best) {
+      best = std::abs(h - p_OS.z());
+      n = Eigen::Vector3d::UnitZ();
+    }
+    if (std::abs(p_OS.z()) < best) n = -Eigen::Vector3d::UnitZ();
     return from_distance(dist, q, n, r);
   }
   // Centre inside: the nearest face, its outward normal, a negative distance.

@@ -71,3 +71,34 @@ TEST(ContactGeometry, ContactPointIsRMinusDrFromTheCentre) {
 
 }  // namespace
 }  // namespace graspkit::simulation
+
+namespace graspkit::simulation {
+namespace {
+
+// Regression (compare_spatial rejected 45 of 100 random spatial grasps): a point on the surface,
+// rounded to either side of it, got its normal from the rounding noise (any direction) or, on a
+// cap, from the nearest side. The face it lies on gives the normal.
+TEST(ContactGeometry, APointOnAFaceGetsThatFacesNormal) {
+  PrismShape p;
+  p.polygon_O_m = {{-0.02, -0.01}, {0.02, -0.01}, {0.02, 0.01}, {-0.02, 0.01}};
+  p.height_m = 0.05;
+  const struct {
+    Eigen::Vector3d at, n_out;
+  } cases[] = {
+      {{0.003, 0.01 + 1e-18, 0.02}, Eigen::Vector3d::UnitY()},  // just outside the +y side
+      {{0.003, 0.01 - 1e-18, 0.02}, Eigen::Vector3d::UnitY()},  // just inside it
+      {{0.02 + 2e-18, 0.004, 0.03}, Eigen::Vector3d::UnitX()},  // the +x side
+      {{0.001, -0.002, 0.05}, Eigen::Vector3d::UnitZ()},        // on the top cap
+      {{0.001, -0.002, 0.0}, -Eigen::Vector3d::UnitZ()},        // on the bottom cap
+      {{-0.019, 0.0099, 0.05}, Eigen::Vector3d::UnitZ()},       // top, 0.1 mm from a side
+  };
+  for (const auto& c : cases) {
+    const SurfaceContact s = sphere_prism(p, c.at, 0.0);
+    EXPECT_LT((s.n_out_O - c.n_out).norm(), 1e-12)
+        << c.at.transpose() << ": " << s.n_out_O.transpose();
+    EXPECT_LT((s.p_OC - c.at).norm(), 1e-15);
+  }
+}
+
+}  // namespace
+}  // namespace graspkit::simulation
