@@ -68,8 +68,10 @@ target_include_directories(graspkit_core PUBLIC
 foreach(part IN LISTS GRASPKIT_CORE_PARTS)
   target_include_directories(graspkit_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${part}/include>)
 endforeach()
+# yaml-cpp is public in the build tree only: config.hpp hands out YAML nodes to the app and the
+# tests, but no installed header names a yaml-cpp type, so the package does not need yaml-cpp.
 target_link_libraries(graspkit_core
-  PUBLIC graspkit::interfaces yaml-cpp
+  PUBLIC graspkit::interfaces $<BUILD_INTERFACE:yaml-cpp>
   PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt ${CDD_LIBRARY} Qhull::qhull_r assimp::assimp fcl ${GRASPKIT_KINEMATICS_LIBRARIES}
           ${CMAKE_DL_LIBS}
           graspkit_warnings)

@@ -1,26 +1,66 @@
 #!/usr/bin/env bash
 # Installs graspkit into a scratch prefix, builds docs/examples/out_of_tree_plugin against it
-# with find_package(graspkit), and runs the *installed* graspkit with the example plugin found
-# through GRASPKIT_PLUGIN_PATH. Arguments: BUILD_DIR SOURCE_DIR BUILD_TYPE CXX_FLAGS
+# with find_package(graspkit) (yaml-cpp hidden: a plugin needs Eigen alone), runs the *installed*
+# graspkit with the example plugins found through GRASPKIT_PLUGIN_PATH, then installs them with
+# the documented GRASPKIT_INSTALL_PLUGIN_DIR and runs again without it. Last, a Debug configure
+# must stop with the build-tag advice. Arguments: BUILD_DIR SOURCE_DIR BUILD_TYPE CXX_FLAGS
 set -euo pipefail
 build_dir=$1; source_dir=$2; build_type=$3; cxx_flags=${4:-}
+example="$source_dir/docs/examples/out_of_tree_plugin"
 work="$build_dir/tests/out_of_tree"
 rm -rf "$work"
 mkdir -p "$work"
 cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log"
-cmake -S "$source_dir/docs/examples/out_of_tree_plugin" -B "$work/build" -G Ninja \
+test -f "$work/prefix/include/graspkit/mechanics/spatial_contacts.hpp"
+test -f "$work/prefix/include/graspkit/sdk_version.hpp"
+cmake -S "$example" -B "$work/build" -G Ninja \
   -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE="$build_type" \
+  -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
   -DCMAKE_CXX_FLAGS="$cxx_flags" -DCMAKE_MODULE_LINKER_FLAGS="$cxx_flags" > "$work/configure.log"
+# graspkit_add_plugin gives the project's warnings by default
+grep -E 'uniform_forces\.cpp' "$work/build/compile_commands.json" >/dev/null
+grep -E '"command": .*-Wall -Wextra -Wpedantic.*min_normal_force\.cpp' \
+  "$work/build/compile_commands.json" >/dev/null
 cmake --build "$work/build" > "$work/build.log"
 test -f "$work/build/plugins/uniform_forces.plugin.yaml"
+test -f "$work/build/plugins/min_normal_force.plugin.yaml"
 
 graspkit="$work/prefix/bin/graspkit"
+plan_checks() {  # $1: folder the example libraries are loaded from
+  local json
+  json=$("$graspkit" plan "$example/two_finger.yaml" --json)
+  grep -F '"method_used": "uniform"' <<<"$json"
+  grep -F '"feasible": true' <<<"$json"
+  grep -F "\"library\": \"$1/uniform_forces.so\"" <<<"$json"
+  grep -F "\"library\": \"$1/min_normal_force.so\"" <<<"$json"
+  grep -E '"min_normal_force": 3(\.0)?,?$' <<<"$json"
+}
 export GRASPKIT_PLUGIN_PATH="$work/build/plugins"
 "$graspkit" plugins list | grep -E '^uniform_forces +graspkit.ForceDistributor +2.0 +Same normal force'
+"$graspkit" plugins list | grep -E '^min_normal_force +graspkit.IndexEvaluator +1.1 '
 "$graspkit" plugins list | grep -E '^fixed +graspkit.ContactSelector'   # from the install prefix
 "$graspkit" plugins show fixed | grep -F "$work/prefix/lib"
-json=$("$graspkit" plan "$source_dir/docs/examples/out_of_tree_plugin/two_finger.yaml" --json)
-grep -F '"method_used": "uniform"' <<<"$json"
-grep -F '"feasible": true' <<<"$json"
-grep -F "\"library\": \"$work/build/plugins/uniform_forces.so\"" <<<"$json"
+plan_checks "$work/build/plugins"
+
+# The documented install line: beside the built-in plugins, found with no search path at all.
+installed="$work/prefix/lib/graspkit/plugins"
+grep -F "\"$installed\"" "$work/build/cmake_install.cmake" >/dev/null  # never outside the prefix
+cmake --install "$work/build" > "$work/install_plugins.log"
+export GRASPKIT_PLUGIN_PATH=
+test -f "$installed/uniform_forces.so"
+"$graspkit" plugins show uniform_forces | grep -F "$installed/uniform_forces.so"
+plan_checks "$installed"
+
+# A Debug plugin against an NDEBUG graspkit (or the reverse) stops at configure time and says
+# what to do, instead of failing the loader's build-tag check later.
+if grep -q 'GRASPKIT_BUILT_WITH_NDEBUG ON' "$work/prefix/lib/cmake/graspkit/graspkitConfig.cmake"; then
+  other_type=Debug; advice='Define NDEBUG .* or build RelWithDebInfo/Release, or build graspkit in Debug'
+else
+  other_type=Release; advice='Build the plugin in Debug too'
+fi
+if cmake -S "$example" -B "$work/debug" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" \
+     -DCMAKE_BUILD_TYPE=$other_type > "$work/debug.log" 2>&1; then
+  echo "a $other_type plugin build configured against this graspkit" >&2; exit 1
+fi
+tr -s ' \n' ' ' < "$work/debug.log" | grep -E "$advice"
 echo "out-of-tree plugin: ok"

@@ -1,4 +1,5 @@
-# Two opposed fingertips on a 40 mm wide object, pressed with the example plugin's forces.
+# Two opposed fingertips on a 40 mm wide object, pressed with the example plugins' forces and
+# scored by the example index.
 grasp: {f_max: 5.0, contact_height: 0.02}
 stages:
   contacts:
@@ -9,3 +10,5 @@ stages:
   forces:
     plugin: uniform_forces
     with: {force: 3.0}
+  index:
+    plugin: min_normal_force
