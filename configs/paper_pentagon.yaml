@@ -1,5 +1,6 @@
 # The worked example of Baba et al., "Robust Grasping Based on Joint Angle Control by a
-# Multi-Fingered Hand", Sec. 6 (paper: /work/shared/paper/seed-paper-ja.txt).
+# Multi-Fingered Hand", Sec. 6 (K. Baba, T. Tsuji, A. Kawamura, Y. Pyo, K. Tahara, K. Harada,
+# T. Hasegawa, R. Kurazume; in Japanese; a copy is in ../shared/paper/ beside the project root).
 # Derivations, residuals and the digit-by-digit comparison with Eqs. (15)/(16):
 # docs/paper-reproduction.md; independent numbers: tests/reference/paper_pentagon_reference.py.
 #

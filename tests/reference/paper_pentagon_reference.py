@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Independent reference calculation for the worked example of Baba et al. (Sec. 6).
 
-Written from the paper (/work/shared/paper/seed-paper-ja.txt, restated in method.md), not from
-any graspkit C++ code. Needs numpy only (Debian: /usr/bin/python3, numpy 1.24).
+Written from the paper (K. Baba et al., "Robust Grasping Based on Joint Angle Control by a
+Multi-Fingered Hand"; a copy is ../shared/paper/ beside the project root; restated in
+method.md), not from any graspkit C++ code. Needs numpy only (Debian: /usr/bin/python3, numpy 1.24).
 
     paper_pentagon_reference.py                      print everything (both modes), digit tables
     paper_pentagon_reference.py --pentagon           also enumerate every edge assignment

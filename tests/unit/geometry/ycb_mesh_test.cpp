@@ -1,6 +1,7 @@
-// The real scanned meshes (YCB google_16k, /work/shared/objects; see SOURCES.md there): load,
-// report, slice, outline, distance. Reference counts and volumes are SOURCES.md's, computed
-// independently there (a pure-python parser).
+// The real scanned meshes (YCB google_16k, in ../shared/objects relative to the project root;
+// see SOURCES.md there; skipped, naming the folder, when it is absent): load, report, slice,
+// outline, distance. Reference counts and volumes are SOURCES.md's, computed independently there
+// (a pure-python parser).
 #include <gtest/gtest.h>
 
 #include <chrono>

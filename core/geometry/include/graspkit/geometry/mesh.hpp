@@ -100,7 +100,7 @@ struct CleanStats {
 
 // Drops triangles with repeated or out-of-range indices and pairs of triangles on the same three
 // vertices with opposite orientation (a zero-volume fin: what welding the scans' duplicated
-// vertices leaves behind, e.g. mug.obj and the two STLs in /work/shared/objects). The result of a
+// vertices leaves behind, e.g. mug.obj and the two STLs of the YCB set). The result of a
 // closed scan is then a closed 2-manifold. Vertices are kept as they are (indices unchanged);
 // kept_triangles (when non-null) receives, for each kept triangle, its index in the input.
 [[nodiscard]] TriangleMesh clean_mesh(const TriangleMesh& mesh, CleanStats* stats = nullptr,
