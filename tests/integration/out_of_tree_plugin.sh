@@ -13,6 +13,11 @@ mkdir -p "$work"
 cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log"
 test -f "$work/prefix/include/graspkit/mechanics/spatial_contacts.hpp"
 test -f "$work/prefix/include/graspkit/sdk_version.hpp"
+# The installed headers compile together with only the prefix and Eigen as include folders.
+(cd "$work/prefix/include" && find graspkit -name '*.hpp' | sort | sed 's/.*/#include <&>/') \
+  > "$work/all_headers.cpp"
+"${CXX:-c++}" -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -Werror -I "$work/prefix/include" \
+  $(pkg-config --cflags eigen3) "$work/all_headers.cpp"
 cmake -S "$example" -B "$work/build" -G Ninja \
   -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE="$build_type" \
   -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
