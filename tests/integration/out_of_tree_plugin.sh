@@ -46,6 +46,10 @@ export GRASPKIT_PLUGIN_PATH="$work/build/plugins"
 "$graspkit" plugins list | grep -E '^fixed +graspkit.ContactSelector'   # from the install prefix
 "$graspkit" plugins show fixed | grep -F "$work/prefix/lib"
 plan_checks "$work/build/plugins"
+# An infeasible result from the plugin is reported with its reason, not as a feasible plan.
+json=$("$graspkit" plan "$example/two_finger.yaml" --set stages.forces.with.force=6 --json || true)
+grep -F '"feasible": false' <<<"$json"
+grep -F 'force exceeds grasp.f_max' <<<"$json"
 
 # The documented install line: beside the built-in plugins, found with no search path at all.
 installed="$work/prefix/lib/graspkit/plugins"

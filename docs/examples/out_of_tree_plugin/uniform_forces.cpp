@@ -6,6 +6,8 @@
 // gravity, the tangent frame convention, the equilibrium residual and the friction cone.
 #include <algorithm>
 #include <cstddef>
+#include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -66,7 +68,7 @@ class UniformForces final : public graspkit::ForceDistributor {
     }
     const double residual = mech::spatial_equilibrium_residual(grasp, x);
     plan.diagnostics["equilibrium_residual_rel"] = residual;
-    double worst_cone_n = -force_;
+    double worst_cone_n = -std::numeric_limits<double>::infinity();
     for (int i = 0; i < grasp.contact_count; ++i) {
       worst_cone_n =
           std::max(worst_cone_n, mech::cone_violation_n(grasp, x, i, problem.friction,
@@ -79,8 +81,10 @@ class UniformForces final : public graspkit::ForceDistributor {
       plan.reason = "force exceeds grasp.f_max";
     } else if (residual > 1e-9) {
       plan.status = graspkit::StageStatus::kInfeasible;
-      plan.reason = "equal normal forces do not balance on these contacts (residual " +
-                    std::to_string(residual) + ")";
+      char residual_text[32];
+      std::snprintf(residual_text, sizeof residual_text, "%.2e", residual);
+      plan.reason = std::string("equal normal forces do not balance on these contacts (residual ") +
+                    residual_text + ")";
     }
     return plan;
   }
