@@ -4,6 +4,9 @@
 # assimp and fcl are found at the top level, so that libgraspkit can link them too.
 add_library(graspkit_geometry OBJECT
   src/mesh_io.cpp
+  src/assimp_read.cpp
+  src/assimp_read_child.cpp
+  src/child_process.cpp
   src/ply_list_check.cpp
   src/mesh_check.cpp
   src/slice.cpp
@@ -21,7 +24,7 @@ set_target_properties(graspkit_geometry PROPERTIES
 target_compile_features(graspkit_geometry PUBLIC cxx_std_20)
 target_include_directories(graspkit_geometry PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-# assimp and FCL are implementation details: only mesh_io.cpp and collision.cpp include their
+# assimp and FCL are implementation details: only assimp_read.cpp and collision.cpp include their
 # headers, and no public header does. But an OBJECT library hands its link dependencies to
 # whoever consumes the objects, so they are linked PUBLIC-ly (their include directories come
 # along; harmless, the public headers do not use them).

@@ -17,6 +17,9 @@ add_library(graspkit_fuzz_code STATIC
   ${src}/core/host/src/plugin_error.cpp
   ${src}/core/host/src/plugin_table_check.cpp
   ${src}/core/geometry/src/mesh_io.cpp
+  ${src}/core/geometry/src/assimp_read.cpp
+  ${src}/core/geometry/src/assimp_read_child.cpp
+  ${src}/core/geometry/src/child_process.cpp
   ${src}/core/geometry/src/ply_list_check.cpp
   ${src}/core/geometry/src/mesh_check.cpp
   ${src}/core/kinematics/src/bounded_yaml.cpp

@@ -20,7 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
   }
-  const auto loaded = graspkit::geometry::load_mesh(file, 1.0, Eigen::Isometry3d::Identity());
+  const auto loaded = graspkit::geometry::load_mesh(file, 1.0, Eigen::Isometry3d::Identity(),
+                                                      graspkit::geometry::MeshReader::in_process);
   if (loaded.ok) (void)graspkit::geometry::check_mesh(loaded.mesh);
   std::filesystem::remove(file);
   return 0;

@@ -1,8 +1,5 @@
-// Mesh import through assimp, exact welding, binary STL output.
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-#include <assimp/Importer.hpp>
-
+// Mesh import (checks before and after libassimp reads the file), exact welding, binary STL
+// output.
 #include <algorithm>
 #include <bit>
 #include <cctype>
@@ -16,6 +13,7 @@
 #include <system_error>
 #include <unordered_map>
 
+#include "assimp_read.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "ply_list_check.hpp"
 
@@ -35,6 +33,9 @@ MeshLoadResult fail(const std::filesystem::path& path, const std::string& why) {
 // and sampling or slicing it fails later with a message that names nothing useful.
 constexpr double kMaxExtentM = 100.0;
 constexpr std::uintmax_t kMaxMeshBytes = std::uintmax_t{512} << 20;
+// A 16 384-triangle scan reads in about 50 ms; the largest file taken (512 MiB) in well under
+// this. Past it the reader is stopped, since assimp has looped forever on malformed files.
+constexpr double kReaderTimeoutS = 120.0;
 
 // What a PLY header says, read before assimp sees the file: assimp 5.2's PLY reader loops
 // forever on some malformed headers (found by tests/fuzz/fuzz_mesh: "element 0 0.04 0" and no
@@ -155,54 +156,6 @@ struct PositionHash {
   }
 };
 
-void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, TriangleMesh& out,
-             MeshLoadResult& info) {
-  const aiMatrix4x4 X = parent * node->mTransformation;
-  for (unsigned m = 0; m < node->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
-    ++info.mesh_count;
-    const int base = static_cast<int>(out.vertices_m.size());
-    info.imported_vertices += static_cast<int>(mesh->mNumVertices);
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D& p = mesh->mVertices[v];
-      // Apply the node transform in double (assimp's matrix is float; the product is exact
-      // for the identity, which is what STL/OBJ/PLY scenes carry).
-      const double x = static_cast<double>(p.x), y = static_cast<double>(p.y),
-                   z = static_cast<double>(p.z);
-      Eigen::Vector3d q(X.a1 * x + X.a2 * y + X.a3 * z + X.a4,
-                        X.b1 * x + X.b2 * y + X.b3 * z + X.b4,
-                        X.c1 * x + X.c2 * y + X.c3 * z + X.c4);
-      out.vertices_m.push_back(q);
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices < 3) {
-        ++info.dropped_faces;
-        continue;
-      }
-      bool in_range = true;
-      for (unsigned k = 0; k < face.mNumIndices; ++k)
-        in_range = in_range && face.mIndices[k] < mesh->mNumVertices;
-      if (!in_range) {
-        // aiProcess_ValidateDataStructure refuses these; kept because welding would otherwise
-        // drop such a face without a word.
-        if (info.bad_face < 0) info.bad_face = static_cast<int>(out.triangles.size());
-        continue;
-      }
-      // A fan from the first vertex: exact for triangles and the convex polygons mesh files
-      // hold. (Not assimp's aiProcess_Triangulate: it aborts on some malformed faces, found by
-      // tests/fuzz/fuzz_mesh.)
-      for (unsigned k = 1; k + 1 < face.mNumIndices; ++k) {
-        out.triangles.push_back({base + static_cast<int>(face.mIndices[0]),
-                                 base + static_cast<int>(face.mIndices[k]),
-                                 base + static_cast<int>(face.mIndices[k + 1])});
-      }
-    }
-  }
-  for (unsigned c = 0; c < node->mNumChildren; ++c)
-    collect(scene, node->mChildren[c], X, out, info);
-}
-
 }  // namespace
 
 TriangleMesh weld_exact(const TriangleMesh& mesh) {
@@ -246,7 +199,7 @@ void transform_mesh(TriangleMesh& mesh, const Eigen::Isometry3d& X) {
 }
 
 MeshLoadResult load_mesh(const std::filesystem::path& path, double scale,
-                         const Eigen::Isometry3d& X_OM) {
+                         const Eigen::Isometry3d& X_OM, MeshReader reader) {
   if (!std::isfinite(scale) || scale <= 0.0) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%g", scale);
@@ -271,25 +224,11 @@ MeshLoadResult load_mesh(const std::filesystem::path& path, double scale,
   const PlyHeader ply = read_ply_header(path);
   if (!ply.problem.empty()) return fail(path, ply.problem);
 
-  Assimp::Importer importer;
-  // Points and lines stay 1-2 index faces and are counted as dropped.
-  const aiScene* scene =
-      // Only ValidateDataStructure (it refuses out-of-range indices and absurd faces): assimp's
-      // JoinIdenticalVertices and Triangulate spun for minutes or aborted on malformed faces
-      // (found by tests/fuzz/fuzz_mesh); welding and triangulation are done here.
-      importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
-  if (scene == nullptr) {
-    std::string why = importer.GetErrorString();
-    if (why.empty()) why = "assimp could not read it";
-    return fail(path, "assimp: " + why);
-  }
-  if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mRootNode == nullptr ||
-      scene->mNumMeshes == 0)
-    return fail(path, "the file holds no mesh (empty or incomplete scene)");
-
-  MeshLoadResult info;
-  TriangleMesh raw;
-  collect(scene, scene->mRootNode, aiMatrix4x4(), raw, info);
+  AssimpRead info = reader == MeshReader::in_process
+                        ? read_with_assimp(path)
+                        : read_with_assimp_in_child(path, kReaderTimeoutS);
+  if (!info.ok) return fail(path, info.problem);
+  TriangleMesh& raw = info.raw;
   if (info.bad_face >= 0) {
     return fail(path, "face " + std::to_string(info.bad_face) +
                           " names a vertex index out of range (the file has " +
@@ -304,11 +243,9 @@ MeshLoadResult load_mesh(const std::filesystem::path& path, double scale,
       return fail(path, "vertex " + std::to_string(i) + " has a coordinate that is not finite");
   }
   if (const auto declared = ply.faces) {
-    std::size_t faces = 0;
-    for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
-    if (static_cast<long long>(faces) < *declared) {
+    if (info.face_count < *declared) {
       return fail(path, "the header declares " + std::to_string(*declared) + " faces but " +
-                            std::to_string(*declared - static_cast<long long>(faces)) +
+                            std::to_string(*declared - info.face_count) +
                             " were dropped on reading (a vertex index out of range, or a "
                             "malformed face)");
     }

@@ -5,7 +5,7 @@ set(_geometry_defs
   GEOMETRY_FIXTURES_DIR="${_geometry_fixtures}"
   GEOMETRY_REPO_DIR="${_geometry_repo}")
 graspkit_add_gtest(geometry_mesh_test
-  SOURCES mesh_io_test.cpp mesh_check_test.cpp hostile_mesh_test.cpp
+  SOURCES mesh_io_test.cpp mesh_check_test.cpp hostile_mesh_test.cpp mesh_reader_child_test.cpp
   LIBS graspkit_geometry)
 graspkit_add_gtest(geometry_slice_test
   SOURCES slice_test.cpp polygon_test.cpp
@@ -23,3 +23,5 @@ foreach(_t geometry_mesh_test geometry_slice_test geometry_collision_test geomet
         geometry_sphere_reach_test)
   target_compile_definitions(${_t} PRIVATE ${_geometry_defs})
 endforeach()
+# The child-process runner is private to the geometry library (core/geometry/src).
+target_include_directories(geometry_mesh_test PRIVATE "${_geometry_repo}/core/geometry/src")

@@ -4,7 +4,7 @@
 //
 // Frames and units: a TriangleMesh is in the object frame O (metres) once loaded; the file's own
 // frame M is mapped by p_O = X_OM * (scale * p_M). Prisms follow docs/notation.md: base at z = 0,
-// axis +z. No assimp type appears here: the importer is an implementation detail of mesh_io.cpp.
+// axis +z. No assimp type appears here: the importer is an implementation detail of assimp_read.cpp.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -44,9 +44,18 @@ struct MeshLoadResult {
 // non-positive/non-finite scale is a result with ok = false and a message that begins with the path
 // and gives assimp's reason when assimp had one. Triangles are kept as read (also zero-area ones,
 // which check_mesh reports).
+//
+// libassimp runs in a child process by default: a fuzz campaign found heap corruption inside
+// libassimp 5.2.5 on malformed files that no single input reproduced, and a crash, a corrupted
+// heap or a hang there (stopped after 120 s) then fails this load with a message instead of
+// reaching the caller. MeshReader::in_process is for fuzz targets, which need assimp's code
+// paths covered in their own process. The child costs about a millisecond per load.
+enum class MeshReader { child_process, in_process };
+
 [[nodiscard]] MeshLoadResult load_mesh(
     const std::filesystem::path& path, double scale = 1.0,
-    const Eigen::Isometry3d& X_OM = Eigen::Isometry3d::Identity());
+    const Eigen::Isometry3d& X_OM = Eigen::Isometry3d::Identity(),
+    MeshReader reader = MeshReader::child_process);
 
 // Welds vertices at exactly equal positions (bitwise equal after -0 == +0) and drops unreferenced
 // vertices, keeping the first occurrence's order. load_mesh calls it; exposed for generated
