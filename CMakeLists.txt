@@ -16,6 +16,12 @@ endif()
 include(GNUInstallDirs)
 option(GRASPKIT_BUILD_TESTS "Build the test suite" ON)
 option(GRASPKIT_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# libgraspkit, the view library and the graspkit command compile as unity batches of 8 sources:
+# their files share heavy headers (nlohmann/json, yaml-cpp, spdlog, Eigen), whose templates a
+# batch instantiates and optimises once instead of once per file. That is where the asan
+# preset's build time went (docs/development.md, "Build time"). OFF for one file per TU.
+option(GRASPKIT_UNITY_BUILD "Build the core library and the app as unity batches" ON)
+set(GRASPKIT_UNITY_BATCH_SIZE 8)
 
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(yaml-cpp 0.7 REQUIRED CONFIG)

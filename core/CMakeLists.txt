@@ -60,7 +60,9 @@ set_target_properties(graspkit_core PROPERTIES
   # Core's API is C++ classes used by the app, plugins and tests: export it whole.
   CXX_VISIBILITY_PRESET default
   VISIBILITY_INLINES_HIDDEN OFF
-  INSTALL_RPATH "$ORIGIN")
+  INSTALL_RPATH "$ORIGIN"
+  UNITY_BUILD ${GRASPKIT_UNITY_BUILD}
+  UNITY_BUILD_BATCH_SIZE ${GRASPKIT_UNITY_BATCH_SIZE})
 target_include_directories(graspkit_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/mechanics/include>

@@ -12,6 +12,7 @@ add_library(graspkit_geometry OBJECT
   src/slice.cpp
   src/polygon.cpp
   src/collision.cpp
+  src/box_tree.cpp
   src/sphere_reach.cpp
   src/spatial_pose_error.cpp
   src/surface_sampling.cpp)

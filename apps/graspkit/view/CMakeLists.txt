@@ -35,4 +35,5 @@ target_include_directories(graspkit_view PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" PR
 target_compile_definitions(graspkit_view PRIVATE GRASPKIT_THREE_JS_DIR="${GRASPKIT_THREE_JS_DIR}")
 target_link_libraries(graspkit_view PUBLIC graspkit::core nlohmann_json::nlohmann_json fmt::fmt
                                     PRIVATE graspkit_warnings)
-set_target_properties(graspkit_view PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(graspkit_view PROPERTIES POSITION_INDEPENDENT_CODE ON
+  UNITY_BUILD ${GRASPKIT_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE ${GRASPKIT_UNITY_BATCH_SIZE})

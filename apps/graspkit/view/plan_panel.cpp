@@ -5,16 +5,12 @@
 #include <cmath>
 #include <string>
 
+#include "json_access.hpp"
+
 namespace graspkit::view {
 namespace {
 
 using nlohmann::json;
-
-const json* child(const json& j, const char* key) {
-  if (!j.is_object()) return nullptr;
-  const auto it = j.find(key);
-  return it == j.end() || it->is_null() ? nullptr : &*it;
-}
 
 // The string at `j`, or "" when it is absent or not a string.
 std::string string_at(const json* j) { return j && j->is_string() ? j->get<std::string>() : ""; }
@@ -43,10 +39,6 @@ std::string list(const json& v, int digits = 4) {
   std::string out;
   for (std::size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + panel_number(v[k], digits);
   return out;
-}
-
-json at(const json* array, std::size_t i) {
-  return array && array->is_array() && i < array->size() ? (*array)[i] : json();
 }
 
 json plan_section(const json& plan) {

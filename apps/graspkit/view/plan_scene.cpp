@@ -5,6 +5,7 @@
 
 #include "graspkit/kinematics/forward.hpp"
 #include "hand_geometry.hpp"
+#include "json_access.hpp"
 #include "plan_panel.hpp"
 #include "rounding.hpp"
 #include "view_error.hpp"
@@ -13,16 +14,6 @@ namespace graspkit::view {
 namespace {
 
 using nlohmann::json;
-
-const json* child(const json& j, const char* key) {
-  if (!j.is_object()) return nullptr;
-  const auto it = j.find(key);
-  return it == j.end() || it->is_null() ? nullptr : &*it;
-}
-
-json at(const json* array, std::size_t i) {
-  return array && array->is_array() && i < array->size() ? (*array)[i] : json();
-}
 
 // A number array (any depth) rounded; anything else as null.
 json rounded_array(const json& v) {

@@ -19,7 +19,7 @@ enum class Kind { kBoolean, kInteger, kReal, kEnum, kString };
 }
 
 // Shows control characters, so that a message about a stray newline is readable.
-std::string quoted(std::string_view s) {
+std::string shown_quoted(std::string_view s) {
   std::string out = "\"";
   for (const char c : s) {
     if (c == '\n') {
@@ -61,7 +61,7 @@ std::string lower(std::string_view s) {
 // ompl_benchmark_statistics.py takes them as one whitespace-separated token.
 void require_token(std::string_view s, const std::string& field) {
   if (s.empty()) fail(field + " is empty");
-  if (has_space(s)) fail(field + " " + quoted(s) + " contains whitespace");
+  if (has_space(s)) fail(field + " " + shown_quoted(s) + " contains whitespace");
 }
 
 // ompl_benchmark_statistics.py turns the name into an unquoted SQL column name.
@@ -136,18 +136,19 @@ void check_run_value(std::string_view v, Kind kind, std::size_t enum_size,
                      const std::string& where) {
   if (v.empty()) fail(where + ": empty value; use std::nullopt for a run without a value");
   if (v.find(';') != std::string_view::npos || has_control(v)) {
-    fail(where + ": value " + quoted(v) + " contains ';' or a control character");
+    fail(where + ": value " + shown_quoted(v) + " contains ';' or a control character");
   }
   switch (kind) {
     case Kind::kBoolean:
-      if (v != "0" && v != "1") fail(where + ": BOOLEAN value " + quoted(v) + " is not 0 or 1");
+      if (v != "0" && v != "1")
+        fail(where + ": BOOLEAN value " + shown_quoted(v) + " is not 0 or 1");
       return;
     case Kind::kInteger:
-      if (!is_int(v)) fail(where + ": INTEGER value " + quoted(v) + " is not an integer");
+      if (!is_int(v)) fail(where + ": INTEGER value " + shown_quoted(v) + " is not an integer");
       return;
     case Kind::kReal:
       if (!is_num(v) && v != "inf" && v != "nan") {
-        fail(where + ": REAL value " + quoted(v) + " is not a number, inf or nan");
+        fail(where + ": REAL value " + shown_quoted(v) + " is not a number, inf or nan");
       }
       return;
     case Kind::kEnum:
@@ -155,14 +156,14 @@ void check_run_value(std::string_view v, Kind kind, std::size_t enum_size,
           !is_int(v) || v.front() == '-' ||
           std::from_chars(v.data(), v.data() + v.size(), index).ec != std::errc{} ||
           index >= enum_size) {
-        fail(where + ": ENUM value " + quoted(v) + " is not an index below " +
+        fail(where + ": ENUM value " + shown_quoted(v) + " is not an index below " +
              std::to_string(enum_size));
       }
       return;
     case Kind::kString:
       // The statistics script reads "nan" and "inf" as no value.
       if (!trimmed(v) || v == "nan" || v == "inf") {
-        fail(where + ": STRING value " + quoted(v) +
+        fail(where + ": STRING value " + shown_quoted(v) +
              " has surrounding spaces or reads back as no value");
       }
       return;
@@ -203,18 +204,18 @@ void append_parameters(std::string& out, const std::vector<OmplParameter>& param
   std::set<std::string> seen;
   append_line(out, std::to_string(parameters.size()), " experiment properties");
   for (const OmplParameter& p : parameters) {
-    const std::string where = "experiment property " + quoted(p.name);
+    const std::string where = "experiment property " + shown_quoted(p.name);
     if (!is_identifier(p.name)) fail(where + ": the name must match [A-Za-z_][A-Za-z0-9_]*");
     if (kReserved.contains(lower(p.name))) fail(where + ": the name is a built-in column");
     if (!seen.insert(lower(p.name)).second) fail(where + ": the name is used twice");
     const std::optional<Kind> kind = kind_of(p.type);
     if (!kind || *kind == Kind::kEnum || *kind == Kind::kString) {
-      fail(where + ": type " + quoted(p.type) + " is not BOOLEAN, INTEGER or REAL");
+      fail(where + ": type " + shown_quoted(p.type) + " is not BOOLEAN, INTEGER or REAL");
     }
     // The grammar gives an experiment property a num value: no inf, nan or missing value.
     if (!is_num(p.value) || (*kind == Kind::kInteger && !is_int(p.value)) ||
         (*kind == Kind::kBoolean && p.value != "0" && p.value != "1")) {
-      fail(where + ": value " + quoted(p.value) + " is not a " + p.type + " number");
+      fail(where + ": value " + shown_quoted(p.value) + " is not a " + p.type + " number");
     }
     append_line(out, p.name + " " + p.type + " = ", p.value);
   }
@@ -225,7 +226,7 @@ void append_enums(std::string& out, const std::vector<OmplEnum>& enums) {
   std::set<std::string> seen;
   append_line(out, std::to_string(enums.size()), " enum type");
   for (const OmplEnum& e : enums) {
-    const std::string where = "enum " + quoted(e.name);
+    const std::string where = "enum " + shown_quoted(e.name);
     if (!is_identifier(e.name)) fail(where + ": the name must match [A-Za-z_][A-Za-z0-9_]*");
     if (!seen.insert(e.name).second) fail(where + ": the name is used twice");
     if (e.values.empty()) fail(where + " has no values");
@@ -233,7 +234,7 @@ void append_enums(std::string& out, const std::vector<OmplEnum>& enums) {
     for (const std::string& v : e.values) {
       // OMPL's own status values have spaces ("Exact solution"); the script splits on '|'.
       if (v.empty() || !trimmed(v) || has_control(v) || v.find('|') != std::string::npos) {
-        fail(where + ": value " + quoted(v) +
+        fail(where + ": value " + shown_quoted(v) +
              " is empty, has surrounding spaces, '|' or a control character");
       }
       line += '|';
@@ -252,7 +253,7 @@ const OmplEnum* find_enum(const std::vector<OmplEnum>& enums, const std::string&
 void append_common(std::string& out, const OmplPlanner& p, const std::string& planner) {
   append_line(out, std::to_string(p.common.size()), " common properties");
   for (const auto& [name, value] : p.common) {
-    const std::string where = planner + ", common property " + quoted(name);
+    const std::string where = planner + ", common property " + shown_quoted(name);
     // '=' would make " = " ambiguous; the script joins the lines with ';' into one setting.
     if (name.empty() || !trimmed(name) || has_control(name) ||
         name.find_first_of("=;") != std::string::npos) {
@@ -279,7 +280,7 @@ std::vector<Column> append_properties(std::string& out, const OmplPlanner& p,
   std::set<std::string> seen;
   append_line(out, std::to_string(p.properties.size()), " properties for each run");
   for (const OmplProperty& prop : p.properties) {
-    const std::string where = planner + ", property " + quoted(prop.name);
+    const std::string where = planner + ", property " + shown_quoted(prop.name);
     if (!is_column_name(prop.name)) {
       fail(where +
            ": the name must be words of [A-Za-z0-9_] separated by single spaces, "
@@ -291,13 +292,14 @@ std::vector<Column> append_properties(std::string& out, const OmplPlanner& p,
     if (!seen.insert(lower(column)).second) fail(where + ": the column name is used twice");
     const std::optional<Kind> kind = kind_of(prop.type);
     if (!kind) {
-      fail(where + ": unknown type " + quoted(prop.type) +
+      fail(where + ": unknown type " + shown_quoted(prop.type) +
            " (BOOLEAN, INTEGER, REAL, ENUM or STRING)");
     }
     std::size_t enum_size = 0;
     if (*kind == Kind::kEnum) {
       const OmplEnum* e = find_enum(enums, column);
-      if (e == nullptr) fail(where + ": ENUM property without an enum named " + quoted(column));
+      if (e == nullptr)
+        fail(where + ": ENUM property without an enum named " + shown_quoted(column));
       enum_size = e->values.size();
     }
     columns.push_back({*kind, enum_size});
@@ -325,7 +327,7 @@ void append_runs(std::string& out, const OmplPlanner& p, const std::vector<Colum
     for (std::size_t k = 0; k < row.size(); ++k) {
       if (row[k]) {
         check_run_value(*row[k], columns[k].kind, columns[k].enum_size,
-                        where + ", property " + quoted(p.properties[k].name));
+                        where + ", property " + shown_quoted(p.properties[k].name));
         line += *row[k];
       }
       line += "; ";
@@ -335,7 +337,7 @@ void append_runs(std::string& out, const OmplPlanner& p, const std::vector<Colum
 }
 
 void append_planner(std::string& out, const OmplPlanner& p, const OmplExperiment& e) {
-  const std::string planner = "planner " + quoted(p.name);
+  const std::string planner = "planner " + shown_quoted(p.name);
   append_line(out, p.name);
   append_common(out, p, planner);
   const std::vector<Column> columns = append_properties(out, p, e.enums, planner);
@@ -355,7 +357,7 @@ void append_preamble(std::string& out, const OmplExperiment& e) {
   // OMPL's own date has a space; the script reads the words after "Starting at" joined by one.
   if (e.start_time.empty() || !trimmed(e.start_time) || has_control(e.start_time) ||
       e.start_time.find("  ") != std::string::npos) {
-    fail("start time " + quoted(e.start_time) +
+    fail("start time " + shown_quoted(e.start_time) +
          " is empty, has surrounding or double spaces, or a control character");
   }
   append_line(out, "Starting at ", e.start_time);
@@ -381,7 +383,7 @@ std::string ompl_benchmark_log(const OmplExperiment& e) {
   for (const OmplPlanner& p : e.planners) {
     require_token(p.name, "planner name");
     // Planner Arena labels its plots by planner name alone.
-    if (!names.insert(p.name).second) fail("planner " + quoted(p.name) + " is listed twice");
+    if (!names.insert(p.name).second) fail("planner " + shown_quoted(p.name) + " is listed twice");
     append_planner(out, p, e);
   }
   return out;

@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 
+#include "edge_key.hpp"
 #include "graspkit/geometry/collision.hpp"
 
 namespace graspkit::geometry {
@@ -127,12 +128,6 @@ SegTriResult closest_segment_triangle(const V3& s0, const V3& s1, const V3& a, c
     consider(s0 + s * (s1 - s0), {e0 + t * (e1 - e0), reg});
   }
   return best;
-}
-
-std::uint64_t edge_key(int a, int b) {
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (static_cast<std::uint64_t>(lo) << 32) | hi;
 }
 
 V3 normalized_or_zero(const V3& v) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "edge_key.hpp"
 #include "graspkit/geometry/mesh.hpp"
 
 namespace graspkit::geometry {
@@ -14,12 +15,6 @@ struct EdgeUse {
   std::uint64_t key;  // (min << 32) | max
   int forward;        // +1 when traversed min -> max, -1 otherwise
 };
-
-std::uint64_t edge_key(int a, int b) {
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (static_cast<std::uint64_t>(lo) << 32) | hi;
-}
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();

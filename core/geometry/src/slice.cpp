@@ -2,16 +2,11 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "edge_key.hpp"
 #include "graspkit/geometry/slice.hpp"
 
 namespace graspkit::geometry {
 namespace {
-
-std::uint64_t edge_key(int a, int b) {
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (static_cast<std::uint64_t>(lo) << 32) | hi;
-}
 
 struct Segment {
   std::uint64_t from;  // the edge where the triangle's boundary walk goes from above to below

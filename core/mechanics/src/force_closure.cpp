@@ -9,7 +9,8 @@
 namespace graspkit::mechanics {
 namespace {
 
-constexpr double kParallel = 1e-12;   // |w_i x w_j| of unit wrenches below this: one plane only
+constexpr double kParallelWrenches =
+    1e-12;                            // |w_i x w_j| of unit wrenches below this: one plane only
 constexpr double kSeparates = 1e-12;  // a unit wrench this close to a plane counts as on it
 
 PlanarWrench edge_wrench(const Eigen::Vector2d& p, const Eigen::Vector2d& f, double rho) noexcept {
@@ -42,7 +43,7 @@ bool positively_spanning(std::span<const PlanarWrench> wrenches) noexcept {
     for (int j = i + 1; j < count; ++j) {
       Eigen::Vector3d c = w[i].cross(w[j]);
       const double cn = c.norm();
-      if (cn < kParallel) continue;
+      if (cn < kParallelWrenches) continue;
       spans_plane = true;
       c /= cn;
       bool all_above = true, all_below = true;

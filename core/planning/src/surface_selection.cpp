@@ -7,10 +7,10 @@
 #include <cmath>
 #include <limits>
 
-#include "graspkit/planning/load_capacity.hpp"
 #include "graspkit/mechanics/epsilon_spatial.hpp"
 #include "graspkit/mechanics/spatial_closure.hpp"
 #include "graspkit/mechanics/spatial_contacts.hpp"
+#include "graspkit/planning/load_capacity.hpp"
 
 namespace graspkit {
 namespace {
@@ -62,7 +62,7 @@ struct Tuple {
   double priority = 0.0;  // larger first, see the sort
 };
 
-struct Scored {
+struct ScoredTuple {
   double score;
   std::size_t tuple;  // into the survivors
   double epsilon;
@@ -258,7 +258,7 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
       set.contacts[f].n_hat_O = c[t.index[f]].n_hat;
     }
   };
-  std::vector<Scored> scored;
+  std::vector<ScoredTuple> scored;
   std::vector<std::size_t> closed;  // examined tuples that passed the 6-D epsilon test
   std::string why;
   ContactSet scratch;
@@ -304,7 +304,7 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
         survivors.size() - next;
   }
   std::stable_sort(scored.begin(), scored.end(),
-                   [](const Scored& x, const Scored& y) { return x.score > y.score; });
+                   [](const ScoredTuple& x, const ScoredTuple& y) { return x.score > y.score; });
 
   // Step 4: near duplicates, reachability, top K.
   for (std::size_t r = 0; r < scored.size(); ++r) {

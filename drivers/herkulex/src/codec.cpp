@@ -7,12 +7,6 @@
 namespace graspkit::herkulex {
 namespace {
 
-std::string hex2(unsigned v) {
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "0x%02X", v & 0xFFu);
-  return buf;
-}
-
 void set_why(std::string* why, std::string text) {
   if (why) *why = std::move(text);
 }
@@ -156,7 +150,8 @@ std::optional<Packet> decode_packet(std::span<const std::uint8_t> bytes, std::st
     return std::nullopt;
   }
   if (bytes[0] != kHeader || bytes[1] != kHeader) {
-    set_why(why, "bad header " + hex2(bytes[0]) + " " + hex2(bytes[1]) + ", expected 0xFF 0xFF");
+    set_why(why,
+            "bad header " + hex_byte(bytes[0]) + " " + hex_byte(bytes[1]) + ", expected 0xFF 0xFF");
     return std::nullopt;
   }
   const std::size_t size = bytes[2];
@@ -172,8 +167,9 @@ std::optional<Packet> decode_packet(std::span<const std::uint8_t> bytes, std::st
   const auto data = bytes.subspan(kMinPacketSize);
   const auto [cs1, cs2] = checksums(bytes[2], bytes[3], bytes[4], data);
   if (bytes[5] != cs1 || bytes[6] != cs2) {
-    set_why(why, "checksum " + hex2(bytes[5]) + " " + hex2(bytes[6]) + ", expected " + hex2(cs1) +
-                     " " + hex2(cs2) + " (id " + std::to_string(bytes[3]) + ")");
+    set_why(why, "checksum " + hex_byte(bytes[5]) + " " + hex_byte(bytes[6]) + ", expected " +
+                     hex_byte(cs1) + " " + hex_byte(cs2) + " (id " + std::to_string(bytes[3]) +
+                     ")");
     return std::nullopt;
   }
   return Packet{bytes[3], bytes[4], Bytes(data.begin(), data.end())};
@@ -183,7 +179,7 @@ std::optional<Ack> decode_ack(const Packet& p, std::uint8_t id, Cmd request, std
                               std::uint8_t addr, std::uint8_t len) {
   const std::uint8_t want_cmd = std::uint8_t(request) | kAckBit;
   if (p.cmd != want_cmd) {
-    set_why(why, "cmd " + hex2(p.cmd) + " is not the ACK " + hex2(want_cmd) + " to " +
+    set_why(why, "cmd " + hex_byte(p.cmd) + " is not the ACK " + hex_byte(want_cmd) + " to " +
                      to_string(request));
     return std::nullopt;
   }
@@ -216,6 +212,12 @@ std::optional<Ack> decode_ack(const Packet& p, std::uint8_t id, Cmd request, std
   ack.status_error = p.data[p.data.size() - 2];
   ack.status_detail = p.data[p.data.size() - 1];
   return ack;
+}
+
+std::string hex_byte(unsigned v) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "0x%02X", v & 0xFFu);
+  return buf;
 }
 
 std::string to_hex(std::span<const std::uint8_t> bytes) {

@@ -3,14 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "graspkit/herkulex/codec.hpp"
+
 namespace graspkit::herkulex {
-namespace {
-std::string hex2(unsigned v) {
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "0x%02X", v & 0xFFu);
-  return buf;
-}
-}  // namespace
 
 void StreamParser::feed(std::span<const std::uint8_t> bytes) {
   // Compact once the consumed prefix dominates, so memory stays bounded by what is pending.
@@ -38,14 +33,15 @@ std::optional<ParseEvent> StreamParser::next() {
     const auto* end = p + avail;
     const auto* ff = std::find(p, end, kHeader);
     const std::size_t n = static_cast<std::size_t>(ff - p);
-    return discard(n, std::to_string(n) + " byte(s) before a header, starting with " + hex2(p[0]));
+    return discard(n,
+                   std::to_string(n) + " byte(s) before a header, starting with " + hex_byte(p[0]));
   }
   if (avail < 2) return std::nullopt;
-  if (p[1] != kHeader) return discard(1, "0xFF not followed by 0xFF (got " + hex2(p[1]) + ")");
+  if (p[1] != kHeader) return discard(1, "0xFF not followed by 0xFF (got " + hex_byte(p[1]) + ")");
   if (avail < 3) return std::nullopt;
   const std::size_t size = p[2];
   if (size < kMinPacketSize || size > kMaxPacketSize) {
-    return discard(1, "header with size byte " + hex2(p[2]) + " outside 7..223");
+    return discard(1, "header with size byte " + hex_byte(p[2]) + " outside 7..223");
   }
   if (avail < size) return std::nullopt;
   std::string why;
@@ -80,7 +76,7 @@ std::optional<ParseEvent> StreamParser::expire() {
   }
   std::string reason = "truncated packet: " + std::to_string(cut) + " byte(s)";
   if (avail >= 3) reason += " of " + std::to_string(p[2]);
-  reason += " starting with " + hex2(p[0]);
+  reason += " starting with " + hex_byte(p[0]);
   auto e = discard(cut, std::move(reason));
   if (head_ == buffer_.size()) clear();
   return e;

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "../../support/plugin_defaults.hpp"
+#include "../../support/sanitizer.hpp"
 #include "graspkit/host/plugin_loader.hpp"
 #include "graspkit/kinematics/forward.hpp"
 #include "graspkit/kinematics/hand_loader.hpp"
@@ -210,7 +211,10 @@ TEST(IkPlugins, AgreeWhereBothSucceed) {
   std::uniform_real_distribution<double> u(-1, 1);
   int both = 0, only_one = 0, unreachable = 0;
   double worse_a = -1, worse_b = -1;
-  for (int n = 0; n < 300; ++n) {
+  // 60 under the sanitizers (each case exercises the same code; the dense search of the
+  // unreachable ones took 136 s of the asan run at 300), 300 in the default preset.
+  const int samples = test::kSanitized ? 60 : 300;
+  for (int n = 0; n < samples; ++n) {
     // Half round-trip targets, half random points near the workspace (some unreachable).
     std::vector<Eigen::Vector3d> targets = fk_all(*hand, random_q(*hand, rng));
     if (n % 2 == 1) {
@@ -244,7 +248,9 @@ TEST(IkPlugins, AgreeWhereBothSucceed) {
   std::cout << "[ agree    ] both reachable " << both << ", disagreeing " << only_one
             << ", both unreachable " << unreachable << " (largest excess over the search: analytic "
             << worse_a << " m, nlopt " << worse_b << " m)\n";
-  EXPECT_GT(both, 400);
+  // Half the samples are round trips (all three fingers reachable) and some of the perturbed
+  // ones stay reachable: at least 4 reachable pairs per 3 samples (more than 400 of 900 at 300).
+  EXPECT_GT(both, samples * 4 / 3);
 }
 
 TEST(IkPlugins, UnreachableTargetsAreDetected) {

@@ -4,18 +4,20 @@
 // solid enclosed by a closed triangle mesh, i.e. dist(c, solid) < r, where dist is 0 for c inside.
 // Touching exactly (distance == r) is lost: no penetration, no force (as in the planar test).
 //
-// Own bounding-volume hierarchy (axis-aligned boxes, median splits, <= 4 triangles per leaf)
-// rather than FCL's: the question is a yes/no one, answered by the first triangle found closer
-// than r (exact point-triangle distance), and the depth-first walk stops there; FCL's distance
-// query always finds the nearest triangle. When no triangle is within r the centre is either
-// outside (lost) or deep inside (kept); one ray-parity count decides (the mesh must be closed:
-// a ray from an inside point crosses the surface an odd number of times; zero-volume fins cross
-// twice and do not change the parity). Queries are const, allocation-free and thread-safe.
+// Own bounding-volume hierarchy (box_tree.hpp: axis-aligned boxes, median splits, <= 4
+// triangles per leaf) rather than FCL's: the question is a yes/no one, answered by the first
+// triangle found closer than r (exact point-triangle distance), and the depth-first walk stops
+// there; FCL's distance query always finds the nearest triangle. When no triangle is within r the
+// centre is either outside (lost) or deep inside (kept); one ray-parity count decides (the mesh
+// must be closed: a ray from an inside point crosses the surface an odd number of times;
+// zero-volume fins cross twice and do not change the parity). Queries are const, allocation-free
+// and thread-safe.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <vector>
 
+#include "graspkit/geometry/box_tree.hpp"
 #include "graspkit/geometry/mesh.hpp"
 
 namespace graspkit::geometry {
@@ -53,16 +55,8 @@ class SphereReach {
   struct Triangle {
     Eigen::Vector3d a, ab, ac;
   };
-  struct Node {
-    Eigen::Vector3d lo, hi;
-    std::int32_t first;  // leaf: first triangle; inner: index of the left child (right = left+1)
-    std::int32_t count;  // leaf: triangles (> 0); inner: 0
-  };
-  void build(std::vector<std::int32_t>& order, const std::vector<Eigen::Vector3d>& centroids,
-             std::int32_t begin, std::int32_t end, std::size_t node);
-
-  std::vector<Triangle> tris_;  // in leaf order
-  std::vector<Node> nodes_;     // nodes_[0] is the root
+  std::vector<Triangle> tris_;      // in leaf order: a leaf's `first` indexes this directly
+  std::vector<BoxTreeNode> nodes_;  // nodes_[0] is the root
 };
 
 }  // namespace graspkit::geometry

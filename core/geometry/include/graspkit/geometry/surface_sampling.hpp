@@ -9,7 +9,7 @@
 // an explicit 53-bit conversion, so a seed gives the same points on every platform.
 //
 // Patch: the triangles whose nearest point is within a radius of p, found through an
-// axis-aligned bounding-box hierarchy (median splits, <= 4 triangles per leaf), never a loop
+// axis-aligned bounding-box hierarchy (box_tree.hpp, shared with SphereReach), never a loop
 // over all triangles. Whole triangles count (their full area), which is what the edge test
 // needs: a triangle of another face within the radius is part of what the disc may touch.
 //
@@ -21,6 +21,7 @@
 #include <random>
 #include <vector>
 
+#include "graspkit/geometry/box_tree.hpp"
 #include "graspkit/geometry/mesh.hpp"
 
 namespace graspkit::geometry {
@@ -75,19 +76,12 @@ class SurfaceSampler {
     double area;
     std::int32_t mesh_index;
   };
-  struct Node {
-    Eigen::Vector3d lo, hi;
-    std::int32_t first;  // leaf: first triangle (in leaf_order_); inner: left child
-    std::int32_t count;  // leaf: > 0; inner: 0
-  };
-  void build(std::int32_t begin, std::int32_t end, std::size_t node,
-             const std::vector<Eigen::Vector3d>& centroids);
 
   std::vector<Triangle> tris_;              // kept triangles, in input order
   std::vector<double> cumulative_;          // cumulative areas over tris_
   std::vector<double> area_by_mesh_index_;  // per input triangle
   std::vector<std::int32_t> leaf_order_;    // indices into tris_, grouped by leaf
-  std::vector<Node> nodes_;
+  std::vector<BoxTreeNode> nodes_;
   bool outward_ = true;
   double max_vertex_distance_m_ = 0.0;
 };

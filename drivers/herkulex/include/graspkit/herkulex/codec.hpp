@@ -76,4 +76,7 @@ std::optional<Ack> decode_ack(const Packet& p, std::uint8_t id, Cmd request, std
 // "FF FF 07 FD 07 FC 02"
 std::string to_hex(std::span<const std::uint8_t> bytes);
 
+// One byte as it appears in messages: "0x3F" (only the low 8 bits of v).
+std::string hex_byte(unsigned v);
+
 }  // namespace graspkit::herkulex
