@@ -43,6 +43,7 @@ set(GRASPKIT_CORE_SOURCES
   comparison/src/comparison_files.cpp
   comparison/src/comparison_ompl.cpp
   comparison/src/ompl_log.cpp
+  comparison/src/variant_overrides.cpp
   util/src/atomic_file.cpp
   util/src/did_you_mean.cpp)
 add_library(graspkit_core SHARED

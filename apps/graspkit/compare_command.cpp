@@ -88,6 +88,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
     std::vector<std::string> overrides;
     std::string random_planar;
     std::size_t threads = 0;
+    std::string statistics;
     std::string output;
     bool json = false;
     bool quiet = false;
@@ -113,6 +114,10 @@ void add_compare_command(CLI::App& app, int& exit_code) {
       ->type_name("COUNT[:SEED]");
   cmd->add_option("--threads", options->threads, "worker threads (default: every core)")
       ->check(CLI::Range(0, 1024));
+  cmd->add_option("--statistics", options->statistics,
+                  "what medians and ranges are over: common (the problems every variant has a "
+                  "value for; the default) or per_variant (each variant's own)")
+      ->check(CLI::IsMember({"common", "per_variant"}));
   cmd->add_option("--output", options->output,
                   "results folder (default results/compare-<config>-<UTC time>/)")
       ->type_name("DIR");
@@ -127,7 +132,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
       const Config probe = Config::load_file(options->config);
       const bool pipeline_config = probe.root()["stages"].IsDefined();
       const Config config = Config::load_file(options->config, options->overrides);
-      const PluginLoader loader(loader_options(config));
+      const PluginLoader loader(comparison_loader_options(config));
       ComparisonSpec spec = pipeline_config ? comparison_from_pipeline(config, loader)
                                             : load_comparison(config, loader);
       if (pipeline_config && !options->overrides.empty()) {
@@ -144,7 +149,14 @@ void add_compare_command(CLI::App& app, int& exit_code) {
           spec.problems.push_back(std::move(p));
         }
       }
+      if (!options->statistics.empty()) spec.statistics = options->statistics;
       validate_comparison(spec, loader);
+      for (std::size_t v = 0; v < spec.variants.size(); ++v) {
+        for (const DroppedWith& d : dropped_with(spec, v)) {
+          std::fputs(("compare: " + dropped_with_text(spec.variants[v].name, d) + "\n").c_str(),
+                     stderr);
+        }
+      }
       const std::filesystem::path dir = results_dir(options->output, "compare", spec.name, true);
       check_results_dir(dir);  // before the work, not after it
       ProgressBar bar(spec.variants.size(), !options->quiet);

@@ -2,8 +2,11 @@
 #include "graspkit/comparison/comparison_report.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <nlohmann/json.hpp>
 
 #include "graspkit/core/version.hpp"
@@ -42,10 +45,26 @@ struct Table {
   }
 };
 
+// The values a row's statistics are over: the problems every variant has a value for, or with
+// `statistics: per_variant` each variant's own.
+std::vector<std::vector<double>> statistics_values(const ComparisonSpec& spec,
+                                                   const std::vector<std::vector<double>>& values) {
+  return spec.statistics == "common" ? common_subset(values) : values;
+}
+
+// What the label says the row is over.
+std::string statistics_note(const ComparisonSpec& spec,
+                            const std::vector<std::vector<double>>& values) {
+  return spec.statistics == "common" ? fmt::format(" ({} common)", common_count(values))
+                                     : " (each variant's own)";
+}
+
 void add_summary_rows(Table& t, const std::string& label,
-                      const std::vector<std::vector<double>>& values, std::size_t variants,
+                      const std::vector<std::vector<double>>& all, const ComparisonSpec& spec,
                       bool show_range) {
-  std::vector<std::string> med{label + "  median"},
+  const std::vector<std::vector<double>> values = statistics_values(spec, all);
+  const std::size_t variants = spec.variants.size();
+  std::vector<std::string> med{label + "  median" + statistics_note(spec, all)},
       range{std::string(label.size(), ' ') + "  range"};
   for (std::size_t v = 0; v < variants; ++v) {
     std::vector<double> column;
@@ -56,6 +75,38 @@ void add_summary_rows(Table& t, const std::string& label,
   }
   t.rows.push_back(med);
   if (show_range) t.rows.push_back(range);
+}
+
+// "max_translation 0.004 m, phi -1 rad": a measure's parameters that declare a unit, the bounds
+// and scales its numbers depend on.
+std::string measure_bounds(const ComparisonMeasure& m) {
+  std::string text;
+  for (const auto& [name, unit] : m.units) {
+    if (unit.empty()) continue;
+    const auto& values = m.params.values();
+    const auto it = values.find(name);
+    if (it == values.end()) continue;
+    const std::string value = std::visit(
+        [](const auto& x) -> std::string {
+          using T = std::decay_t<decltype(x)>;
+          if constexpr (std::is_same_v<T, double>) {
+            return fmt::format("{:g}", x);
+          } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+            return fmt::format("[{:g}]", fmt::join(x, ", "));
+          } else if constexpr (std::is_same_v<T, std::int64_t>) {
+            return std::to_string(x);
+          } else if constexpr (std::is_same_v<T, bool>) {
+            return x ? "true" : "false";
+          } else if constexpr (std::is_same_v<T, std::string>) {
+            return x;
+          } else {
+            return fmt::format("{} rows", x.size());  // a matrix
+          }
+        },
+        it->second);
+    text += (text.empty() ? "" : ", ") + name + " " + value + " " + unit;
+  }
+  return text;
 }
 
 json summary_json(const Summary& s) {
@@ -125,7 +176,18 @@ std::string comparison_table(const ComparisonResult& r) {
   Table t;
   t.header.push_back(P > 1 ? fmt::format("over {} problems", P) : spec.problems.front().name);
   for (const auto& v : spec.variants) t.header.push_back(v.name);
-  std::vector<std::string> planned{"planned"}, feasible{"feasible (with hand)"};
+  // "with hand" only for the problems that have one: without, feasible is planned.
+  std::size_t with_hand = 0;
+  for (std::size_t p = 0; p < P; ++p) {
+    bool hand = false;
+    for (std::size_t v = 0; v < V; ++v) hand = hand || (r.cell(p, v).done && r.cell(p, v).has_hand);
+    with_hand += hand ? 1 : 0;
+  }
+  const std::string feasible_label =
+      with_hand == 0 ? "feasible"
+      : with_hand == P ? "feasible (with hand)"
+                       : fmt::format("feasible ({} of {} problems with hand)", with_hand, P);
+  std::vector<std::string> planned{"planned"}, feasible{feasible_label};
   for (std::size_t v = 0; v < V; ++v) {
     std::size_t n_planned = 0, n_feasible = 0, n_done = 0;
     for (std::size_t p = 0; p < P; ++p) {
@@ -142,7 +204,7 @@ std::string comparison_table(const ComparisonResult& r) {
   for (std::size_t m = 0; m < spec.measures.size(); ++m) {
     const std::string primary = measure_primary(r, m);
     add_summary_rows(t, spec.measures[m].name + (primary.empty() ? "" : "." + primary),
-                     primary_values(r, m), V, ranges);
+                     primary_values(r, m), spec, ranges);
   }
   for (std::size_t k = 0; k < spec.sweep.translations_m.size(); ++k) {
     std::vector<std::vector<double>> kept(P, std::vector<double>(V, std::nan("")));
@@ -152,8 +214,8 @@ std::string comparison_table(const ComparisonResult& r) {
         if (k < c.kept_sweep.size()) kept[p][v] = c.kept_sweep[k];
       }
     }
-    add_summary_rows(t, fmt::format("kept @ {:g} mm", spec.sweep.translations_m[k] * 1e3), kept, V,
-                     false);
+    add_summary_rows(t, fmt::format("kept @ {:g} mm", spec.sweep.translations_m[k] * 1e3), kept,
+                     spec, false);
   }
   if (spec.simulate.samples > 0) {
     std::vector<std::string> held{"sim held (all trials)"};
@@ -168,13 +230,21 @@ std::string comparison_table(const ComparisonResult& r) {
     t.rows.push_back(held);
   }
   for (const std::string& stage : r.timed_stages()) {
-    add_summary_rows(t, "time " + stage + " [s]", stage_times(r, stage), V, false);
+    add_summary_rows(t, "time " + stage + " [s]", stage_times(r, stage), spec, false);
   }
   std::string out = fmt::format(
       "graspkit compare {}: {} variants x {} problems, {}/{} cells, {} threads, {:.2f} s{}\n",
       spec.name, V, P, r.done(), r.cells.size(), r.threads, r.elapsed_s,
       r.interrupted ? " (interrupted: the table shows finished cells)" : "");
   out += t.render();
+  for (const ComparisonMeasure& m : spec.measures) {
+    const std::string bounds = measure_bounds(m);
+    if (!bounds.empty()) out += fmt::format("{}: {} with {}\n", m.name, m.plugin, bounds);
+  }
+  out += spec.statistics == "common"
+             ? "medians and ranges over the problems every variant has a value for "
+               "(statistics: per_variant for each variant's own)\n"
+             : "medians and ranges over each variant's own problems\n";
   const auto psi = measure_with_primary(r, "psi");
   const auto kept = measure_with_primary(r, "kept_fraction");
   if (psi && kept) {
@@ -192,8 +262,18 @@ std::string comparison_json(const ComparisonResult& r) {
   const auto& spec = r.spec;
   const std::size_t P = spec.problems.size(), V = spec.variants.size();
   json variants = json::array(), problems = json::array(), measures = json::array();
-  for (const auto& v : spec.variants)
-    variants.push_back({{"name", v.name}, {"overrides", v.overrides}});
+  for (std::size_t v = 0; v < V; ++v) {
+    json dropped = json::array();
+    if (v < r.dropped_with.size()) {
+      for (const DroppedWith& d : r.dropped_with[v]) {
+        dropped.push_back(
+            {{"stage", d.stage}, {"from", d.from_plugin}, {"to", d.to_plugin}, {"keys", d.keys}});
+      }
+    }
+    variants.push_back({{"name", spec.variants[v].name},
+                        {"overrides", spec.variants[v].overrides},
+                        {"dropped_with", dropped}});
+  }
   for (const auto& p : spec.problems) {
     problems.push_back({{"name", p.name},
                         {"kind", p.kind},
@@ -204,10 +284,15 @@ std::string comparison_json(const ComparisonResult& r) {
   const auto kept = measure_with_primary(r, "kept_fraction");
   for (std::size_t m = 0; m < spec.measures.size(); ++m) {
     const std::string primary = measure_primary(r, m);
-    json per_variant = json::object();
+    json per_variant = json::object(), own = json::object();
     const auto values = primary_values(r, m);
-    for (std::size_t v = 0; v < V; ++v)
-      per_variant[spec.variants[v].name] = summary_json(summarize(column(values, v)));
+    const auto chosen = statistics_values(spec, values);
+    for (std::size_t v = 0; v < V; ++v) {
+      per_variant[spec.variants[v].name] = summary_json(summarize(column(chosen, v)));
+      own[spec.variants[v].name] = summary_json(summarize(column(values, v)));
+    }
+    json units = json::object();
+    for (const auto& [key, unit] : spec.measures[m].units) units[key] = unit;
     json params = json::object();
     for (const auto& [key, value] : spec.measures[m].params.values()) {
       params[key] = std::visit([](const auto& x) { return json(x); }, value);
@@ -216,13 +301,21 @@ std::string comparison_json(const ComparisonResult& r) {
                         {"plugin", spec.measures[m].plugin},
                         {"params", params},
                         {"primary", primary},
+                        {"units", units},
                         {"file", spec.measures[m].name + ".csv"},
-                        {"summary", per_variant}});
+                        {"statistics", spec.statistics},
+                        {"common_count", common_count(values)},
+                        {"summary", per_variant},
+                        {"summary_per_variant", own}});
   }
   json stats = json::object();
   std::vector<std::pair<std::string, std::vector<std::vector<double>>>> times_by_stage;
-  for (const std::string& stage : r.timed_stages())
-    times_by_stage.emplace_back(stage, stage_times(r, stage));
+  json time_common = json::object();
+  for (const std::string& stage : r.timed_stages()) {
+    const auto times = stage_times(r, stage);
+    time_common[stage] = common_count(times);
+    times_by_stage.emplace_back(stage, statistics_values(spec, times));
+  }
   for (std::size_t v = 0; v < V; ++v) {
     std::size_t n_planned = 0, n_feasible = 0, n_done = 0;
     std::int64_t runs = 0, held = 0;
@@ -285,6 +378,13 @@ std::string comparison_json(const ComparisonResult& r) {
         {"max_rotation_rad", spec.simulate.max_rotation_rad},
         {"plugin", spec.simulate.plugin}}},
       {"timed_stages", plan_stages(r)},
+      {"statistics",
+       {{"set", spec.statistics},
+        {"meaning", spec.statistics == "common"
+                        ? "medians, quartiles and ranges over the problems every variant has a "
+                          "value for (common_count); counts per variant in stats"
+                        : "medians, quartiles and ranges over each variant's own values"},
+        {"time_common_count", time_common}}},
       {"stats", stats},
       {"correlations", correlations},
       {"cells", cells}};

@@ -23,10 +23,8 @@ std::string cell_name(const ComparisonProblem& p, const ComparisonVariant& v) {
 }
 
 Config cell_config(const ComparisonProblem& p, const ComparisonVariant& v) {
-  std::vector<std::string> overrides = p.overrides;
-  overrides.insert(overrides.end(), v.overrides.begin(), v.overrides.end());
   try {
-    return Config::load_file(p.config, overrides);
+    return Config::load_file(p.config, cell_overrides(p, v));
   } catch (const ConfigError& e) {
     throw ConfigError(cell_name(p, v) + ": " + e.what());
   }
@@ -187,6 +185,8 @@ CellResult run_cell(const ComparisonSpec& spec, const PluginLoader& loader, Work
   }
   cell.time_s = median_times(timings);
   cell.feasible = plan.feasible;
+  const YAML::Node hand = config.root()["hand"];
+  cell.has_hand = hand.IsDefined() && !hand.IsNull();
   cell.reason = plan.reason;
   cell.planned = plan.selection.status == StageStatus::kOk && !plan.contacts.contacts.empty() &&
                  plan.forces.status == StageStatus::kOk && !plan.forces.normal_n.empty();
@@ -298,6 +298,8 @@ ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& 
                                 const ComparisonOptions& options) {
   ComparisonResult result;
   result.spec = spec;
+  for (std::size_t v = 0; v < spec.variants.size(); ++v)
+    result.dropped_with.push_back(dropped_with(spec, v));
   result.started_utc = utc_now();
   const std::size_t total = spec.problems.size() * spec.variants.size();
   result.cells.resize(total);

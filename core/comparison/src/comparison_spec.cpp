@@ -14,12 +14,14 @@
 #include "graspkit/interfaces.hpp"
 #include "graspkit/mechanics/random_grasp.hpp"
 #include "graspkit/mechanics/random_spatial_grasp.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
 
 namespace graspkit {
 namespace {
 
-const std::vector<std::string> kTopLevelKeys = {"base",        "variants", "problems", "measures",
-                                                "error_sweep", "simulate", "repeats",  "curves"};
+const std::vector<std::string> kTopLevelKeys = {
+    "plugin_paths", "base",    "variants", "problems", "measures", "error_sweep",
+    "simulate",     "repeats", "curves",   "statistics"};
 
 constexpr ParamDecl kSweepKeys[] = {
     {.name = "translations",
@@ -149,7 +151,10 @@ ComparisonMeasure make_measure(const Config& config, const PluginLoader& loader,
                 "'" + plugin + "' is a " + info.interface_name + "; a measure needs an " +
                     IndexEvaluator::kInterfaceName);
   }
-  return {name, plugin, bind_params(info.params, with, config, path + ".with")};
+  ComparisonMeasure measure{name, plugin, bind_params(info.params, with, config, path + ".with"),
+                            {}};
+  for (const ParamInfo& p : info.params) measure.units[p.name] = p.unit;
+  return measure;
 }
 
 std::vector<ComparisonVariant> read_variants(const Config& config) {
@@ -322,7 +327,42 @@ void read_sweep_and_simulation(const Config& config, ComparisonSpec& spec) {
   }
 }
 
+// The pipeline configs a comparison config names, in order: base, then each problem's config
+// and template. Malformed entries are skipped here; load_comparison reports them.
+std::vector<std::filesystem::path> named_pipeline_configs(const Config& config) {
+  std::vector<std::filesystem::path> files;
+  const YAML::Node& root = config.root();
+  if (is_scalar(root["base"])) files.push_back(config.resolve_path(root["base"].Scalar()));
+  const YAML::Node problems = root["problems"];
+  if (!problems.IsDefined() || !problems.IsSequence()) return files;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    const YAML::Node p = problems[i];
+    if (!p.IsMap()) continue;
+    if (is_scalar(p["config"])) files.push_back(config.resolve_path(p["config"].Scalar()));
+    for (const char* kind : {"random_planar", "random_spatial"}) {
+      const YAML::Node r = p[kind];
+      if (r.IsDefined() && r.IsMap() && is_scalar(r["template"]))
+        files.push_back(config.resolve_path(r["template"].Scalar()));
+    }
+  }
+  return files;
+}
+
 }  // namespace
+
+LoaderOptions comparison_loader_options(const Config& config) {
+  LoaderOptions options = loader_options(config);  // the file's own plugin_paths
+  if (config.root()["stages"].IsDefined()) return options;  // a pipeline config
+  for (const std::filesystem::path& file : named_pipeline_configs(config)) {
+    if (!std::filesystem::is_regular_file(file)) continue;  // load_comparison names it
+    for (const std::filesystem::path& dir : plugin_paths_from_config(Config::load_file(file))) {
+      if (std::find(options.config_paths.begin(), options.config_paths.end(), dir) ==
+          options.config_paths.end())
+        options.config_paths.push_back(dir);
+    }
+  }
+  return options;
+}
 
 std::vector<ComparisonMeasure> default_measures(const PluginLoader& loader, const Config& config) {
   const YAML::Node none;
@@ -358,6 +398,15 @@ ComparisonSpec load_comparison(const Config& config, const PluginLoader& loader)
     }
     if (spec.repeats < 1 || spec.repeats > 1000)
       config.fail(root["repeats"], "repeats", "must be in [1, 1000]");
+  }
+  if (const YAML::Node statistics = root["statistics"]; statistics.IsDefined()) {
+    if (!is_scalar(statistics) ||
+        (statistics.Scalar() != "common" && statistics.Scalar() != "per_variant")) {
+      config.fail(statistics, "statistics",
+                  "expected common (the problems every variant has a value for) or per_variant "
+                  "(each variant's own)");
+    }
+    spec.statistics = statistics.Scalar();
   }
   spec.curves_problem = spec.problems.front().name;
   if (root["curves"].IsDefined()) {

@@ -93,6 +93,23 @@ Correlation correlate(const std::vector<std::vector<double>>& x,
   return c;
 }
 
+std::vector<std::vector<double>> common_subset(std::vector<std::vector<double>> values) {
+  for (std::vector<double>& row : values) {
+    if (!std::all_of(row.begin(), row.end(), [](double v) { return std::isfinite(v); })) {
+      std::fill(row.begin(), row.end(), kNaN);
+    }
+  }
+  return values;
+}
+
+std::size_t common_count(const std::vector<std::vector<double>>& values) {
+  return static_cast<std::size_t>(
+      std::count_if(values.begin(), values.end(), [](const std::vector<double>& row) {
+        return !row.empty() &&
+               std::all_of(row.begin(), row.end(), [](double v) { return std::isfinite(v); });
+      }));
+}
+
 std::vector<std::vector<double>> primary_values(const ComparisonResult& result,
                                                 std::size_t measure) {
   const std::size_t P = result.spec.problems.size(), V = result.spec.variants.size();

@@ -36,6 +36,12 @@ std::vector<std::vector<double>> hold_rates(const ComparisonResult& result);
 std::vector<std::vector<double>> stage_times(const ComparisonResult& result,
                                              const std::string& stage);
 
+// `values` ([problem][variant]) with every problem where some variant has no finite value set to
+// NaN: the problems every variant has a value for (for a measure: every variant planned there).
+std::vector<std::vector<double>> common_subset(std::vector<std::vector<double>> values);
+// The number of problems in common_subset(values).
+std::size_t common_count(const std::vector<std::vector<double>>& values);
+
 // The name of measure m's primary scalar as its plugin reports it ("" before any cell ran it).
 std::string measure_primary(const ComparisonResult& result, std::size_t measure);
 

@@ -29,6 +29,7 @@ struct CellResult {
   std::string error;      // the cell's pipeline could not be built or a plugin threw
   bool planned = false;   // contacts and forces succeeded: the measures apply
   bool feasible = false;  // the whole pipeline succeeded (IK and collision too, with a hand)
+  bool has_hand = false;  // the cell's config has a hand: feasible includes IK and collision
   std::string reason;     // why not feasible
   std::string method_used;
   std::vector<double> normal_n, tangential_n;
@@ -44,8 +45,30 @@ struct CellResult {
   std::string sim_reason;  // why not simulated, or the first failure's reason
 };
 
+// A with: block a variant drops: it sets stages.<stage>.plugin to another plugin than the
+// problem's and does not set stages.<stage>.with itself, so the problem's parameters (those of
+// `from_plugin`) would be rejected by, or silently carried over to, `to_plugin`.
+struct DroppedWith {
+  std::string stage;  // e.g. "forces"
+  std::string from_plugin, to_plugin;
+  std::vector<std::string> keys;  // the dropped parameters
+};
+
+// The overrides a cell loads its problem's config with: the problem's, then `stages.S.with={}`
+// for each with: block the variant drops (appended to `dropped`), then the variant's.
+std::vector<std::string> cell_overrides(const ComparisonProblem& problem,
+                                        const ComparisonVariant& variant,
+                                        std::vector<DroppedWith>* dropped = nullptr);
+
+// The with: blocks variant `variant` drops on any problem of the spec, without repeats.
+std::vector<DroppedWith> dropped_with(const ComparisonSpec& spec, std::size_t variant);
+
+// One line saying what was dropped and how to keep parameters, for stderr.
+std::string dropped_with_text(const std::string& variant, const DroppedWith& dropped);
+
 struct ComparisonResult {
   ComparisonSpec spec;
+  std::vector<std::vector<DroppedWith>> dropped_with;  // per variant
   std::vector<CellResult> cells;  // problem-major: cells[p * variants + v]
   bool interrupted = false;
   std::size_t threads = 1;

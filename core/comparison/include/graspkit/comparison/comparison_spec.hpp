@@ -7,10 +7,12 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "graspkit/config/config.hpp"
+#include "graspkit/host/plugin_loader.hpp"
 #include "graspkit/params.hpp"
 
 namespace graspkit {
@@ -32,6 +34,8 @@ struct ComparisonMeasure {
   std::string name;    // column prefix, e.g. "psi"
   std::string plugin;  // e.g. "contact_margin"
   Params params;       // bound and checked when the spec is read
+  // Each parameter's unit as the plugin declares it ("" dimensionless), for the report.
+  std::map<std::string, std::string> units;
 };
 
 // monte_carlo_contact at several translation bounds: the contact-kept rate vs pose error.
@@ -64,7 +68,16 @@ struct ComparisonSpec {
   SimulationTrials simulate;
   std::int64_t repeats = 1;    // plans per cell; times are medians over them
   std::string curves_problem;  // Fig. 5-style curves are kept for this problem ("" none)
+  // The problems each median, quartile and range is over: "common", those every variant has a
+  // value for (the same problems for every column), or "per_variant", each variant's own.
+  std::string statistics = "common";
 };
+
+// The plugin folders of a comparison config (or of a pipeline config given to compare), after
+// GRASPKIT_PLUGIN_PATH and before the build tree / install prefix: the comparison config's
+// `plugin_paths`, then those of every pipeline config it names (base, then each problem's
+// `config` and `template`, in order), each resolved against its own file's folder.
+LoaderOptions comparison_loader_options(const Config& config);
 
 // The measures used when a config names none: contact_margin (psi), ferrari_canny (epsilon),
 // monte_carlo_contact (kept).
