@@ -81,14 +81,15 @@ RankingSpec ranking_spec(const Config& config, const YAML::Node& rank, GraspMode
   const std::string path = "stages.contacts.rank";
   if (!rank.IsMap()) {
     config.fail(rank, path,
-                "expected {forces: {plugin, with}, index: {plugin, with}, scalar: NAME}");
+                "expected {forces: {plugin, with}, index: {plugin, with}, scalar: NAME, "
+                "order: max|min}");
   }
-  const std::vector<std::string> known = {"forces", "index", "scalar"};
+  const std::vector<std::string> known = {"forces", "index", "scalar", "order"};
   for (auto it = rank.begin(); it != rank.end(); ++it) {
     const std::string key = it->first.Scalar();
     if (std::find(known.begin(), known.end(), key) == known.end()) {
       config.fail(it->first, path + "." + key,
-                  "unknown key" + did_you_mean(key, known) + "; known: forces, index, scalar");
+                  "unknown key" + did_you_mean(key, known) + "; known: forces, index, scalar, order");
     }
   }
   if (rank["forces"].IsDefined()) spec.forces = rank["forces"];
@@ -98,6 +99,13 @@ RankingSpec ranking_spec(const Config& config, const YAML::Node& rank, GraspMode
       config.fail(scalar, path + ".scalar", "expected the name of one of the index's scalars");
     }
     spec.scalar = scalar.Scalar();
+  }
+  if (const YAML::Node order = rank["order"]; order.IsDefined()) {
+    if (!order.IsScalar() || (order.Scalar() != "max" && order.Scalar() != "min")) {
+      config.fail(order, path + ".order",
+                  "expected max (the largest scalar first) or min (the least first)");
+    }
+    spec.minimize = order.Scalar() == "min";
   }
   return spec;
 }
@@ -112,8 +120,9 @@ SelectionContext make_selection_context(const GraspProblem& problem,
   // Only when reachable will ask for the forces again.
   const auto forces = reachability ? std::make_shared<LastPlan>() : nullptr;
   if (ranking) {
-    context.score_name = ranking->scalar + " (" + ranking->forces_stage.plugin + " + " +
-                         ranking->index_stage.plugin + ")";
+    context.score_name = (ranking->minimize ? "-" : "") + ranking->scalar + " (" +
+                         (ranking->minimize ? "order: min; " : "") + ranking->forces_stage.plugin +
+                         " + " + ranking->index_stage.plugin + ")";
     context.score = [problem, ranking, forces](const ContactSet& set, std::string* why_not) {
       const ForcePlan plan =
           guarded(ranking->forces_stage, [&] { return ranking->forces->distribute(problem, set); });
@@ -141,7 +150,7 @@ SelectionContext make_selection_context(const GraspProblem& problem,
         say(why_not, ranking->index_stage.plugin + ": " + ranking->scalar + " is not finite");
         return kNaN;
       }
-      return it->second;
+      return ranking->minimize ? -it->second : it->second;
     };
   }
   if (reachability) {

@@ -195,6 +195,7 @@ std::shared_ptr<const RankingStages> make_ranking(const Config& config, const Pl
   ranking->index = make_stage<IndexEvaluator>(config, loader, kIndex, spec.index, stages);
   ranking->index_stage = stages.back();
   ranking->scalar = spec.scalar;
+  ranking->minimize = spec.minimize;
   return ranking;
 }
 

@@ -4,6 +4,7 @@
 // exactly as a context that never scored it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -113,6 +114,56 @@ TEST(SelectionContext, WithoutAHandScorePlansEveryCall) {
   const ContactSet paper = paper_set({0, 1, 2});
   EXPECT_EQ(context.score(paper, nullptr), context.score(paper, nullptr));
   EXPECT_EQ(s.forces->calls, 2);
+}
+
+// rank.order: min ranks the least scalar first (configs/pentagon_auto.yaml ranks 10 triples by
+// psi). The candidates' psi, recomputed here with pinv_polygon + contact_margin, rise down the
+// list with order: min and fall with the default order: max, and the two lists start at opposite
+// ends: the least psi of the min list is below every psi of the max list.
+std::vector<double> ranked_psi_of_pentagon_auto(const std::vector<std::string>& overrides,
+                                                std::string& score_name) {
+  const PluginLoader loader{LoaderOptions{}};
+  const Config config = Config::load_file(kConfigs + "pentagon_auto.yaml", overrides);
+  const PlanResult plan = Pipeline(config, loader).plan();
+  EXPECT_EQ(plan.selection.status, StageStatus::kOk) << plan.selection.reason;
+  score_name = plan.selection.score_name;
+  const auto forces = test::make_plugin<ForceDistributor>(loader, "pinv_polygon");
+  const auto margin =
+      test::make_plugin<IndexEvaluator>(loader, "contact_margin", {{"samples", std::int64_t{0}}});
+  std::vector<double> psi;
+  for (const ContactSet& set : plan.selection.candidates) {
+    const ForcePlan f = forces->distribute(plan.problem, set);
+    psi.push_back(margin->evaluate(plan.problem, set, f).scalars.at("psi"));
+  }
+  return psi;
+}
+
+TEST(RankOrder, MinRanksTheLeastScalarFirst) {
+  std::string max_name, min_name;
+  const std::vector<double> by_max = ranked_psi_of_pentagon_auto({}, max_name);
+  const std::vector<double> by_min =
+      ranked_psi_of_pentagon_auto({"stages.contacts.rank.order=min"}, min_name);
+  ASSERT_GE(by_max.size(), 2u);
+  ASSERT_GE(by_min.size(), 2u);
+  EXPECT_EQ(max_name, "psi (pinv_polygon + contact_margin)");
+  EXPECT_EQ(min_name, "-psi (order: min; pinv_polygon + contact_margin)");
+  for (std::size_t k = 1; k < by_max.size(); ++k) EXPECT_GE(by_max[k - 1], by_max[k]) << k;
+  for (std::size_t k = 1; k < by_min.size(); ++k) EXPECT_LE(by_min[k - 1], by_min[k]) << k;
+  EXPECT_LT(by_min.front(), *std::min_element(by_max.begin(), by_max.end()));
+}
+
+TEST(RankOrder, AnythingButMaxOrMinIsRefusedNamingTheKey) {
+  const PluginLoader loader{LoaderOptions{}};
+  const Config config =
+      Config::load_file(kConfigs + "pentagon_auto.yaml", {"stages.contacts.rank.order=least"});
+  try {
+    Pipeline pipeline(config, loader);
+    ADD_FAILURE() << "order: least was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("stages.contacts.rank.order"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected max"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -20,9 +20,10 @@ struct RankingSpec {
   YAML::Node forces;  // {plugin: NAME, with: {...}}
   YAML::Node index;
   std::string scalar = "psi";
+  bool minimize = false;  // order: min (the least scalar ranks first); default order: max
 };
 
-// Checks the keys of stages.contacts.rank (forces, index, scalar; all optional) and fills in the
+// Checks the keys of stages.contacts.rank (forces, index, scalar, order; all optional) and fills in the
 // defaults: forces {plugin: pinv_polygon}, index {plugin: contact_margin, with: {samples: 0}}
 // (no curves: they cost time and nothing ranks by them), scalar psi; for a spatial problem
 // forces {plugin: min_force}, index {plugin: ferrari_canny}, scalar epsilon_l1.
@@ -35,6 +36,9 @@ struct RankingStages {
   std::shared_ptr<IndexEvaluator> index;
   StageInfo index_stage;
   std::string scalar = "psi";
+  // order: min. Selectors rank larger scores first, so the score is then the scalar negated and
+  // score_name says so ("-force_sum (order: min; ...)").
+  bool minimize = false;
 };
 
 // With a collision checker, a reachable candidate must also be collision-free at its joint
