@@ -11,8 +11,8 @@
 #include <optional>
 #include <set>
 
-#include "graspkit/util/atomic_file.hpp"
 #include "graspkit/comparison/comparison_report.hpp"
+#include "graspkit/util/atomic_file.hpp"
 
 namespace graspkit {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 
 #include "graspkit/core/version.hpp"
 
@@ -184,7 +184,7 @@ std::string comparison_table(const ComparisonResult& r) {
     with_hand += hand ? 1 : 0;
   }
   const std::string feasible_label =
-      with_hand == 0 ? "feasible"
+      with_hand == 0   ? "feasible"
       : with_hand == P ? "feasible (with hand)"
                        : fmt::format("feasible ({} of {} problems with hand)", with_hand, P);
   std::vector<std::string> planned{"planned"}, feasible{feasible_label};

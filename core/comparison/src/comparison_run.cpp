@@ -12,8 +12,8 @@
 
 #include "graspkit/execution/execution.hpp"
 #include "graspkit/host/param_binding.hpp"
-#include "graspkit/pipeline/pipeline.hpp"
 #include "graspkit/host/plugin_error.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
 
 namespace graspkit {
 namespace {

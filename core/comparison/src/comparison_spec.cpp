@@ -6,22 +6,22 @@
 #include <regex>
 #include <set>
 
-#include "graspkit/util/did_you_mean.hpp"
+#include "graspkit/config/problem_config.hpp"
 #include "graspkit/host/param_binding.hpp"
 #include "graspkit/host/plugin_error.hpp"
 #include "graspkit/host/plugin_loader.hpp"
-#include "graspkit/config/problem_config.hpp"
 #include "graspkit/interfaces.hpp"
 #include "graspkit/mechanics/random_grasp.hpp"
 #include "graspkit/mechanics/random_spatial_grasp.hpp"
 #include "graspkit/pipeline/pipeline.hpp"
+#include "graspkit/util/did_you_mean.hpp"
 
 namespace graspkit {
 namespace {
 
 const std::vector<std::string> kTopLevelKeys = {
-    "plugin_paths", "base",    "variants", "problems", "measures", "error_sweep",
-    "simulate",     "repeats", "curves",   "statistics"};
+    "plugin_paths", "base",     "variants", "problems", "measures",
+    "error_sweep",  "simulate", "repeats",  "curves",   "statistics"};
 
 constexpr ParamDecl kSweepKeys[] = {
     {.name = "translations",
@@ -151,8 +151,8 @@ ComparisonMeasure make_measure(const Config& config, const PluginLoader& loader,
                 "'" + plugin + "' is a " + info.interface_name + "; a measure needs an " +
                     IndexEvaluator::kInterfaceName);
   }
-  ComparisonMeasure measure{name, plugin, bind_params(info.params, with, config, path + ".with"),
-                            {}};
+  ComparisonMeasure measure{
+      name, plugin, bind_params(info.params, with, config, path + ".with"), {}};
   for (const ParamInfo& p : info.params) measure.units[p.name] = p.unit;
   return measure;
 }
@@ -351,7 +351,7 @@ std::vector<std::filesystem::path> named_pipeline_configs(const Config& config) 
 }  // namespace
 
 LoaderOptions comparison_loader_options(const Config& config) {
-  LoaderOptions options = loader_options(config);  // the file's own plugin_paths
+  LoaderOptions options = loader_options(config);           // the file's own plugin_paths
   if (config.root()["stages"].IsDefined()) return options;  // a pipeline config
   for (const std::filesystem::path& file : named_pipeline_configs(config)) {
     if (!std::filesystem::is_regular_file(file)) continue;  // load_comparison names it

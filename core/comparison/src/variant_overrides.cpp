@@ -110,8 +110,8 @@ std::string dropped_with_text(const std::string& variant, const DroppedWith& d) 
   std::string keys;
   for (const std::string& k : d.keys) keys += (keys.empty() ? "" : ", ") + k;
   return "variant '" + variant + "': stages." + d.stage + ".plugin is " + d.to_plugin +
-         ", not the problem's " + d.from_plugin + ", so " + d.from_plugin +
-         "'s stages." + d.stage + ".with {" + keys + "} is dropped (set stages." + d.stage +
+         ", not the problem's " + d.from_plugin + ", so " + d.from_plugin + "'s stages." + d.stage +
+         ".with {" + keys + "} is dropped (set stages." + d.stage +
          ".with in the variant to give " + d.to_plugin + " parameters)";
 }
 

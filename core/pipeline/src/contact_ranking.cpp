@@ -7,9 +7,9 @@
 #include <mutex>
 #include <vector>
 
-#include "graspkit/util/did_you_mean.hpp"
 #include "graspkit/host/plugin_error.hpp"
 #include "graspkit/host/stage_guard.hpp"
+#include "graspkit/util/did_you_mean.hpp"
 
 namespace graspkit {
 namespace {
@@ -88,8 +88,9 @@ RankingSpec ranking_spec(const Config& config, const YAML::Node& rank, GraspMode
   for (auto it = rank.begin(); it != rank.end(); ++it) {
     const std::string key = it->first.Scalar();
     if (std::find(known.begin(), known.end(), key) == known.end()) {
-      config.fail(it->first, path + "." + key,
-                  "unknown key" + did_you_mean(key, known) + "; known: forces, index, scalar, order");
+      config.fail(
+          it->first, path + "." + key,
+          "unknown key" + did_you_mean(key, known) + "; known: forces, index, scalar, order");
     }
   }
   if (rank["forces"].IsDefined()) spec.forces = rank["forces"];

@@ -10,10 +10,10 @@
 
 #include "../../support/paper_example.hpp"
 #include "../../support/plugin_defaults.hpp"
-#include "graspkit/pipeline/contact_ranking.hpp"
-#include "graspkit/pipeline/palm_placement.hpp"
 #include "graspkit/config/problem_config.hpp"
 #include "graspkit/kinematics/hand_loader.hpp"
+#include "graspkit/pipeline/contact_ranking.hpp"
+#include "graspkit/pipeline/palm_placement.hpp"
 
 namespace graspkit {
 namespace {

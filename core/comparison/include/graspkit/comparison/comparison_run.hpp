@@ -69,7 +69,7 @@ std::string dropped_with_text(const std::string& variant, const DroppedWith& dro
 struct ComparisonResult {
   ComparisonSpec spec;
   std::vector<std::vector<DroppedWith>> dropped_with;  // per variant
-  std::vector<CellResult> cells;  // problem-major: cells[p * variants + v]
+  std::vector<CellResult> cells;                       // problem-major: cells[p * variants + v]
   bool interrupted = false;
   std::size_t threads = 1;
   double elapsed_s = 0.0;

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "graspkit/config/config.hpp"
-#include "graspkit/pipeline/pipeline.hpp"
 #include "graspkit/interfaces.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
 
 namespace graspkit {
 
@@ -23,8 +23,8 @@ struct RankingSpec {
   bool minimize = false;  // order: min (the least scalar ranks first); default order: max
 };
 
-// Checks the keys of stages.contacts.rank (forces, index, scalar, order; all optional) and fills in the
-// defaults: forces {plugin: pinv_polygon}, index {plugin: contact_margin, with: {samples: 0}}
+// Checks the keys of stages.contacts.rank (forces, index, scalar, order; all optional) and fills in
+// the defaults: forces {plugin: pinv_polygon}, index {plugin: contact_margin, with: {samples: 0}}
 // (no curves: they cost time and nothing ranks by them), scalar psi; for a spatial problem
 // forces {plugin: min_force}, index {plugin: ferrari_canny}, scalar epsilon_l1.
 RankingSpec ranking_spec(const Config& config, const YAML::Node& rank,
