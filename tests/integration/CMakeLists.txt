@@ -122,6 +122,10 @@ graspkit_cli_test(compare_variant_unknown_plugin 2 "variant 'x' on problem 'pape
 graspkit_cli_test(compare_unknown_simulator 2 "no plugin named 'mujco'.*did you mean 'mujoco'|no plugin named 'mujco'"
                   compare ${PROJECT_SOURCE_DIR}/configs/compare_paper_sim.yaml --set simulate.plugin=mujco
                   --set "problems=[base]" --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/compare/bad_sim)
+# Issue 17: a variant switching a stage's plugin drops the old plugin's with: and says so.
+graspkit_cli_test(compare_switched_plugin_drops_with 0 "variant 'x': stages.forces.plugin is exact_max_psi, not the problem's pinv_polygon, so pinv_polygon's stages.forces.with \\{maximize_psi\\} is dropped"
+                  compare ${paper} --quiet --set "stages.forces.with={maximize_psi: false}"
+                  --variant x:stages.forces.plugin=exact_max_psi --output ${CMAKE_CURRENT_BINARY_DIR}/compare/switched)
 graspkit_cli_test(compare_without_variants 1 "no variants: add variants: or --variant NAME:KEY=VALUE"
                   compare ${paper} --output ${CMAKE_CURRENT_BINARY_DIR}/compare/bad)
 # scripts/plot compare on a synthetic results folder (tests/reference/make_fake_compare_results.py).
