@@ -14,6 +14,7 @@
 #include "graspkit/host/param_binding.hpp"
 #include "graspkit/host/plugin_error.hpp"
 #include "graspkit/pipeline/pipeline.hpp"
+#include "variant_overrides.hpp"
 
 namespace graspkit {
 namespace {
@@ -22,9 +23,26 @@ std::string cell_name(const ComparisonProblem& p, const ComparisonVariant& v) {
   return "variant '" + v.name + "' on problem '" + p.name + "'";
 }
 
-Config cell_config(const ComparisonProblem& p, const ComparisonVariant& v) {
+// Each problem's stages, read once by the first cell whose variant switches a stage's plugin.
+class ProblemStagesCache {
+ public:
+  explicit ProblemStagesCache(std::size_t problems) : once_(problems), stages_(problems) {}
+  const ProblemStages* get(const ComparisonProblem& p, std::size_t problem,
+                           const ComparisonVariant& v) {
+    if (!switches_a_stage(v)) return nullptr;
+    std::call_once(once_[problem], [&] { stages_[problem] = problem_stages(p); });
+    return &stages_[problem];
+  }
+
+ private:
+  std::vector<std::once_flag> once_;
+  std::vector<ProblemStages> stages_;
+};
+
+Config cell_config(const ComparisonProblem& p, const ComparisonVariant& v,
+                   const ProblemStages* stages = nullptr) {
   try {
-    return Config::load_file(p.config, cell_overrides(p, v));
+    return Config::load_file(p.config, cell_overrides(p, v, nullptr, stages));
   } catch (const ConfigError& e) {
     throw ConfigError(cell_name(p, v) + ": " + e.what());
   }
@@ -170,11 +188,12 @@ void simulate(const ComparisonSpec& spec, const PluginLoader& loader, const Conf
 }
 
 CellResult run_cell(const ComparisonSpec& spec, const PluginLoader& loader, WorkerJudges& judges,
-                    std::size_t problem, std::size_t variant, const std::atomic<bool>* stop) {
+                    ProblemStagesCache& stages, std::size_t problem, std::size_t variant,
+                    const std::atomic<bool>* stop) {
   const ComparisonProblem& p = spec.problems[problem];
   const ComparisonVariant& v = spec.variants[variant];
   CellResult cell;
-  const Config config = cell_config(p, v);
+  const Config config = cell_config(p, v, stages.get(p, problem, v));
   const std::unique_ptr<Pipeline> pipeline = cell_pipeline(config, loader, p, v);
   std::vector<std::vector<StageTiming>> timings;
   PlanResult plan;
@@ -312,6 +331,7 @@ ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& 
   std::size_t finished = 0;
   std::exception_ptr failure;
   std::atomic<bool> abort{false};  // a worker failed: the others stop too
+  ProblemStagesCache stages(spec.problems.size());
   auto worker = [&] {
     try {
       WorkerJudges judges = make_judges(spec, loader);
@@ -322,7 +342,7 @@ ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& 
         const std::size_t problem = i / spec.variants.size(), variant = i % spec.variants.size();
         CellResult cell;
         try {
-          cell = run_cell(spec, loader, judges, problem, variant, options.stop);
+          cell = run_cell(spec, loader, judges, stages, problem, variant, options.stop);
         } catch (const ConfigError&) {
           throw;
         } catch (const std::exception& e) {

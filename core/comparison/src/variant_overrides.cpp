@@ -6,7 +6,7 @@
 #include <map>
 #include <set>
 
-#include "graspkit/comparison/comparison_run.hpp"
+#include "variant_overrides.hpp"
 
 namespace graspkit {
 namespace {
@@ -54,32 +54,57 @@ std::vector<StageSwitch> variant_stage_switches(const ComparisonVariant& variant
 
 }  // namespace
 
+ProblemStages problem_stages(const ComparisonProblem& problem) {
+  ProblemStages out;
+  const Config before = Config::load_file(problem.config, problem.overrides);
+  const YAML::Node stages = before.root()["stages"];
+  if (!stages.IsDefined() || !stages.IsMap()) return out;
+  for (auto it = stages.begin(); it != stages.end(); ++it) {
+    const YAML::Node stage = it->second;
+    if (!stage.IsMap()) continue;
+    const YAML::Node plugin = stage["plugin"];
+    const YAML::Node with = stage["with"];
+    if (!plugin.IsDefined() || !plugin.IsScalar()) continue;
+    StagePlugin& s = out[it->first.Scalar()];
+    s.plugin = plugin.Scalar();
+    if (with.IsDefined() && with.IsMap()) {
+      for (auto w = with.begin(); w != with.end(); ++w) s.with_keys.push_back(w->first.Scalar());
+    }
+  }
+  return out;
+}
+
+bool switches_a_stage(const ComparisonVariant& variant) {
+  return !variant_stage_switches(variant).empty();
+}
+
 std::vector<std::string> cell_overrides(const ComparisonProblem& problem,
                                         const ComparisonVariant& variant,
-                                        std::vector<DroppedWith>* dropped) {
+                                        std::vector<DroppedWith>* dropped,
+                                        const ProblemStages* known) {
   std::vector<std::string> overrides = problem.overrides;
   const std::vector<StageSwitch> switches = variant_stage_switches(variant);
   if (!switches.empty()) {
     // The problem's own stages, before the variant: only a variant that really changes a
     // stage's plugin drops that stage's parameters.
-    const Config before = Config::load_file(problem.config, problem.overrides);
-    const YAML::Node stages = before.root()["stages"];
+    const ProblemStages loaded = known ? ProblemStages{} : problem_stages(problem);
+    const ProblemStages& stages = known ? *known : loaded;
     for (const StageSwitch& s : switches) {
-      if (!stages.IsDefined() || !stages.IsMap()) break;
-      const YAML::Node stage = stages[s.stage];
-      if (!stage.IsDefined() || !stage.IsMap()) continue;
-      const YAML::Node plugin = stage["plugin"];
-      const YAML::Node with = stage["with"];
-      if (!plugin.IsDefined() || !plugin.IsScalar() || plugin.Scalar() == s.plugin) continue;
-      if (!with.IsDefined() || !with.IsMap() || with.size() == 0) continue;
-      DroppedWith d{s.stage, plugin.Scalar(), s.plugin, {}};
-      for (auto it = with.begin(); it != with.end(); ++it) d.keys.push_back(it->first.Scalar());
+      const auto it = stages.find(s.stage);
+      if (it == stages.end() || it->second.plugin == s.plugin || it->second.with_keys.empty())
+        continue;
       overrides.push_back("stages." + s.stage + ".with={}");
-      if (dropped) dropped->push_back(std::move(d));
+      if (dropped) dropped->push_back({s.stage, it->second.plugin, s.plugin, it->second.with_keys});
     }
   }
   overrides.insert(overrides.end(), variant.overrides.begin(), variant.overrides.end());
   return overrides;
+}
+
+std::vector<std::string> cell_overrides(const ComparisonProblem& problem,
+                                        const ComparisonVariant& variant,
+                                        std::vector<DroppedWith>* dropped) {
+  return cell_overrides(problem, variant, dropped, nullptr);
 }
 
 std::vector<DroppedWith> dropped_with(const ComparisonSpec& spec, std::size_t variant) {
