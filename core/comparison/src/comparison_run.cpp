@@ -12,8 +12,9 @@
 
 #include "graspkit/execution/execution.hpp"
 #include "graspkit/host/param_binding.hpp"
-#include "graspkit/pipeline/pipeline.hpp"
 #include "graspkit/host/plugin_error.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
+#include "variant_overrides.hpp"
 
 namespace graspkit {
 namespace {
@@ -22,11 +23,26 @@ std::string cell_name(const ComparisonProblem& p, const ComparisonVariant& v) {
   return "variant '" + v.name + "' on problem '" + p.name + "'";
 }
 
-Config cell_config(const ComparisonProblem& p, const ComparisonVariant& v) {
-  std::vector<std::string> overrides = p.overrides;
-  overrides.insert(overrides.end(), v.overrides.begin(), v.overrides.end());
+// Each problem's stages, read once by the first cell whose variant switches a stage's plugin.
+class ProblemStagesCache {
+ public:
+  explicit ProblemStagesCache(std::size_t problems) : once_(problems), stages_(problems) {}
+  const ProblemStages* get(const ComparisonProblem& p, std::size_t problem,
+                           const ComparisonVariant& v) {
+    if (!switches_a_stage(v)) return nullptr;
+    std::call_once(once_[problem], [&] { stages_[problem] = problem_stages(p); });
+    return &stages_[problem];
+  }
+
+ private:
+  std::vector<std::once_flag> once_;
+  std::vector<ProblemStages> stages_;
+};
+
+Config cell_config(const ComparisonProblem& p, const ComparisonVariant& v,
+                   const ProblemStages* stages = nullptr) {
   try {
-    return Config::load_file(p.config, overrides);
+    return Config::load_file(p.config, cell_overrides(p, v, nullptr, stages));
   } catch (const ConfigError& e) {
     throw ConfigError(cell_name(p, v) + ": " + e.what());
   }
@@ -172,11 +188,12 @@ void simulate(const ComparisonSpec& spec, const PluginLoader& loader, const Conf
 }
 
 CellResult run_cell(const ComparisonSpec& spec, const PluginLoader& loader, WorkerJudges& judges,
-                    std::size_t problem, std::size_t variant, const std::atomic<bool>* stop) {
+                    ProblemStagesCache& stages, std::size_t problem, std::size_t variant,
+                    const std::atomic<bool>* stop) {
   const ComparisonProblem& p = spec.problems[problem];
   const ComparisonVariant& v = spec.variants[variant];
   CellResult cell;
-  const Config config = cell_config(p, v);
+  const Config config = cell_config(p, v, stages.get(p, problem, v));
   const std::unique_ptr<Pipeline> pipeline = cell_pipeline(config, loader, p, v);
   std::vector<std::vector<StageTiming>> timings;
   PlanResult plan;
@@ -187,6 +204,8 @@ CellResult run_cell(const ComparisonSpec& spec, const PluginLoader& loader, Work
   }
   cell.time_s = median_times(timings);
   cell.feasible = plan.feasible;
+  const YAML::Node hand = config.root()["hand"];
+  cell.has_hand = hand.IsDefined() && !hand.IsNull();
   cell.reason = plan.reason;
   cell.planned = plan.selection.status == StageStatus::kOk && !plan.contacts.contacts.empty() &&
                  plan.forces.status == StageStatus::kOk && !plan.forces.normal_n.empty();
@@ -298,6 +317,8 @@ ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& 
                                 const ComparisonOptions& options) {
   ComparisonResult result;
   result.spec = spec;
+  for (std::size_t v = 0; v < spec.variants.size(); ++v)
+    result.dropped_with.push_back(dropped_with(spec, v));
   result.started_utc = utc_now();
   const std::size_t total = spec.problems.size() * spec.variants.size();
   result.cells.resize(total);
@@ -310,6 +331,7 @@ ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& 
   std::size_t finished = 0;
   std::exception_ptr failure;
   std::atomic<bool> abort{false};  // a worker failed: the others stop too
+  ProblemStagesCache stages(spec.problems.size());
   auto worker = [&] {
     try {
       WorkerJudges judges = make_judges(spec, loader);
@@ -320,7 +342,7 @@ ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& 
         const std::size_t problem = i / spec.variants.size(), variant = i % spec.variants.size();
         CellResult cell;
         try {
-          cell = run_cell(spec, loader, judges, problem, variant, options.stop);
+          cell = run_cell(spec, loader, judges, stages, problem, variant, options.stop);
         } catch (const ConfigError&) {
           throw;
         } catch (const std::exception& e) {
