@@ -27,6 +27,8 @@ set(GRASPKIT_CORE_SOURCES
   pipeline/src/hand_collision.cpp
   pipeline/src/plan_report.cpp
   pipeline/src/spatial_contact_check.cpp
+  pipeline/src/result_checks.cpp
+  pipeline/src/force_plan_checks.cpp
   planning/src/max_psi_plan.cpp
   planning/src/planar.cpp
   planning/src/spatial_plan.cpp

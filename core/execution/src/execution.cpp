@@ -9,6 +9,7 @@
 
 #include "graspkit/host/param_binding.hpp"
 #include "graspkit/host/plugin_error.hpp"
+#include "graspkit/pipeline/result_checks.hpp"
 
 namespace graspkit {
 namespace {
@@ -163,6 +164,17 @@ ExecutionResult execute_plan(const PlanResult& plan, Actuator& actuator, const s
     std::string f;
     for (const auto& x : result.faults) f += (f.empty() ? "" : ", ") + x;
     why.push_back("faults: " + f);
+  }
+  // The report against the Actuator contract (result_checks.hpp), naming the plugin's library
+  // when the plan built it (compare's `simulate:` actuators are not among the plan's stages).
+  if (const std::string bad = check_execution_report(result.report); !bad.empty()) {
+    StageInfo stage{"actuator", plugin, {}, {}};
+    for (const StageInfo& s : plan.stages) {
+      if (s.stage == "actuator" && s.plugin == plugin) stage.library = s.library;
+    }
+    why.push_back(stage.library.empty()
+                      ? "actuator plugin '" + plugin + "': " + bad
+                      : plugin_violation(stage, bad));
   }
   if (result.report.status != StageStatus::kOk) {
     why.push_back(result.report.reason.empty() ? std::string("the actuator reports a failure")

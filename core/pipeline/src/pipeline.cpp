@@ -10,7 +10,7 @@
 #include "graspkit/host/param_binding.hpp"
 #include "graspkit/host/plugin_error.hpp"
 #include "graspkit/config/problem_config.hpp"
-#include "graspkit/pipeline/spatial_contact_check.hpp"
+#include "graspkit/pipeline/result_checks.hpp"
 #include "graspkit/host/stage_guard.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/kinematics/forward.hpp"
@@ -198,6 +198,22 @@ std::shared_ptr<const RankingStages> make_ranking(const Config& config, const Pl
   return ranking;
 }
 
+// The IK stage's result against the plan's fingertip targets seen from its palm pose; on a
+// violation the plan fails (IK status failed, the reason naming the plugin) and it is returned.
+std::string check_ik(const StageInfo& ik_stage, PlanResult& result) {
+  IkRequest request;
+  request.hand = result.hand;
+  const Eigen::Isometry3d X_HO = result.X_OH.inverse();
+  for (const Eigen::Vector3d& p_OF : result.fingertip_targets_O)
+    request.p_HF_targets.push_back(X_HO * p_OF);
+  const std::string bad =
+      check_ik_result(request, *result.ik, stage_reach_tolerance(ik_stage));
+  if (bad.empty()) return bad;
+  result.ik->status = StageStatus::kFailed;
+  result.ik->reason = result.reason = plugin_violation(ik_stage, bad);
+  return result.reason;
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector3d> fingertip_targets(const FingertipModel& tip,
@@ -355,11 +371,12 @@ PlanResult Pipeline::plan() const {
     return result;
   }
   result.contacts = result.selection.candidates.front();
-  if (problem_.model == GraspModel::kSpatial) {
-    if (const std::string bad = check_spatial_contacts(problem_, result.contacts); !bad.empty()) {
-      result.reason = "contacts: " + bad;
-      return result;
-    }
+  // Each stage's result is checked against its contract before anything uses it
+  // (result_checks.hpp): a violation fails the plan, naming the plugin.
+  if (const std::string bad = check_contact_selection(problem_, result.selection); !bad.empty()) {
+    result.selection.status = StageStatus::kFailed;
+    result.selection.reason = result.reason = plugin_violation(stage("contacts"), bad);
+    return result;
   }
   {
     StageClock clock(result.timing, "forces");
@@ -368,6 +385,12 @@ PlanResult Pipeline::plan() const {
   }
   if (result.forces.status != StageStatus::kOk) {
     result.reason = "forces: " + result.forces.reason;
+    return result;
+  }
+  if (const std::string bad = check_force_plan(problem_, result.contacts, result.forces);
+      !bad.empty()) {
+    result.forces.status = StageStatus::kFailed;
+    result.forces.reason = result.reason = plugin_violation(stage("forces"), bad);
     return result;
   }
   {
@@ -379,6 +402,13 @@ PlanResult Pipeline::plan() const {
     StageClock clock(result.timing, "index");
     result.index = guarded(
         stage("index"), [&] { return index_->evaluate(problem_, result.contacts, result.forces); });
+  }
+  if (result.index && result.index->status == StageStatus::kOk) {
+    if (const std::string bad = check_index_report(result.contacts, *result.index); !bad.empty()) {
+      result.index->status = StageStatus::kFailed;
+      result.index->reason = result.reason = plugin_violation(stage("index"), bad);
+      return result;
+    }
   }
   if (hand_) {
     result.hand_name = hand_->name;
@@ -402,6 +432,7 @@ PlanResult Pipeline::plan() const {
     result.palm_rpy = result.palm_search->rpy;
     result.ik = result.palm_search->ik;
     result.collision = result.palm_search->collision;
+    if (const std::string bad = check_ik(stage("ik"), result); !bad.empty()) return result;
   } else if (ik_) {
     {
       StageClock clock(result.timing, "ik");
@@ -416,6 +447,7 @@ PlanResult Pipeline::plan() const {
       result.reason = "ik: " + result.ik->reason;
       return result;
     }
+    if (const std::string bad = check_ik(stage("ik"), result); !bad.empty()) return result;
     StageClock clock(result.timing, "collision");
     result.collision = collision_->check(X_OH_, result.ik->q_rad, result.deformation_m);
     if (!result.collision->collision_free) {

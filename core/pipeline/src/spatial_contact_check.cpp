@@ -8,14 +8,16 @@
 #include "graspkit/simulation/contact_geometry.hpp"
 
 namespace graspkit {
+namespace {
 
-std::string check_spatial_contacts(const GraspProblem& problem, const ContactSet& contacts) {
+// `mesh` null: against the prism.
+std::string check_contacts_on_surface(const PrismShape& prism, const MeshShape* mesh,
+                                      const ContactSet& contacts) {
   for (std::size_t i = 0; i < contacts.contacts.size(); ++i) {
     const Contact& c = contacts.contacts[i];
     // A sphere of radius 0 at the contact: its nearest surface point and the outward normal.
-    const simulation::SurfaceContact s = problem.mesh.triangles.empty()
-                                             ? simulation::sphere_prism(problem.prism, c.p_OC, 0.0)
-                                             : simulation::sphere_mesh(problem.mesh, c.p_OC, 0.0);
+    const simulation::SurfaceContact s = mesh ? simulation::sphere_mesh(*mesh, c.p_OC, 0.0)
+                                              : simulation::sphere_prism(prism, c.p_OC, 0.0);
     const double off = (c.p_OC - s.p_OC).norm();
     if (!(off <= kContactOffSurfaceTolerance)) {
       return fmt::format(
@@ -36,6 +38,18 @@ std::string check_spatial_contacts(const GraspProblem& problem, const ContactSet
     }
   }
   return "";
+}
+
+}  // namespace
+
+std::string check_spatial_contacts(const GraspProblem& problem, const ContactSet& contacts) {
+  return check_contacts_on_surface(problem.prism,
+                                   problem.mesh.triangles.empty() ? nullptr : &problem.mesh,
+                                   contacts);
+}
+
+std::string check_prism_contacts(const PrismShape& prism, const ContactSet& contacts) {
+  return check_contacts_on_surface(prism, nullptr, contacts);
 }
 
 }  // namespace graspkit

@@ -14,4 +14,8 @@ inline constexpr double kContactNormalTolerance = 0.5235987755982988;  // rad (3
 // Empty when every contact passes; else which contact fails and by how much.
 std::string check_spatial_contacts(const GraspProblem& problem, const ContactSet& contacts);
 
+// The same check against the prism alone: for planar problems, whose contacts lie on the
+// cross-section (the prism, or the convex outline of a mesh's slice) extruded.
+std::string check_prism_contacts(const PrismShape& prism, const ContactSet& contacts);
+
 }  // namespace graspkit
