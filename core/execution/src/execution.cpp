@@ -172,9 +172,8 @@ ExecutionResult execute_plan(const PlanResult& plan, Actuator& actuator, const s
     for (const StageInfo& s : plan.stages) {
       if (s.stage == "actuator" && s.plugin == plugin) stage.library = s.library;
     }
-    why.push_back(stage.library.empty()
-                      ? "actuator plugin '" + plugin + "': " + bad
-                      : plugin_violation(stage, bad));
+    why.push_back(stage.library.empty() ? "actuator plugin '" + plugin + "': " + bad
+                                        : plugin_violation(stage, bad));
   }
   if (result.report.status != StageStatus::kOk) {
     why.push_back(result.report.reason.empty() ? std::string("the actuator reports a failure")

@@ -206,8 +206,7 @@ std::string check_ik(const StageInfo& ik_stage, PlanResult& result) {
   const Eigen::Isometry3d X_HO = result.X_OH.inverse();
   for (const Eigen::Vector3d& p_OF : result.fingertip_targets_O)
     request.p_HF_targets.push_back(X_HO * p_OF);
-  const std::string bad =
-      check_ik_result(request, *result.ik, stage_reach_tolerance(ik_stage));
+  const std::string bad = check_ik_result(request, *result.ik, stage_reach_tolerance(ik_stage));
   if (bad.empty()) return bad;
   result.ik->status = StageStatus::kFailed;
   result.ik->reason = result.reason = plugin_violation(ik_stage, bad);

@@ -43,9 +43,8 @@ std::string check_contacts_on_surface(const PrismShape& prism, const MeshShape* 
 }  // namespace
 
 std::string check_spatial_contacts(const GraspProblem& problem, const ContactSet& contacts) {
-  return check_contacts_on_surface(problem.prism,
-                                   problem.mesh.triangles.empty() ? nullptr : &problem.mesh,
-                                   contacts);
+  return check_contacts_on_surface(
+      problem.prism, problem.mesh.triangles.empty() ? nullptr : &problem.mesh, contacts);
 }
 
 std::string check_prism_contacts(const PrismShape& prism, const ContactSet& contacts) {
