@@ -203,3 +203,36 @@ add_test(NAME cli.plan_spatial_surface
                  --absent "feasible +no" -- $<TARGET_FILE:graspkit_app> plan
                  ${PROJECT_SOURCE_DIR}/configs/spatial_surface.yaml)
 set_tests_properties(cli.plan_spatial_surface PROPERTIES ENVIRONMENT "GRASPKIT_PLUGIN_PATH=")
+
+# Issue 17: the host checks what plugins return. Plugins that break one contract rule each
+# (tests/fixtures/plugins/contract_breakers.cpp) give a failed plan, exit 0 like any plan that is
+# not feasible, with a reason naming the plugin, its library and the rule with its numbers.
+function(graspkit_contract_test name regex)
+  add_test(NAME cli.contract_${name}
+           COMMAND "${expect}" 0 "${regex}" --absent "feasible +yes" --
+                   $<TARGET_FILE:graspkit_app> ${ARGN})
+  set_tests_properties(cli.contract_${name} PROPERTIES
+                       ENVIRONMENT "GRASPKIT_PLUGIN_PATH=${GRASPKIT_FIXTURE_PLUGIN_DIR}")
+endfunction()
+set(contract_forces plan ${paper} --set stages.forces.plugin=contract_forces)
+graspkit_contract_test(forces_negative
+  "reason +forces plugin 'contract_forces' \\(graspkit_fixture_contract.so\\): contact 2 normal force -0.5 N is negative"
+  ${contract_forces} --set stages.forces.with.breaks=negative)
+graspkit_contract_test(forces_unbalanced_json
+  "\"reason\": \"forces plugin 'contract_forces' \\(graspkit_fixture_contract.so\\): the forces are not in equilibrium: net force"
+  ${contract_forces} --set stages.forces.with.breaks=unbalanced --json)
+graspkit_contract_test(forces_nan "contact 1 normal force nan N is not finite"
+  ${contract_forces} --set stages.forces.with.breaks=nan)
+graspkit_contract_test(forces_short "normal_n has 2 entries for 3 contacts"
+  ${contract_forces} --set stages.forces.with.breaks=short)
+graspkit_contract_test(forces_cone "contact 1 is outside its friction cone"
+  ${contract_forces} --set stages.forces.with.breaks=outside_cone)
+graspkit_contract_test(contacts_off_object
+  "contacts plugin 'contract_contacts' \\(graspkit_fixture_contract.so\\): candidate 1: contact 2 at .* is 5.00 mm off the object's surface"
+  plan ${paper} --set "stages.contacts={plugin: contract_contacts, with: {breaks: off_object}}")
+graspkit_contract_test(index_nan "index plugin 'contract_index' \\(graspkit_fixture_contract.so\\): primary scalar score = nan is not finite"
+  plan ${paper} --set "stages.index={plugin: contract_index, with: {breaks: nan}}")
+graspkit_contract_test(ik_fk "ik plugin 'contract_ik' \\(graspkit_fixture_contract.so\\): finger 1: forward kinematics of the returned angles puts the fingertip"
+  plan ${paper} --set stages.ik.plugin=contract_ik)
+graspkit_contract_test(run_actuator_nan "actuator plugin 'contract_actuator' \\(graspkit_fixture_contract.so\\): report field 'final_position_error_m' = nan is not finite"
+  run ${paper} --output ${run_out}/contract_actuator --set stages.actuator.plugin=contract_actuator)
