@@ -117,6 +117,10 @@ std::string check_ik_result(const IkRequest& request, const IkResult& result,
   if (result.residual_m.size() != fingers) {
     return fmt::format("returned {} residuals for {} fingers", result.residual_m.size(), fingers);
   }
+  for (std::size_t f = 0; f < fingers; ++f) {
+    if (!result.reachable[f])
+      return fmt::format("status ok, but finger {} is marked unreachable", f + 1);
+  }
   const double fk_tolerance_m = reach_tolerance_m + kFingertipTolerance_m;
   for (std::size_t f = 0; f < fingers && f < request.p_HF_targets.size(); ++f) {
     const FingerModel& finger = hand.fingers[f];
@@ -134,9 +138,6 @@ std::string check_ik_result(const IkRequest& request, const IkResult& result,
             "{:.6g}] rad",
             f + 1, joint.name, q, joint.lower_rad, joint.upper_rad);
       }
-    }
-    if (!result.reachable[f]) {
-      return fmt::format("status ok, but finger {} is marked unreachable", f + 1);
     }
     const Eigen::Vector3d p_HF = kinematics::fingertip_position(
         finger, std::span<const double>(result.q_rad).subspan(offset, finger.joints.size()));
