@@ -200,7 +200,7 @@ std::shared_ptr<const RankingStages> make_ranking(const Config& config, const Pl
 
 // The IK stage's result against the plan's fingertip targets seen from its palm pose; on a
 // violation the plan fails (IK status failed, the reason naming the plugin) and it is returned.
-std::string check_ik(const StageInfo& ik_stage, PlanResult& result) {
+std::string check_ik_stage_result(const StageInfo& ik_stage, PlanResult& result) {
   IkRequest request;
   request.hand = result.hand;
   const Eigen::Isometry3d X_HO = result.X_OH.inverse();
@@ -431,7 +431,7 @@ PlanResult Pipeline::plan() const {
     result.palm_rpy = result.palm_search->rpy;
     result.ik = result.palm_search->ik;
     result.collision = result.palm_search->collision;
-    if (const std::string bad = check_ik(stage("ik"), result); !bad.empty()) return result;
+    if (!check_ik_stage_result(stage("ik"), result).empty()) return result;
   } else if (ik_) {
     {
       StageClock clock(result.timing, "ik");
@@ -446,7 +446,7 @@ PlanResult Pipeline::plan() const {
       result.reason = "ik: " + result.ik->reason;
       return result;
     }
-    if (const std::string bad = check_ik(stage("ik"), result); !bad.empty()) return result;
+    if (!check_ik_stage_result(stage("ik"), result).empty()) return result;
     StageClock clock(result.timing, "collision");
     result.collision = collision_->check(X_OH_, result.ik->q_rad, result.deformation_m);
     if (!result.collision->collision_free) {
