@@ -212,7 +212,7 @@ function(graspkit_contract_test name regex)
            COMMAND "${expect}" 0 "${regex}" --absent "feasible +yes" --
                    $<TARGET_FILE:graspkit_app> ${ARGN})
   set_tests_properties(cli.contract_${name} PROPERTIES
-                       ENVIRONMENT "GRASPKIT_PLUGIN_PATH=${GRASPKIT_FIXTURE_PLUGIN_DIR}")
+                       ENVIRONMENT "GRASPKIT_PLUGIN_PATH=${GRASPKIT_FIXTURE_CONTRACT_DIR}")
 endfunction()
 set(contract_forces plan ${paper} --set stages.forces.plugin=contract_forces)
 graspkit_contract_test(forces_negative

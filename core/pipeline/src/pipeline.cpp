@@ -372,7 +372,9 @@ PlanResult Pipeline::plan() const {
   result.contacts = result.selection.candidates.front();
   // Each stage's result is checked against its contract before anything uses it
   // (result_checks.hpp): a violation fails the plan, naming the plugin.
-  if (const std::string bad = check_contact_selection(problem_, result.selection); !bad.empty()) {
+  const std::size_t hand_fingers = hand_ ? hand_->fingers.size() : 0;
+  if (const std::string bad = check_contact_selection(problem_, result.selection, hand_fingers);
+      !bad.empty()) {
     result.selection.status = StageStatus::kFailed;
     result.selection.reason = result.reason = plugin_violation(stage("contacts"), bad);
     return result;

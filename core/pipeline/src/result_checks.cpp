@@ -20,11 +20,15 @@ std::string ik_check_mm(const Eigen::Vector3d& p) {
 }
 
 // One candidate's sizes, finite values and unit normals; `which` names it in the message.
-std::string selection_check_candidate(const GraspProblem& problem, const ContactSet& set,
+// `contact_count` is the hand's finger count, or the first candidate's size without a hand.
+std::string selection_check_candidate(const ContactSet& set, std::size_t contact_count, bool hand,
                                       const std::string& which) {
-  if (set.contacts.size() != problem.finger_count) {
-    return fmt::format("{} has {} contacts for {} fingers", which, set.contacts.size(),
-                       problem.finger_count);
+  if (set.contacts.empty()) return which + " has no contacts";
+  if (set.contacts.size() != contact_count) {
+    return hand ? fmt::format("{} has {} contacts for the hand's {} fingers", which,
+                              set.contacts.size(), contact_count)
+                : fmt::format("{} has {} contacts, candidate 1 has {}", which, set.contacts.size(),
+                              contact_count);
   }
   if (!set.labels.empty() && set.labels.size() != set.contacts.size()) {
     return fmt::format("{} has {} labels for {} contacts (give one per contact or none)", which,
@@ -56,15 +60,22 @@ std::string plugin_violation(const StageInfo& stage, const std::string& conditio
                      stage.library.filename().string(), condition);
 }
 
-std::string check_contact_selection(const GraspProblem& problem,
-                                    const ContactSelection& selection) {
+std::string check_contact_selection(const GraspProblem& problem, const ContactSelection& selection,
+                                    std::size_t hand_fingers) {
   for (std::size_t k = 0; k < selection.candidates.size(); ++k) {
     const ContactSet& set = selection.candidates[k];
     const std::string which = fmt::format("candidate {}", k + 1);
-    if (std::string bad = selection_check_candidate(problem, set, which); !bad.empty()) return bad;
+    const std::size_t count =
+        hand_fingers > 0 ? hand_fingers : selection.candidates.front().contacts.size();
+    if (std::string bad = selection_check_candidate(set, count, hand_fingers > 0, which);
+        !bad.empty())
+      return bad;
+    // A planar problem without a polygon (a config without `object:`) has no surface to be on.
+    const bool has_polygon = problem.prism.polygon_O_m.size() >= 3;
     const std::string off = problem.model == GraspModel::kSpatial
                                 ? check_spatial_contacts(problem, set)
-                                : check_prism_contacts(problem.prism, set);
+                            : has_polygon ? check_prism_contacts(problem.prism, set)
+                                          : "";
     if (!off.empty()) return which + ": " + off;
   }
   return "";

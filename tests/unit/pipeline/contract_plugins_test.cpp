@@ -28,7 +28,7 @@ constexpr BrokenStage kBrokenStages[] = {
     {"contacts", "contract_contacts", "nan_point", "contact 1 point (nan,"},
     {"contacts", "contract_contacts", "long_normal", "contact 3 normal has length 1.1, not 1"},
     {"contacts", "contract_contacts", "missing_contact",
-     "candidate 1 has 2 contacts for 3 fingers"},
+     "candidate 1 has 2 contacts for the hand's 3 fingers"},
     {"contacts", "contract_contacts", "labels", "has 1 labels for 3 contacts"},
     {"forces", "contract_forces", "negative", "contact 2 normal force -0.5 N is negative"},
     {"forces", "contract_forces", "nan", "contact 1 normal force nan N is not finite"},
@@ -58,7 +58,7 @@ Config paper_with(const std::string& stage, const std::string& plugin, const std
 const PluginLoader& fixture_loader() {
   static const PluginLoader loader([] {
     LoaderOptions options;
-    options.config_paths.push_back(GRASPKIT_FIXTURE_PLUGIN_DIR);
+    options.config_paths.push_back(GRASPKIT_FIXTURE_CONTRACT_DIR);
     return options;
   }());
   return loader;

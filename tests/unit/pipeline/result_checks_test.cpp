@@ -61,46 +61,56 @@ ContactSelection selection_of(const ContactSet& set) {
 }
 
 TEST(ResultChecksContacts, ThePapersContactsPass) {
-  EXPECT_EQ(check_contact_selection(paper_problem(), selection_of(paper_contacts())), "");
+  EXPECT_EQ(check_contact_selection(paper_problem(), selection_of(paper_contacts()), 3), "");
 }
 
 TEST(ResultChecksContacts, EachBrokenRuleIsLocated) {
   const GraspProblem p = paper_problem();
   ContactSet set = paper_contacts();
   set.contacts.pop_back();
-  EXPECT_EQ(check_contact_selection(p, selection_of(set)),
-            "candidate 1 has 2 contacts for 3 fingers");
+  EXPECT_EQ(check_contact_selection(p, selection_of(set), 3),
+            "candidate 1 has 2 contacts for the hand's 3 fingers");
 
   set = paper_contacts();
   set.contacts[1].p_OC.y() = kCheckNaN;
-  EXPECT_THAT(check_contact_selection(p, selection_of(set)),
+  EXPECT_THAT(check_contact_selection(p, selection_of(set), 3),
               HasSubstr("candidate 1: contact 2 point (-0.0137, nan, 0.028) m is not finite"));
 
   set = paper_contacts();
   set.contacts[2].n_hat_O = V3(0, -1.00001, 0);  // 1e-5 off: ten times the tolerance
-  EXPECT_THAT(check_contact_selection(p, selection_of(set)),
+  EXPECT_THAT(check_contact_selection(p, selection_of(set), 3),
               HasSubstr("contact 3 normal has length 1.00001, not 1"));
 
   // Contact 2 lies on the edge x = -13.7 mm; 5 mm further out is off the object (1 mm allowed).
   set = paper_contacts();
   set.contacts[1].p_OC.x() -= 0.005;
-  EXPECT_THAT(check_contact_selection(p, selection_of(set)),
+  EXPECT_THAT(check_contact_selection(p, selection_of(set), 3),
               HasSubstr("candidate 1: contact 2 at (-18.7, -1.3, 28.0) mm is 5.00 mm off"));
 
   set = paper_contacts();
   set.contacts[1].n_hat_O = V3(-1, 0, 0);  // pointing out of the object
-  EXPECT_THAT(check_contact_selection(p, selection_of(set)),
+  EXPECT_THAT(check_contact_selection(p, selection_of(set), 3),
               HasSubstr("180 deg from the surface's"));
 
   set = paper_contacts();
   set.labels = {"a", "b"};
-  EXPECT_THAT(check_contact_selection(p, selection_of(set)),
+  EXPECT_THAT(check_contact_selection(p, selection_of(set), 3),
               HasSubstr("has 2 labels for 3 contacts"));
 
+  // Without a hand any count will do, the same in every candidate.
+  set = paper_contacts();
+  set.contacts.pop_back();
+  EXPECT_EQ(check_contact_selection(p, selection_of(set), 0), "");
+  ContactSelection mixed = selection_of(set);
+  mixed.candidates.push_back(paper_contacts());
+  EXPECT_EQ(check_contact_selection(p, mixed, 0), "candidate 2 has 3 contacts, candidate 1 has 2");
+
   // A later candidate is checked too.
+  set = paper_contacts();
+  set.labels = {"a", "b"};
   ContactSelection two = selection_of(paper_contacts());
   two.candidates.push_back(set);
-  EXPECT_THAT(check_contact_selection(p, two), HasSubstr("candidate 2 has 2 labels"));
+  EXPECT_THAT(check_contact_selection(p, two, 3), HasSubstr("candidate 2 has 2 labels"));
 }
 
 TEST(ResultChecksForces, TheExactMaxPsiPlanPasses) {

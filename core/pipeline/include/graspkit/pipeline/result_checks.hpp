@@ -36,10 +36,13 @@ inline constexpr double kFingertipTolerance_m = 1e-6;
 // "forces plugin 'bad_forces' (libfixture_x.so): " + condition.
 std::string plugin_violation(const StageInfo& stage, const std::string& condition);
 
-// Every candidate: one contact per finger, finite points, unit normals, labels empty or one per
+// Every candidate: contacts, as many as the hand has fingers (`hand_fingers`; without a hand,
+// 0, as many as the first candidate has), finite points, unit normals, labels empty or one per
 // contact; on the object: spatial problems through check_spatial_contacts (the mesh or the
-// prism), planar ones against the cross-section prism (check_prism_contacts).
-std::string check_contact_selection(const GraspProblem& problem, const ContactSelection& selection);
+// prism), planar ones against the cross-section prism
+// (check_prism_contacts) when it has a polygon.
+std::string check_contact_selection(const GraspProblem& problem, const ContactSelection& selection,
+                                    std::size_t hand_fingers);
 
 // One entry per contact in normal_n, tangential_n, force_O_n (and, for spatial problems,
 // tangential_2d_n, tangent_frame_O, torsion_nm); finite values; 0 <= n_i <= f_max; the friction
