@@ -24,6 +24,8 @@ set(GRASPKIT_CORE_SOURCES
   pipeline/src/pipeline.cpp
   pipeline/src/contact_ranking.cpp
   pipeline/src/palm_placement.cpp
+  pipeline/src/spatial_palm_search.cpp
+  pipeline/src/spatial_palm_plan.cpp
   pipeline/src/hand_collision.cpp
   pipeline/src/plan_report.cpp
   pipeline/src/spatial_contact_check.cpp

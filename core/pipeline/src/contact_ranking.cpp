@@ -162,6 +162,10 @@ SelectionContext make_selection_context(const GraspProblem& problem,
           fingertip_targets(problem.fingertip, set, normal_n, &dr);
       if (reach->palm_auto && reach->collision) {
         const PalmSearchResult found = guarded(reach->ik_stage, [&] {
+          if (problem.model == GraspModel::kSpatial) {  // any side, any finger assignment
+            return search_spatial_palm_pose(reach->hand, *reach->ik, *reach->collision, targets, dr,
+                                            reach->spatial_palm, reach->budget.get());
+          }
           return search_palm_pose(reach->hand, *reach->ik, *reach->collision, targets, dr,
                                   reach->palm_search);
         });

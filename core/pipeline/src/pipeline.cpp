@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "graspkit/pipeline/contact_ranking.hpp"
+#include "graspkit/pipeline/palm_spatial_plan.hpp"
 #include "graspkit/util/did_you_mean.hpp"
 #include "graspkit/host/param_binding.hpp"
 #include "graspkit/host/plugin_error.hpp"
@@ -74,6 +75,52 @@ constexpr ParamDecl kHandKeys[] = {
      .min = 1e-4,
      .max = 1.0,
      .doc = "palm_pose auto: height grid step"},
+    {.name = "search_directions",
+     .type = ParamType::kInt,
+     .default_yaml = "48",
+     .min = 1,
+     .max = 10000,
+     .doc = "palm_pose auto, spatial: approach directions (Fibonacci points on the sphere)"},
+    {.name = "search_rolls",
+     .type = ParamType::kInt,
+     .default_yaml = "12",
+     .min = 1,
+     .max = 3600,
+     .doc = "palm_pose auto, spatial: palm roll steps about the approach over [0, 2 pi)"},
+    {.name = "search_standoff",
+     .type = ParamType::kVector,
+     .default_yaml = "[0.0, 0.15]",
+     .unit = "m",
+     .doc = "palm_pose auto, spatial: [least, most] palm origin to the targets' centroid along "
+            "the approach"},
+    {.name = "search_standoff_step",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.01",
+     .unit = "m",
+     .min = 1e-4,
+     .max = 1.0,
+     .doc = "palm_pose auto, spatial: stand-off step of the coarse pass"},
+    {.name = "search_refinements",
+     .type = ParamType::kInt,
+     .default_yaml = "2",
+     .min = 0,
+     .max = 10,
+     .doc = "palm_pose auto, spatial: fine passes around the best pose, each halving the steps"},
+    {.name = "search_joint_margin",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.02",
+     .unit = "rad",
+     .min = 0.0,
+     .max = 1.0,
+     .doc = "palm_pose auto, spatial: least distance of every joint to its limits"},
+    {.name = "search_time_limit",
+     .type = ParamType::kDouble,
+     .default_yaml = "10",
+     .unit = "s",
+     .min = 0.0,
+     .max = 1e6,
+     .doc = "palm_pose auto, spatial: budget of all palm searches of one plan; the best so far "
+            "when it ends"},
     {.name = "clearance",
      .type = ParamType::kDouble,
      .default_yaml = "0.0005",
@@ -293,6 +340,19 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
       palm_search_.height_min_m = h[0];
       palm_search_.height_max_m = h[1];
       palm_search_.height_step_m = params.get_double("search_height_step");
+      const std::vector<double>& s = params.get_vector("search_standoff");
+      if (s.size() != 2 || !(s[0] <= s[1])) {
+        config.fail(hand["search_standoff"], "hand.search_standoff",
+                    "needs [least, most], least <= most");
+      }
+      spatial_palm_.directions = static_cast<int>(params.get_int("search_directions"));
+      spatial_palm_.rolls = static_cast<int>(params.get_int("search_rolls"));
+      spatial_palm_.standoff_min_m = s[0];
+      spatial_palm_.standoff_max_m = s[1];
+      spatial_palm_.standoff_step_m = params.get_double("search_standoff_step");
+      spatial_palm_.refinements = static_cast<int>(params.get_int("search_refinements"));
+      spatial_palm_.joint_margin_min_rad = params.get_double("search_joint_margin");
+      palm_time_limit_s_ = params.get_double("search_time_limit");
       // The search's reach prefilter must not skip a pose the IK stage accepts: its slack is at
       // least the IK stage's reach_tolerance (kinematics::kReachToleranceParam).
       for (const StageInfo& s : stages_) {
@@ -300,6 +360,7 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
         if (s.stage != "ik" || tolerance == s.params.values().end()) continue;
         if (const double* t = std::get_if<double>(&tolerance->second)) {
           palm_search_.reach_slack_m = std::max(palm_search_.reach_slack_m, *t);
+          spatial_palm_.reach_slack_m = palm_search_.reach_slack_m;
         }
       }
     } else {
@@ -329,6 +390,9 @@ PlanResult Pipeline::plan() const {
     return *std::find_if(stages_.begin(), stages_.end(),
                          [&](const StageInfo& s) { return s.stage == name; });
   };
+  const bool spatial_palm = palm_auto_ && ik_ && problem_.model == GraspModel::kSpatial;
+  const auto palm_budget =
+      spatial_palm ? std::make_shared<PalmSearchBudget>(palm_time_limit_s_) : nullptr;
   {
     StageClock clock(result.timing, "contacts");
     std::shared_ptr<ReachabilityStages> reach;
@@ -344,6 +408,8 @@ PlanResult Pipeline::plan() const {
       reach->palm_search = palm_search_;
       reach->palm_search.yaw_step_rad = std::max(palm_search_.yaw_step_rad, 0.2617993877991494);
       reach->palm_search.height_step_m = std::max(palm_search_.height_step_m, 0.01);
+      reach->spatial_palm = spatial_palm_;
+      reach->budget = palm_budget;
     }
     const SelectionContext context = make_selection_context(problem_, ranking_, reach);
     result.selection =
@@ -375,6 +441,12 @@ PlanResult Pipeline::plan() const {
     result.fingertip_targets_O = fingertip_targets(problem_.fingertip, result.contacts,
                                                    result.forces.normal_n, &result.deformation_m);
   }
+  if (spatial_palm) {  // before the index: the search may put the contacts in finger order
+    StageClock clock(result.timing, "ik");
+    const SpatialPalmStages palm{hand_,           ik_.get(),        stage("ik"),  forces_.get(),
+                                 stage("forces"), collision_.get(), spatial_palm_};
+    if (!place_spatial_palm(problem_, palm, palm_budget.get(), result)) return result;
+  }
   if (index_) {
     StageClock clock(result.timing, "index");
     result.index = guarded(
@@ -384,11 +456,15 @@ PlanResult Pipeline::plan() const {
     result.hand_name = hand_->name;
     result.hand = hand_;
     result.hand_file = hand_file_;
-    result.X_OH = X_OH_;
-    result.palm_rpy = palm_rpy_;
+    if (!spatial_palm) {
+      result.X_OH = X_OH_;
+      result.palm_rpy = palm_rpy_;
+    }
     for (const FingerModel& f : hand_->fingers) result.joints_per_finger.push_back(f.joints.size());
   }
-  if (ik_ && palm_auto_) {
+  if (spatial_palm) {
+    // placed above
+  } else if (ik_ && palm_auto_) {
     StageClock clock(result.timing, "ik");
     result.palm_search = guarded(stage("ik"), [&] {
       return search_palm_pose(hand_, *ik_, *collision_, result.fingertip_targets_O,

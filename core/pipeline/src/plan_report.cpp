@@ -170,6 +170,30 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
                           {"poses", p.poses},
                           {"reachable_poses", p.reachable_poses},
                           {"collision_checked", p.collision_checked}};
+    if (p.spatial) {  // the spatial search (palm_spatial.hpp): what it searched, dropped, chose
+      json& s = doc["palm_search"];
+      s["method"] = "sphere";
+      s["grid"] = {{"directions", p.directions},
+                   {"rolls", p.rolls},
+                   {"standoffs", p.standoffs},
+                   {"finger_assignments", p.permutations}};
+      s["refined_poses"] = p.refined_poses;
+      s["dropped"] = {
+          {"out_of_reach", p.out_of_reach},           {"ik_failed", p.ik_failed},
+          {"joint_margin", p.joint_margin},           {"collision_object", p.collision_object},
+          {"collision_support", p.collision_support}, {"not_chosen", p.not_chosen}};
+      s["time_limited"] = p.time_limited;
+      if (p.found) {
+        s["finger_contact"] = p.finger_contact;
+        s["approach"] = vec3(p.approach_O);
+        s["roll_rad"] = p.roll_rad;
+        s["standoff_m"] = p.standoff_m;
+        s["clearances"] = {{"object_m", p.collision.min_object_clearance_m},
+                           {"closest_link", p.collision.closest_link},
+                           {"support_m", p.collision.min_table_clearance_m},
+                           {"joint_margin_rad", p.joint_margin_rad}};
+      }
+    }
   }
   if (r.collision) {
     const HandCollisionReport& c = *r.collision;
@@ -224,6 +248,38 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
   return doc.dump(2) + "\n";
 }
 
+namespace {
+
+// The spatial palm search in the table: what was searched, dropped and chosen.
+std::string spatial_palm_table(const PalmSearchResult& p) {
+  std::string out = fmt::format(
+      "\npalm search  {} poses ({} directions x {} rolls x {} stand-offs x {} finger "
+      "assignments) + {} refined{}\n",
+      p.poses, p.directions, p.rolls, p.standoffs, p.permutations, p.refined_poses,
+      p.time_limited ? ", ended by the time limit" : "");
+  out += fmt::format(
+      "  dropped    out of reach {}, IK failed {}, joint margin {}, object collision {}, support "
+      "collision {}, not chosen {}\n",
+      p.out_of_reach, p.ik_failed, p.joint_margin, p.collision_object, p.collision_support,
+      p.not_chosen);
+  if (!p.found) return out;
+  std::string fingers;
+  for (std::size_t f = 0; f < p.finger_contact.size(); ++f)
+    fingers +=
+        fmt::format("{}finger {} -> contact {}", f ? ", " : "", f + 1, p.finger_contact[f] + 1);
+  out += fmt::format(
+      "  chosen     approach ({:.3f}, {:.3f}, {:.3f}), roll {:.3f} rad, stand-off {:.1f} mm; {}\n",
+      p.approach_O.x(), p.approach_O.y(), p.approach_O.z(), p.roll_rad, p.standoff_m * 1e3,
+      fingers);
+  out += fmt::format(
+      "  clearance  object {:.2f} mm ({}), support {:.2f} mm, joint margin {:.3f} rad\n",
+      p.collision.min_object_clearance_m * 1e3, p.collision.closest_link,
+      p.collision.min_table_clearance_m * 1e3, p.joint_margin_rad);
+  return out;
+}
+
+}  // namespace
+
 std::string plan_table(const PlanResult& r) {
   std::string out;
   out += fmt::format("feasible     {}\n", r.feasible ? "yes" : "no");
@@ -267,6 +323,7 @@ std::string plan_table(const PlanResult& r) {
       }
     }
   }
+  if (r.palm_search && r.palm_search->spatial) out += spatial_palm_table(*r.palm_search);
   out += selection_table(r.selection);
   out += "\ntiming      ";
   for (const StageTiming& t : r.timing)

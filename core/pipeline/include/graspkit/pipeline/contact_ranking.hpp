@@ -48,6 +48,8 @@ struct ReachabilityStages {
   std::shared_ptr<const HandCollisionChecker> collision;
   bool palm_auto = false;
   PalmSearchOptions palm_search;
+  SpatialPalmOptions spatial_palm;           // spatial problems
+  std::shared_ptr<PalmSearchBudget> budget;  // spatial problems; null: no limit
 };
 
 // Either pointer may be null (then that part of the context is empty). The returned functions

@@ -45,6 +45,21 @@ struct PalmSearchResult {
   std::size_t reachable_poses = 0;     // every target reachable
   std::size_t out_of_reach_poses = 0;  // skipped by the reach prefilter (not in reports)
   std::size_t collision_checked = 0;
+
+  // The spatial search (palm_spatial.hpp) only; the planar grid leaves these as they are.
+  bool spatial = false;
+  std::vector<int> finger_contact;  // per finger, the index of the contact it reaches
+  std::size_t directions = 0, rolls = 0, standoffs = 0, permutations = 0;  // coarse grid
+  std::size_t refined_poses = 0;                                           // fine passes
+  // Per pose, the first test it failed; with not_chosen and the chosen one they add up to
+  // poses + refined_poses.
+  std::size_t out_of_reach = 0, ik_failed = 0, joint_margin = 0, collision_object = 0,
+              collision_support = 0;
+  std::size_t not_chosen = 0;  // passed what was checked, but a pose with more margin won
+  Eigen::Vector3d approach_O = Eigen::Vector3d::Zero();  // H's z axis in O
+  double roll_rad = 0.0;
+  double standoff_m = 0.0;
+  bool time_limited = false;  // the budget ended the search: the result is the best so far
 };
 
 // The smallest distance of any joint to its limits (negative when outside).

@@ -10,6 +10,7 @@
 
 #include "graspkit/config/config.hpp"
 #include "graspkit/pipeline/palm_placement.hpp"
+#include "graspkit/pipeline/palm_spatial.hpp"
 #include "graspkit/host/plugin_loader.hpp"
 #include "graspkit/interfaces.hpp"
 
@@ -86,6 +87,8 @@ class Pipeline {
   Eigen::Vector3d palm_rpy_ = Eigen::Vector3d::Zero();
   bool palm_auto_ = false;
   PalmSearchOptions palm_search_;
+  SpatialPalmOptions spatial_palm_;  // grasp.model: spatial (palm_spatial.hpp)
+  double palm_time_limit_s_ = 10.0;
   std::shared_ptr<const HandCollisionChecker> collision_;
 };
 

@@ -1,0 +1,375 @@
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <numeric>
+
+#include "graspkit/pipeline/palm_spatial.hpp"
+
+namespace graspkit {
+namespace {
+
+// Per finger: its base in H and the farthest its fingertip centre gets from there (see
+// PalmSearchOptions::reach_slack_m), plus the slack.
+struct SpatialFingerReach {
+  Eigen::Vector3d base_H;
+  double max_m;
+};
+
+std::vector<SpatialFingerReach> spatial_finger_reach(const HandModel& hand, double slack_m) {
+  std::vector<SpatialFingerReach> reach;
+  for (const FingerModel& f : hand.fingers) {
+    SpatialFingerReach r{Eigen::Vector3d::Zero(), f.p_LF.norm() + slack_m};
+    for (std::size_t k = 0; k < f.joints.size(); ++k) {
+      const Eigen::Vector3d t = f.joints[k].X_PJ.translation();
+      if (k == 0) {
+        r.base_H = t;
+      } else {
+        r.max_m += t.norm();
+      }
+    }
+    reach.push_back(r);
+  }
+  return reach;
+}
+
+// One pose that passed IK and the joint margin, waiting for its collision check.
+struct SpatialPoseCandidate {
+  Eigen::Isometry3d X_OH;
+  std::size_t permutation;
+  double margin;
+  IkResult ik;
+};
+
+// A pose's collision failure: with the object (any link inside it, a fingertip beyond its
+// planned deformation, another link nearer than the clearance) or else with the support plane.
+bool spatial_hits_object(const HandCollisionReport& report, double clearance_m) {
+  return std::any_of(report.shapes.begin(), report.shapes.end(), [&](const ShapeClearance& s) {
+    return s.object_m < (s.fingertip ? 0.0 : clearance_m);
+  });
+}
+
+// The state of one search: the inputs, the counts, and the best pose so far.
+class SpatialPalmSearch {
+ public:
+  SpatialPalmSearch(const std::shared_ptr<const HandModel>& hand, IkSolver& ik,
+                    const HandCollisionChecker& collision, const std::vector<Eigen::Vector3d>& t,
+                    const std::vector<double>& dr, const SpatialPalmOptions& options,
+                    PalmSearchBudget* budget, PalmSearchResult& result)
+      : hand_(hand),
+        ik_(ik),
+        collision_(collision),
+        targets_(t),
+        dr_(dr),
+        options_(options),
+        budget_(budget),
+        result_(result),
+        reach_(spatial_finger_reach(*hand, options.reach_slack_m)),
+        permutations_(finger_permutations(t.size())) {
+    centroid_ = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& p : t) centroid_ += p;
+    centroid_ /= static_cast<double>(t.size());
+    request_.hand = hand;
+    request_.stop_at_unreachable = true;
+  }
+
+  [[nodiscard]] const Eigen::Vector3d& centroid() const { return centroid_; }
+  [[nodiscard]] std::size_t permutation_count() const { return permutations_.size(); }
+
+  // Reach, IK and margin for every finger assignment at this palm pose (or only `only`).
+  void evaluate(const Eigen::Isometry3d& X_OH, std::vector<SpatialPoseCandidate>& out,
+                std::size_t only = std::numeric_limits<std::size_t>::max()) {
+    const Eigen::Isometry3d X_HO = X_OH.inverse();
+    p_H_.clear();
+    for (const Eigen::Vector3d& p : targets_) p_H_.push_back(X_HO * p);
+    for (std::size_t k = 0; k < permutations_.size(); ++k) {
+      if (only != std::numeric_limits<std::size_t>::max() && k != only) continue;
+      ++evaluated_;
+      if ((evaluated_ & 63u) == 0 && budget_) {
+        budget_->note(64);
+        if (budget_->expired()) out_of_time_ = true;
+      }
+      const std::vector<int>& perm = permutations_[k];
+      bool reachable = true;
+      for (std::size_t f = 0; f < reach_.size() && reachable; ++f) {
+        reachable =
+            (p_H_[static_cast<std::size_t>(perm[f])] - reach_[f].base_H).norm() <= reach_[f].max_m;
+      }
+      if (!reachable) {
+        ++result_.out_of_reach;
+        continue;
+      }
+      request_.p_HF_targets.clear();
+      for (std::size_t f = 0; f < reach_.size(); ++f)
+        request_.p_HF_targets.push_back(p_H_[static_cast<std::size_t>(perm[f])]);
+      IkResult solved = ik_.solve(request_);
+      if (solved.status != StageStatus::kOk) {
+        ++result_.ik_failed;
+        continue;
+      }
+      const double margin = joint_limit_margin(*hand_, solved.q_rad);
+      if (margin < options_.joint_margin_min_rad) {
+        ++result_.joint_margin;
+        continue;
+      }
+      ++result_.reachable_poses;
+      out.push_back({X_OH, k, margin, std::move(solved)});
+    }
+  }
+
+  // Collision checks in order of decreasing margin; the first free one with a margin above
+  // `better_than` is chosen. The rest of the list is counted as not checked.
+  bool choose(std::vector<SpatialPoseCandidate>& list, double better_than) {
+    std::stable_sort(list.begin(), list.end(),
+                     [](const SpatialPoseCandidate& a, const SpatialPoseCandidate& b) {
+                       return a.margin > b.margin;
+                     });
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      SpatialPoseCandidate& c = list[i];
+      if (c.margin <= better_than) {
+        result_.not_chosen += list.size() - i;
+        return false;
+      }
+      const std::vector<int>& perm = permutations_[c.permutation];
+      std::vector<double> dr_finger;
+      for (int contact : perm) {
+        const auto j = static_cast<std::size_t>(contact);
+        dr_finger.push_back(j < dr_.size() ? dr_[j] : 0.0);
+      }
+      HandCollisionReport report = collision_.check(c.X_OH, c.ik.q_rad, dr_finger);
+      ++result_.collision_checked;
+      if (!report.collision_free) {
+        if (spatial_hits_object(report, collision_.options().clearance_m)) {
+          ++result_.collision_object;
+        } else {
+          ++result_.collision_support;
+        }
+        if (first_collision_.empty()) first_collision_ = report.reason;
+        continue;
+      }
+      result_.not_chosen += list.size() - i - 1;
+      if (result_.found) ++result_.not_chosen;  // the pose this one replaces
+      result_.found = true;
+      result_.X_OH = c.X_OH;
+      result_.ik = std::move(c.ik);
+      result_.collision = std::move(report);
+      result_.joint_margin_rad = c.margin;
+      result_.finger_contact = perm;
+      permutation_ = c.permutation;
+      return true;
+    }
+    return false;
+  }
+
+  [[nodiscard]] bool out_of_time() const { return out_of_time_; }
+  [[nodiscard]] std::size_t evaluated() const { return evaluated_; }
+  [[nodiscard]] std::size_t chosen_permutation() const { return permutation_; }
+  [[nodiscard]] const std::string& first_collision() const { return first_collision_; }
+
+ private:
+  std::shared_ptr<const HandModel> hand_;
+  IkSolver& ik_;
+  const HandCollisionChecker& collision_;
+  const std::vector<Eigen::Vector3d>& targets_;
+  const std::vector<double>& dr_;
+  const SpatialPalmOptions& options_;
+  PalmSearchBudget* budget_;
+  PalmSearchResult& result_;
+  std::vector<SpatialFingerReach> reach_;
+  std::vector<std::vector<int>> permutations_;
+  Eigen::Vector3d centroid_;
+  IkRequest request_;
+  std::vector<Eigen::Vector3d> p_H_;
+  std::size_t evaluated_ = 0;
+  bool out_of_time_ = false;
+  std::size_t permutation_ = 0;
+  std::string first_collision_;
+};
+
+std::string spatial_drop_summary(const PalmSearchResult& r, double margin_min_rad) {
+  return fmt::format(
+      "{} out of reach, {} IK failed, {} joint margin < {:.3g} rad, {} collide with the object, "
+      "{} collide with the support plane, {} passed but not chosen",
+      r.out_of_reach, r.ik_failed, r.joint_margin, margin_min_rad, r.collision_object,
+      r.collision_support, r.not_chosen);
+}
+
+}  // namespace
+
+PalmSearchBudget::PalmSearchBudget(double time_limit_s, bool progress)
+    : time_limit_s_(time_limit_s),
+      progress_(progress),
+      start_(Clock::now()),
+      deadline_(start_ + std::chrono::duration_cast<Clock::duration>(
+                             std::chrono::duration<double>(std::min(time_limit_s, 1e6)))),
+      last_print_(start_) {}
+
+bool PalmSearchBudget::expired() const { return Clock::now() >= deadline_; }
+
+void PalmSearchBudget::note(std::size_t poses) {
+  if (poses == 0) ++candidates_;
+  poses_ += poses;
+  if (!progress_) return;
+  const Clock::time_point now = Clock::now();
+  if (now - last_print_ < std::chrono::seconds(1)) return;
+  last_print_ = now;
+  std::fprintf(stderr, "graspkit: palm search: %zu candidate tuples, %zu poses, %.1f s of %.3g s\n",
+               candidates_, poses_, std::chrono::duration<double>(now - start_).count(),
+               time_limit_s_);
+}
+
+Eigen::Isometry3d approach_pose(const Eigen::Vector3d& approach_O, double roll_rad,
+                                const Eigen::Vector3d& origin_O) {
+  const Eigen::Vector3d z = approach_O.normalized();
+  // Reference x: e_x projected off the approach (palm-down with roll = yaw gives palm_down_pose),
+  // e_y when the approach is within ~8 deg of +-x.
+  const Eigen::Vector3d e =
+      std::abs(z.x()) < 0.99 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d x = (e - e.dot(z) * z).normalized();
+  Eigen::Matrix3d R0;
+  R0.col(0) = x;
+  R0.col(1) = z.cross(x);
+  R0.col(2) = z;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = R0 * Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = origin_O;
+  return X;
+}
+
+std::vector<Eigen::Vector3d> fibonacci_directions(int n) {
+  std::vector<Eigen::Vector3d> d;
+  if (n <= 1) return {-Eigen::Vector3d::UnitZ()};
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = -1.0 + (2.0 * i + 1.0) / n;  // from near -z (palm-down) up
+    const double rho = std::sqrt(std::max(0.0, 1 - z * z));
+    d.emplace_back(rho * std::cos(golden * i), rho * std::sin(golden * i), z);
+  }
+  return d;
+}
+
+std::vector<std::vector<int>> finger_permutations(std::size_t k) {
+  std::vector<int> p(k);
+  std::iota(p.begin(), p.end(), 0);
+  std::vector<std::vector<int>> all;
+  do {
+    all.push_back(p);
+  } while (std::next_permutation(p.begin(), p.end()));
+  return all;
+}
+
+PalmSearchResult search_spatial_palm_pose(const std::shared_ptr<const HandModel>& hand,
+                                          IkSolver& ik, const HandCollisionChecker& collision,
+                                          const std::vector<Eigen::Vector3d>& targets_O,
+                                          const std::vector<double>& tip_deformation_m,
+                                          const SpatialPalmOptions& options,
+                                          PalmSearchBudget* budget) {
+  PalmSearchResult result;
+  result.spatial = true;
+  if (targets_O.empty() || targets_O.size() != hand->fingers.size()) {
+    result.reason = fmt::format("{} fingertip targets for a hand with {} fingers", targets_O.size(),
+                                hand->fingers.size());
+    return result;
+  }
+  if (budget) budget->note(0);
+  SpatialPalmSearch search(hand, ik, collision, targets_O, tip_deformation_m, options, budget,
+                           result);
+  const std::vector<Eigen::Vector3d> directions = fibonacci_directions(options.directions);
+  const int rolls = std::max(1, options.rolls);
+  const int standoffs = std::max(
+      1, static_cast<int>(std::floor(
+             (options.standoff_max_m - options.standoff_min_m) / options.standoff_step_m + 1e-9)) +
+             1);
+  result.directions = directions.size();
+  result.rolls = static_cast<std::size_t>(rolls);
+  result.standoffs = static_cast<std::size_t>(standoffs);
+  result.permutations = search.permutation_count();
+
+  // Coarse pass: the whole grid.
+  std::vector<SpatialPoseCandidate> coarse;
+  for (const Eigen::Vector3d& a : directions) {
+    for (int ir = 0; ir < rolls && !search.out_of_time(); ++ir) {
+      const double roll = 2 * std::numbers::pi * ir / rolls;
+      for (int is = 0; is < standoffs; ++is) {
+        const double s = options.standoff_min_m + is * options.standoff_step_m;
+        search.evaluate(approach_pose(a, roll, search.centroid() - s * a), coarse);
+      }
+    }
+  }
+  result.poses = search.evaluated();  // the whole grid unless the budget ended it
+  search.choose(coarse, -std::numeric_limits<double>::infinity());
+
+  // Fine passes around the best pose, with its finger assignment: rotations about H's x, y
+  // (tilting the approach) and z (roll) by -h, 0, +h and stand-offs by -h_s, 0, +h_s.
+  double h_angle = std::sqrt(4 * std::numbers::pi / static_cast<double>(directions.size())) / 2;
+  double h_roll = std::numbers::pi / rolls;
+  double h_standoff = options.standoff_step_m / 2;
+  for (int level = 0; level < options.refinements && result.found && !search.out_of_time();
+       ++level) {
+    const Eigen::Isometry3d best = result.X_OH;
+    const Eigen::Vector3d a = best.linear().col(2);
+    const double s0 = (search.centroid() - best.translation()).dot(a);
+    std::vector<SpatialPoseCandidate> fine;
+    for (int i = -1; i <= 1; ++i) {
+      for (int j = -1; j <= 1; ++j) {
+        for (int r = -1; r <= 1; ++r) {
+          for (int t = -1; t <= 1; ++t) {
+            if (i == 0 && j == 0 && r == 0 && t == 0) continue;
+            Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+            X.linear() = best.linear() * (Eigen::AngleAxisd(i * h_angle, Eigen::Vector3d::UnitX()) *
+                                          Eigen::AngleAxisd(j * h_angle, Eigen::Vector3d::UnitY()) *
+                                          Eigen::AngleAxisd(r * h_roll, Eigen::Vector3d::UnitZ()))
+                                             .toRotationMatrix();
+            const double s = s0 + t * h_standoff;
+            X.translation() = search.centroid() - s * X.linear().col(2);
+            search.evaluate(X, fine, search.chosen_permutation());
+          }
+        }
+      }
+    }
+    search.choose(fine, result.joint_margin_rad);
+    h_angle /= 2;
+    h_roll /= 2;
+    h_standoff /= 2;
+  }
+  result.time_limited = search.out_of_time();
+  result.refined_poses = search.evaluated() - result.poses;
+
+  const std::string searched = fmt::format(
+      "{} poses ({} directions x {} rolls x {} stand-offs {:.3g}..{:.3g} m x {} finger "
+      "assignments) and {} refined",
+      result.poses, result.directions, result.rolls, result.standoffs, options.standoff_min_m,
+      options.standoff_max_m, result.permutations, result.refined_poses);
+  const std::string budget_note =
+      result.time_limited
+          ? fmt::format("; the palm search's time limit ({:.3g} s) ended the search",
+                        budget ? budget->time_limit_s() : 0.0)
+          : "";
+  if (!result.found) {
+    result.reason =
+        fmt::format("no palm pose reaches every contact without collision: {}: {}{}", searched,
+                    spatial_drop_summary(result, options.joint_margin_min_rad), budget_note);
+    if (!search.first_collision().empty())
+      result.reason += fmt::format(" (first collision: {})", search.first_collision());
+    return result;
+  }
+  if (result.time_limited) {
+    result.reason = "best pose so far" + budget_note;
+  }
+  const Eigen::Matrix3d R = result.X_OH.linear();
+  result.approach_O = R.col(2);
+  result.standoff_m = (search.centroid() - result.X_OH.translation()).dot(result.approach_O);
+  const Eigen::Matrix3d R0 =
+      approach_pose(result.approach_O, 0.0, Eigen::Vector3d::Zero()).linear();
+  const Eigen::Matrix3d Rz = R0.transpose() * R;
+  result.roll_rad = std::atan2(Rz(1, 0), Rz(0, 0));
+  // rpy with R = Rz(yaw) Ry(pitch) Rx(roll), as hand.palm_rpy.
+  const Eigen::Vector3d ypr = R.eulerAngles(2, 1, 0);
+  result.rpy = {ypr[2], ypr[1], ypr[0]};
+  return result;
+}
+
+}  // namespace graspkit
