@@ -70,3 +70,16 @@ target_compile_definitions(bench_surface_selection PRIVATE
 target_link_libraries(bench_surface_selection PRIVATE graspkit::core benchmark::benchmark graspkit_warnings)
 add_test(NAME bench.surface_selection_smoke COMMAND bench_surface_selection --benchmark_min_time=0.001
          --benchmark_filter=-BM_SelectOnSurface|BM_TupleTests)
+
+# The spatial palm search (docs/spatial.md, "Reaching"): the whole plan of
+# configs/spatial_auto.yaml on the box and the mustard bottle, and the palm search alone against
+# palm-down only. The smoke run takes the search alone on the box (~1 s).
+add_executable(bench_spatial_palm bench_spatial_palm.cpp)
+target_compile_definitions(bench_spatial_palm PRIVATE
+  GRASPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GRASPKIT_OBJECTS_DIR="${PROJECT_SOURCE_DIR}/../shared/objects")
+target_link_libraries(bench_spatial_palm PRIVATE graspkit::core benchmark::benchmark graspkit_warnings)
+add_dependencies(bench_spatial_palm graspkit_ik_analytic graspkit_surface_sampler graspkit_min_force
+                 graspkit_ferrari_canny graspkit_spatial_max_psi graspkit_spatial_margin)
+add_test(NAME bench.spatial_palm_smoke COMMAND bench_spatial_palm --benchmark_min_time=0.001
+         --benchmark_filter=BM_SpatialPalmSearch/1)

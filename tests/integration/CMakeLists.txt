@@ -58,6 +58,9 @@ graspkit_cli_test(plan_pentagon_auto_json 0 "\"dropped\": \\{"
                   plan ${PROJECT_SOURCE_DIR}/configs/pentagon_auto.yaml --json)
 graspkit_cli_test(plan_rounded_box_auto 0 "feasible +yes"
                   plan ${PROJECT_SOURCE_DIR}/configs/rounded_box_auto.yaml)
+# Issue 19, reaching: contacts on the box's surface, the palm searched from any side.
+graspkit_cli_test(plan_spatial_auto 0 "clearance +object [0-9.]+ mm \\([a-z0-9_]+\\), support [0-9.]+ mm, joint margin"
+                  plan ${PROJECT_SOURCE_DIR}/configs/spatial_auto.yaml)
 
 # graspkit run: plan + IK + the simulator (issue 7). Files go to the build tree.
 set(run_out "${CMAKE_CURRENT_BINARY_DIR}/run")

@@ -409,6 +409,7 @@ PlanResult Pipeline::plan() const {
       reach->palm_search.yaw_step_rad = std::max(palm_search_.yaw_step_rad, 0.2617993877991494);
       reach->palm_search.height_step_m = std::max(palm_search_.height_step_m, 0.01);
       reach->spatial_palm = spatial_palm_;
+      reach->spatial_palm.stop_at_first = true;  // is the tuple reachable; the pose comes later
       reach->budget = palm_budget;
     }
     const SelectionContext context = make_selection_context(problem_, ranking_, reach);

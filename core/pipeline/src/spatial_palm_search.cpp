@@ -68,7 +68,12 @@ class SpatialPalmSearch {
         budget_(budget),
         result_(result),
         reach_(spatial_finger_reach(*hand, options.reach_slack_m)),
-        permutations_(finger_permutations(t.size())) {
+        permutations_(options.all_assignments ? finger_permutations(t.size())
+                                              : finger_permutations(0)) {
+    if (!options.all_assignments) {
+      permutations_.front().resize(t.size());
+      std::iota(permutations_.front().begin(), permutations_.front().end(), 0);
+    }
     centroid_ = Eigen::Vector3d::Zero();
     for (const Eigen::Vector3d& p : t) centroid_ += p;
     centroid_ /= static_cast<double>(t.size());
@@ -82,6 +87,15 @@ class SpatialPalmSearch {
   // Reach, IK and margin for every finger assignment at this palm pose (or only `only`).
   void evaluate(const Eigen::Isometry3d& X_OH, std::vector<SpatialPoseCandidate>& out,
                 std::size_t only = std::numeric_limits<std::size_t>::max()) {
+    // The palm origin (a point of the palm's face) under the table: every assignment collides
+    // with the support, known without IK or FCL.
+    if (collision_.options().support_plane && X_OH.translation().z() < 0.0) {
+      const std::size_t n =
+          only == std::numeric_limits<std::size_t>::max() ? permutations_.size() : 1;
+      evaluated_ += n;
+      result_.collision_support += n;
+      return;
+    }
     const Eigen::Isometry3d X_HO = X_OH.inverse();
     p_H_.clear();
     for (const Eigen::Vector3d& p : targets_) p_H_.push_back(X_HO * p);
@@ -290,6 +304,7 @@ PalmSearchResult search_spatial_palm_pose(const std::shared_ptr<const HandModel>
 
   // Coarse pass: the whole grid.
   std::vector<SpatialPoseCandidate> coarse;
+  constexpr double kAnyMargin = -std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& a : directions) {
     for (int ir = 0; ir < rolls && !search.out_of_time(); ++ir) {
       const double roll = 2 * std::numbers::pi * ir / rolls;
@@ -298,16 +313,23 @@ PalmSearchResult search_spatial_palm_pose(const std::shared_ptr<const HandModel>
         search.evaluate(approach_pose(a, roll, search.centroid() - s * a), coarse);
       }
     }
+    // Reachability only: the first direction with a collision-free pose ends the search (its
+    // best-margin pose is the answer; every pose on the list was checked or counted).
+    if (options.stop_at_first && !coarse.empty()) {
+      if (search.choose(coarse, kAnyMargin)) break;
+      coarse.clear();
+    }
   }
-  result.poses = search.evaluated();  // the whole grid unless the budget ended it
-  search.choose(coarse, -std::numeric_limits<double>::infinity());
+  result.poses = search.evaluated();  // the whole grid unless stopped early or out of time
+  if (!result.found) search.choose(coarse, kAnyMargin);
 
   // Fine passes around the best pose, with its finger assignment: rotations about H's x, y
   // (tilting the approach) and z (roll) by -h, 0, +h and stand-offs by -h_s, 0, +h_s.
   double h_angle = std::sqrt(4 * std::numbers::pi / static_cast<double>(directions.size())) / 2;
   double h_roll = std::numbers::pi / rolls;
   double h_standoff = options.standoff_step_m / 2;
-  for (int level = 0; level < options.refinements && result.found && !search.out_of_time();
+  for (int level = 0; level < (options.stop_at_first ? 0 : options.refinements) && result.found &&
+                      !search.out_of_time();
        ++level) {
     const Eigen::Isometry3d best = result.X_OH;
     const Eigen::Vector3d a = best.linear().col(2);

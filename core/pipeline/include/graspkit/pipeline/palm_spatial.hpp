@@ -7,12 +7,13 @@
 // are identical, so all 3! = 6 are tried).
 //
 // Per pose, cheapest test first, each pose counted under the first test it fails:
+//   support       the palm origin below the support plane (no IK, no FCL);
 //   out of reach  a target farther from its finger's base than the finger reaches (no IK);
 //   IK failed     the IK stage finds no joint values for some finger;
 //   joint margin  some joint closer than `joint_margin_min_rad` to a limit;
 //   collision     (FCL, HandCollisionChecker) a link in the object, or below the support plane.
 // Poses passing IK and the margin are checked for collision in order of decreasing margin; the
-// first collision-free one is the coarse answer, the rest are counted as not checked. The fine
+// first collision-free one is the coarse answer, the rest are counted as not chosen. The fine
 // passes search around it (half the angular and stand-off steps, twice) and keep a pose only
 // when its margin is larger and it is collision-free.
 #include <Eigen/Geometry>
@@ -37,6 +38,12 @@ struct SpatialPalmOptions {
   int refinements = 2;                 // fine passes, each halving the steps
   double joint_margin_min_rad = 0.02;  // poses with a joint closer to a limit are dropped
   double reach_slack_m = 1e-3;         // as PalmSearchOptions::reach_slack_m
+  // Reachability only (the selector's check of a candidate): stop after the first approach
+  // direction with a collision-free pose, no fine passes. The final search leaves it false.
+  bool stop_at_first = false;
+  // false: contact i goes to finger i only (the selector's order), the search without the
+  // assignment, as a baseline.
+  bool all_assignments = true;
 };
 
 // The palm-search budget shared by every search of one plan (the candidates the selector checks

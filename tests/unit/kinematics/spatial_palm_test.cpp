@@ -1,0 +1,254 @@
+// The spatial palm search (palm_spatial.hpp): approach directions over the sphere, roll,
+// stand-off and the finger-to-contact assignment, with the reasons poses are dropped; and
+// configs/spatial_auto.yaml end to end, on the shipped box and the YCB scans.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "../../support/plugin_defaults.hpp"
+#include "graspkit/geometry/mesh.hpp"
+#include "graspkit/kinematics/forward.hpp"
+#include "graspkit/pipeline/palm_spatial.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
+
+namespace graspkit {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::filesystem::path kSpatialPalmRepo = KINEMATICS_REPO_DIR;
+
+const kinematics::HandLoadResult& spatial_palm_hand() {
+  static const auto loaded =
+      kinematics::load_hand(kSpatialPalmRepo / "configs" / "hands" / "reference_hand.yaml");
+  return loaded;
+}
+
+std::shared_ptr<IkSolver> spatial_palm_ik() {
+  static const PluginLoader loader{LoaderOptions{}};
+  return test::make_plugin<IkSolver>(loader, "analytic");
+}
+
+// A square prism (side 2 * half, z from 0 to height) centred on x = y = 0.
+geometry::TriangleMesh spatial_palm_box(double half, double height) {
+  const std::vector<Eigen::Vector2d> square = {
+      {-half, -half}, {half, -half}, {half, half}, {-half, half}};
+  return geometry::prism_mesh(square, height);
+}
+
+// Every searched pose is counted once: under the first test it failed, as not chosen, or chosen.
+std::size_t spatial_palm_count_sum(const PalmSearchResult& r) {
+  return r.out_of_reach + r.ik_failed + r.joint_margin + r.collision_object + r.collision_support +
+         r.not_chosen + (r.found ? 1 : 0);
+}
+
+// The fingertip centres of the hand at palm pose X_OH and the same posture q on every finger.
+std::vector<Eigen::Vector3d> spatial_palm_tips(const Eigen::Isometry3d& X_OH,
+                                               const std::vector<double>& q) {
+  std::vector<Eigen::Vector3d> tips;
+  for (const FingerModel& f : spatial_palm_hand().hand.fingers)
+    tips.push_back(X_OH * kinematics::fingertip_position(f, q));
+  return tips;
+}
+
+// Contacts at mid-height of a 40 mm square column 300 mm tall, on three of its sides: from above
+// the fingers (~130 mm) cannot get down to 150 mm below the top, so palm-down fails and the
+// search finds the grasp from the side.
+TEST(SpatialPalm, ContactsOnlyReachableFromTheSideAreFoundFromTheSide) {
+  const auto hand = std::make_shared<const HandModel>(spatial_palm_hand().hand);
+  const HandCollisionChecker checker(spatial_palm_hand(), spatial_palm_box(0.02, 0.30));
+  const double r = 0.012, dr = 0.003, z = 0.15;
+  // p_ri = p_i - (r - dr) n_i with n_i into the column.
+  const std::vector<Eigen::Vector3d> targets = {
+      {0.02 + r - dr, 0.005, z}, {-0.02 - (r - dr), 0.005, z}, {0.0, 0.02 + r - dr, z}};
+  const std::vector<double> deformation = {dr, dr, dr};
+  const auto ik = spatial_palm_ik();
+
+  SpatialPalmOptions down;  // palm-down only: one direction
+  down.directions = 1;
+  down.rolls = 24;
+  const PalmSearchResult from_above =
+      search_spatial_palm_pose(hand, *ik, checker, targets, deformation, down);
+  EXPECT_FALSE(from_above.found);
+  EXPECT_THAT(from_above.reason, HasSubstr("no palm pose reaches every contact"));
+
+  const PalmSearchResult any = search_spatial_palm_pose(hand, *ik, checker, targets, deformation);
+  ASSERT_TRUE(any.found) << any.reason;
+  EXPECT_LT(std::abs(any.approach_O.z()), 0.5) << "approach " << any.approach_O.transpose();
+  EXPECT_TRUE(any.collision.collision_free);
+  EXPECT_GE(any.joint_margin_rad, SpatialPalmOptions{}.joint_margin_min_rad);
+  EXPECT_EQ(spatial_palm_count_sum(any), any.poses + any.refined_poses);
+  EXPECT_EQ(any.poses, 48u * 12u * 16u * 6u);
+  // Independent of the search: forward kinematics at the chosen pose lands on the targets.
+  const HandModel& h = *hand;
+  for (std::size_t f = 0; f < 3; ++f) {
+    const auto off = static_cast<std::ptrdiff_t>(kinematics::joint_offset(h, f));
+    const std::vector<double> q(any.ik.q_rad.begin() + off, any.ik.q_rad.begin() + off + 3);
+    const Eigen::Vector3d tip = any.X_OH * kinematics::fingertip_position(h.fingers[f], q);
+    const auto c = static_cast<std::size_t>(any.finger_contact[f]);
+    EXPECT_LT((tip - targets[c]).norm(), 1e-6) << "finger " << f;
+  }
+}
+
+// Fingertips spread out (posture [0, -0.5, 0.3]: ~100 mm from the palm axis) at a fixed palm
+// pose, the contacts listed starting from finger 2's: contact i for finger i makes each finger
+// reach 120 deg round the palm, beyond its reach; the search assigns them back.
+TEST(SpatialPalm, TheFingerAssignmentIsSearched) {
+  const auto hand = std::make_shared<const HandModel>(spatial_palm_hand().hand);
+  // The object far away: only the assignment decides.
+  geometry::TriangleMesh far = spatial_palm_box(0.01, 0.02);
+  for (Eigen::Vector3d& v : far.vertices_m) v += Eigen::Vector3d(1.0, 1.0, 0.0);
+  const HandCollisionChecker checker(spatial_palm_hand(), far);
+  const Eigen::Isometry3d X_OH = palm_down_pose({0, 0, 0.25}, 0.0);
+  const std::vector<Eigen::Vector3d> tips = spatial_palm_tips(X_OH, {0.0, -0.5, 0.3});
+  ASSERT_GT(std::hypot(tips[0].x(), tips[0].y()), 0.08);
+  const std::vector<Eigen::Vector3d> targets = {tips[1], tips[2], tips[0]};
+  const Eigen::Vector3d c = (tips[0] + tips[1] + tips[2]) / 3;
+  SpatialPalmOptions fixed;  // this one pose: palm-down, roll 0, the stand-off it has
+  fixed.directions = 1;
+  fixed.rolls = 1;
+  fixed.standoff_min_m = fixed.standoff_max_m = 0.25 - c.z();
+  fixed.refinements = 0;
+  fixed.all_assignments = false;
+  const auto ik = spatial_palm_ik();
+  const PalmSearchResult identity =
+      search_spatial_palm_pose(hand, *ik, checker, targets, {0.003, 0.003, 0.003}, fixed);
+  EXPECT_FALSE(identity.found);
+  EXPECT_EQ(identity.poses, 1u);
+  EXPECT_EQ(identity.out_of_reach + identity.ik_failed, 1u);
+
+  fixed.all_assignments = true;
+  const PalmSearchResult searched =
+      search_spatial_palm_pose(hand, *ik, checker, targets, {0.003, 0.003, 0.003}, fixed);
+  ASSERT_TRUE(searched.found) << searched.reason;
+  EXPECT_EQ(searched.poses, 6u);
+  EXPECT_EQ(searched.finger_contact, (std::vector<int>{2, 0, 1}));
+  EXPECT_EQ(spatial_palm_count_sum(searched), 6u);
+}
+
+// Fingertip targets 5 mm above the table (palm-down, fixed pose): the fingertips, shrunk by the
+// planned deformation, still reach below z = 0, and the pose is dropped as a support collision.
+TEST(SpatialPalm, APoseThroughTheTableIsDroppedWithThatReason) {
+  const auto hand = std::make_shared<const HandModel>(spatial_palm_hand().hand);
+  geometry::TriangleMesh far = spatial_palm_box(0.01, 0.02);
+  for (Eigen::Vector3d& v : far.vertices_m) v += Eigen::Vector3d(1.0, 1.0, 0.0);
+  const HandCollisionChecker checker(spatial_palm_hand(), far);
+  const std::vector<double> q = {0.0, -0.2, 0.9};
+  const Eigen::Isometry3d at_origin = palm_down_pose({0, 0, 0}, 0.0);
+  const double tip_z = spatial_palm_tips(at_origin, q)[0].z();
+  const double height = 0.005 - tip_z;  // puts the fingertip centres at z = 5 mm
+  const std::vector<Eigen::Vector3d> targets =
+      spatial_palm_tips(palm_down_pose({0, 0, height}, 0.0), q);
+  SpatialPalmOptions fixed;
+  fixed.directions = 1;
+  fixed.rolls = 1;
+  fixed.standoff_min_m = fixed.standoff_max_m = height - targets[0].z();
+  fixed.refinements = 0;
+  fixed.all_assignments = false;
+  const PalmSearchResult r = search_spatial_palm_pose(hand, *spatial_palm_ik(), checker, targets,
+                                                      {0.003, 0.003, 0.003}, fixed);
+  EXPECT_FALSE(r.found);
+  EXPECT_EQ(r.collision_support, 1u);
+  EXPECT_EQ(r.collision_object, 0u);
+  EXPECT_THAT(r.reason, HasSubstr("1 collide with the support plane"));
+  EXPECT_THAT(r.reason, HasSubstr("below the support plane z = 0"));
+}
+
+TEST(SpatialPalm, TheSearchIsDeterministic) {
+  const auto hand = std::make_shared<const HandModel>(spatial_palm_hand().hand);
+  const HandCollisionChecker checker(spatial_palm_hand(), spatial_palm_box(0.02, 0.08));
+  const std::vector<Eigen::Vector3d> targets = {
+      {0.029, 0.0, 0.04}, {-0.029, 0.01, 0.04}, {0.0, -0.029, 0.05}};
+  const auto ik = spatial_palm_ik();
+  const PalmSearchResult a =
+      search_spatial_palm_pose(hand, *ik, checker, targets, {0.003, 0.002, 0.003});
+  const PalmSearchResult b =
+      search_spatial_palm_pose(hand, *ik, checker, targets, {0.003, 0.002, 0.003});
+  ASSERT_TRUE(a.found) << a.reason;
+  EXPECT_TRUE(a.X_OH.matrix() == b.X_OH.matrix());
+  EXPECT_EQ(a.ik.q_rad, b.ik.q_rad);
+  EXPECT_EQ(a.finger_contact, b.finger_contact);
+  EXPECT_EQ(a.ik_failed, b.ik_failed);
+  EXPECT_EQ(a.collision_object, b.collision_object);
+  EXPECT_EQ(a.not_chosen, b.not_chosen);
+}
+
+TEST(SpatialPalm, FibonacciDirectionsAreUnitAndStartPalmDown) {
+  const std::vector<Eigen::Vector3d> d = fibonacci_directions(48);
+  ASSERT_EQ(d.size(), 48u);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& v : d) {
+    EXPECT_NEAR(v.norm(), 1.0, 1e-12);
+    sum += v;
+  }
+  EXPECT_LT(d.front().z(), -0.95);
+  EXPECT_LT(sum.norm() / 48, 0.05);  // spread over the sphere
+  EXPECT_EQ(finger_permutations(3).size(), 6u);
+  // Palm-down with roll = yaw is palm_down_pose.
+  const Eigen::Isometry3d a = approach_pose(-Eigen::Vector3d::UnitZ(), 0.7, {0.01, 0.02, 0.2});
+  EXPECT_LT((a.matrix() - palm_down_pose({0.01, 0.02, 0.2}, 0.7).matrix()).norm(), 1e-12);
+}
+
+PlanResult spatial_auto_plan(const std::vector<std::string>& overrides) {
+  const Config config =
+      Config::load_file(kSpatialPalmRepo / "configs" / "spatial_auto.yaml", overrides);
+  const PluginLoader loader(loader_options(config));
+  return Pipeline(config, loader).plan();
+}
+
+// configs/spatial_auto.yaml: chosen, reached and planned; contact i is for finger i in the plan.
+TEST(SpatialPalm, SpatialAutoConfigPlansEndToEnd) {
+  const PlanResult r = spatial_auto_plan({});
+  ASSERT_TRUE(r.feasible) << r.reason;
+  ASSERT_TRUE(r.palm_search && r.palm_search->spatial && r.palm_search->found);
+  ASSERT_TRUE(r.collision && r.collision->collision_free);
+  EXPECT_GE(r.collision->min_object_clearance_m, 0.0005);
+  EXPECT_GE(r.collision->min_table_clearance_m, 0.0);
+  const HandModel& h = *r.hand;
+  for (std::size_t f = 0; f < 3; ++f) {
+    const auto off = static_cast<std::ptrdiff_t>(kinematics::joint_offset(h, f));
+    const std::vector<double> q(r.ik->q_rad.begin() + off, r.ik->q_rad.begin() + off + 3);
+    const Eigen::Vector3d tip = r.X_OH * kinematics::fingertip_position(h.fingers[f], q);
+    EXPECT_LT((tip - r.fingertip_targets_O[f]).norm(), 1e-6) << "finger " << f;
+  }
+}
+
+// The YCB scans with their masses (issue 19): each either reached without collision or
+// infeasible with a reason; printed for docs/spatial.md.
+TEST(SpatialPalm, YcbScans) {
+  const std::filesystem::path dir = kSpatialPalmRepo.parent_path() / "shared" / "objects";
+  if (!std::filesystem::is_directory(dir))
+    GTEST_SKIP() << "no YCB scans at " << dir << " (../shared/objects)";
+  const std::vector<std::pair<std::string, double>> objects = {{"cracker_box.obj", 0.411},
+                                                               {"mustard_bottle.stl", 0.603},
+                                                               {"mug.obj", 0.118},
+                                                               {"banana.ply", 0.066},
+                                                               {"power_drill.stl", 0.895}};
+  for (const auto& [file, mass] : objects) {
+    const auto start = std::chrono::steady_clock::now();
+    const PlanResult r = spatial_auto_plan(
+        {"object.mesh.file=" + (dir / file).string(), "object.mass=" + std::to_string(mass)});
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (r.feasible) {
+      ASSERT_TRUE(r.collision && r.collision->collision_free) << file;
+      const PalmSearchResult& p = *r.palm_search;
+      std::printf(
+          "%s: reached in %.2f s, approach (%.2f, %.2f, %.2f), object %.2f mm, table "
+          "%.2f mm, joint margin %.3f rad\n",
+          file.c_str(), s, p.approach_O.x(), p.approach_O.y(), p.approach_O.z(),
+          r.collision->min_object_clearance_m * 1e3, r.collision->min_table_clearance_m * 1e3,
+          p.joint_margin_rad);
+    } else {
+      EXPECT_FALSE(r.reason.empty()) << file;
+      std::printf("%s: infeasible in %.2f s: %s\n", file.c_str(), s, r.reason.c_str());
+    }
+  }
+}
+
+}  // namespace
+}  // namespace graspkit
