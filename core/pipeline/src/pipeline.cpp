@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <variant>
 
 #include "graspkit/pipeline/contact_ranking.hpp"
@@ -353,6 +354,9 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
       spatial_palm_.refinements = static_cast<int>(params.get_int("search_refinements"));
       spatial_palm_.joint_margin_min_rad = params.get_double("search_joint_margin");
       palm_time_limit_s_ = params.get_double("search_time_limit");
+      // The final search checks every pose that passes IK and the margin, best margin first
+      // (on the box the 700 best collide); the selector's checks are capped (below).
+      spatial_palm_.max_collision_checks = std::numeric_limits<std::size_t>::max();
       // The search's reach prefilter must not skip a pose the IK stage accepts: its slack is at
       // least the IK stage's reach_tolerance (kinematics::kReachToleranceParam).
       for (const StageInfo& s : stages_) {
@@ -410,6 +414,7 @@ PlanResult Pipeline::plan() const {
       reach->palm_search.height_step_m = std::max(palm_search_.height_step_m, 0.01);
       reach->spatial_palm = spatial_palm_;
       reach->spatial_palm.stop_at_first = true;  // is the tuple reachable; the pose comes later
+      reach->spatial_palm.max_collision_checks = 8;
       reach->budget = palm_budget;
     }
     const SelectionContext context = make_selection_context(problem_, ranking_, reach);
@@ -446,7 +451,9 @@ PlanResult Pipeline::plan() const {
     StageClock clock(result.timing, "ik");
     const SpatialPalmStages palm{hand_,           ik_.get(),        stage("ik"),  forces_.get(),
                                  stage("forces"), collision_.get(), spatial_palm_};
-    if (!place_spatial_palm(problem_, palm, palm_budget.get(), result)) return result;
+    // The final search has a budget of its own, so a long selection leaves it time.
+    PalmSearchBudget final_budget(palm_time_limit_s_);
+    if (!place_spatial_palm(problem_, palm, &final_budget, result)) return result;
   }
   if (index_) {
     StageClock clock(result.timing, "index");

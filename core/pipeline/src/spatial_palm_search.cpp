@@ -143,7 +143,7 @@ class SpatialPalmSearch {
                      });
     for (std::size_t i = 0; i < list.size(); ++i) {
       SpatialPoseCandidate& c = list[i];
-      if (c.margin <= better_than) {
+      if (c.margin <= better_than || i >= options_.max_collision_checks) {
         result_.not_chosen += list.size() - i;
         return false;
       }
@@ -238,7 +238,7 @@ void PalmSearchBudget::note(std::size_t poses) {
 Eigen::Isometry3d approach_pose(const Eigen::Vector3d& approach_O, double roll_rad,
                                 const Eigen::Vector3d& origin_O) {
   const Eigen::Vector3d z = approach_O.normalized();
-  // Reference x: e_x projected off the approach (palm-down with roll = yaw gives palm_down_pose),
+  // Reference x: e_x projected off the approach (palm-down with roll = -yaw gives palm_down_pose),
   // e_y when the approach is within ~8 deg of +-x.
   const Eigen::Vector3d e =
       std::abs(z.x()) < 0.99 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();

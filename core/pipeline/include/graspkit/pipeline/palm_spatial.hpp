@@ -44,6 +44,11 @@ struct SpatialPalmOptions {
   // false: contact i goes to finger i only (the selector's order), the search without the
   // assignment, as a baseline.
   bool all_assignments = true;
+  // FCL checks per batch (the coarse pass, or one direction with stop_at_first; each fine pass):
+  // the poses with the most joint margin are checked, the rest count as not chosen. FCL on a
+  // 16k-triangle scan costs ~1 ms a pose, and a tuple whose best-margin poses all collide is
+  // rarely saved by its worst ones.
+  std::size_t max_collision_checks = 64;
 };
 
 // The palm-search budget shared by every search of one plan (the candidates the selector checks
