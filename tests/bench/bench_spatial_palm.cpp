@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include "../support/plugin_defaults.hpp"
@@ -77,7 +78,8 @@ void BM_SpatialPalmSearch(benchmark::State& state) {
   const gk::HandCollisionChecker checker(loaded, mesh);
   const auto hand = std::make_shared<const gk::HandModel>(loaded.hand);
   const auto ik = gk::test::make_plugin<gk::IkSolver>(setup.loader, "analytic");
-  gk::SpatialPalmOptions options;
+  gk::SpatialPalmOptions options;  // as the pipeline's final search: every FCL check allowed
+  options.max_collision_checks = std::numeric_limits<std::size_t>::max();
   if (state.range(0) == 1) options.directions = 1;
   gk::PalmSearchResult found;
   for (auto _ : state) {

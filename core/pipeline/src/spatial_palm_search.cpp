@@ -143,7 +143,8 @@ class SpatialPalmSearch {
                      });
     for (std::size_t i = 0; i < list.size(); ++i) {
       SpatialPoseCandidate& c = list[i];
-      if (c.margin <= better_than || i >= options_.max_collision_checks) {
+      if (budget_ && budget_->expired()) out_of_time_ = true;  // FCL costs far more than this
+      if (c.margin <= better_than || i >= options_.max_collision_checks || out_of_time_) {
         result_.not_chosen += list.size() - i;
         return false;
       }
@@ -306,6 +307,7 @@ PalmSearchResult search_spatial_palm_pose(const std::shared_ptr<const HandModel>
   std::vector<SpatialPoseCandidate> coarse;
   constexpr double kAnyMargin = -std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& a : directions) {
+    if (search.out_of_time()) break;
     for (int ir = 0; ir < rolls && !search.out_of_time(); ++ir) {
       const double roll = 2 * std::numbers::pi * ir / rolls;
       for (int is = 0; is < standoffs; ++is) {

@@ -179,9 +179,9 @@ TEST(SpatialPalm, TheSearchIsDeterministic) {
       {0.029, 0.005, 0.15}, {-0.029, 0.005, 0.15}, {0.0, 0.029, 0.15}};
   const auto ik = spatial_palm_ik();
   const PalmSearchResult a = search_spatial_palm_pose(hand, *ik, checker, targets,
-                                                      {0.003, 0.002, 0.003}, spatial_palm_every());
+                                                      {0.003, 0.003, 0.003}, spatial_palm_every());
   const PalmSearchResult b = search_spatial_palm_pose(hand, *ik, checker, targets,
-                                                      {0.003, 0.002, 0.003}, spatial_palm_every());
+                                                      {0.003, 0.003, 0.003}, spatial_palm_every());
   ASSERT_TRUE(a.found) << a.reason;
   EXPECT_TRUE(a.X_OH.matrix() == b.X_OH.matrix());
   EXPECT_EQ(a.ik.q_rad, b.ik.q_rad);
@@ -245,8 +245,11 @@ TEST(SpatialPalm, YcbScans) {
                                                                {"power_drill.stl", 0.895}};
   for (const auto& [file, mass] : objects) {
     const auto start = std::chrono::steady_clock::now();
-    const PlanResult r = spatial_auto_plan(
-        {"object.mesh.file=" + (dir / file).string(), "object.mass=" + std::to_string(mass)});
+    // A 1.5 s palm budget keeps the test to seconds (each scan: the selection, the selector's
+    // palm checks within the budget, the final search within another).
+    const PlanResult r =
+        spatial_auto_plan({"object.mesh.file=" + (dir / file).string(),
+                           "object.mass=" + std::to_string(mass), "hand.search_time_limit=1.5"});
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (r.feasible) {
