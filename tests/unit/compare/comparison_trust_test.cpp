@@ -96,9 +96,12 @@ TEST(ComparisonPluginPaths, TheBaseConfigsPluginFoldersServeStagesAndMeasures) {
   validate_comparison(spec, loader);
   const ComparisonResult result = run_comparison(spec, loader);
   ASSERT_EQ(result.done(), 1u);
-  // echo_forces gives every finger its gain.
-  EXPECT_EQ(result.cell(0, 0).normal_n, (std::vector<double>{2.5, 2.5, 2.5}))
-      << result.cell(0, 0).reason;
+  // echo_forces (found only in the base's folder) gives every finger its gain, 2.5 N, which does
+  // not balance the paper's contacts: the host's result check refuses the plan, naming the
+  // plugin and the library it was loaded from.
+  EXPECT_THAT(result.cell(0, 0).reason,
+              ::testing::HasSubstr("forces plugin 'echo_forces' (graspkit_fixture_good.so): the "
+                                   "forces are not in equilibrium"));
 }
 
 TEST(ComparisonPluginPaths, SearchOrderIsEnvironmentComparisonThenItsPipelineConfigs) {
