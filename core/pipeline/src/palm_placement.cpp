@@ -26,6 +26,23 @@ Eigen::Isometry3d palm_down_pose(const Eigen::Vector3d& xyz, double yaw_rad) {
          Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX());
 }
 
+std::vector<FingerReach> finger_reach_spheres(const HandModel& hand, double slack_m) {
+  std::vector<FingerReach> reach;
+  for (const FingerModel& f : hand.fingers) {
+    FingerReach r{Eigen::Vector3d::Zero(), f.p_LF.norm() + slack_m};
+    for (std::size_t k = 0; k < f.joints.size(); ++k) {
+      const Eigen::Vector3d t = f.joints[k].X_PJ.translation();
+      if (k == 0) {
+        r.base_H = t;
+      } else {
+        r.max_m += t.norm();
+      }
+    }
+    reach.push_back(r);
+  }
+  return reach;
+}
+
 PalmSearchResult search_palm_pose(const std::shared_ptr<const HandModel>& hand, IkSolver& ik,
                                   const HandCollisionChecker& collision,
                                   const std::vector<Eigen::Vector3d>& targets_O,
@@ -40,28 +57,11 @@ PalmSearchResult search_palm_pose(const std::shared_ptr<const HandModel>& hand, 
   for (const Eigen::Vector3d& p : targets_O) centroid += p;
   centroid /= static_cast<double>(targets_O.size());
 
-  // The reach prefilter (PalmSearchOptions::reach_slack_m): per finger, its base in H and the
-  // largest distance of its fingertip centre from there, plus the slack. Without one target per
-  // finger there is none (the IK stage reports the mismatch).
-  struct Reach {
-    Eigen::Vector3d base_H;
-    double max_m;
-  };
-  std::vector<Reach> reach;
-  if (targets_O.size() == hand->fingers.size()) {
-    for (const FingerModel& f : hand->fingers) {
-      Reach r{Eigen::Vector3d::Zero(), f.p_LF.norm() + options.reach_slack_m};
-      for (std::size_t k = 0; k < f.joints.size(); ++k) {
-        const Eigen::Vector3d t = f.joints[k].X_PJ.translation();
-        if (k == 0) {
-          r.base_H = t;
-        } else {
-          r.max_m += t.norm();
-        }
-      }
-      reach.push_back(r);
-    }
-  }
+  // The reach prefilter (PalmSearchOptions::reach_slack_m). Without one target per finger there
+  // is none (the IK stage reports the mismatch).
+  const std::vector<FingerReach> reach = targets_O.size() == hand->fingers.size()
+                                             ? finger_reach_spheres(*hand, options.reach_slack_m)
+                                             : std::vector<FingerReach>{};
   const auto out_of_reach = [&reach](const std::vector<Eigen::Vector3d>& p_HF) {
     for (std::size_t i = 0; i < reach.size(); ++i) {
       if ((p_HF[i] - reach[i].base_H).norm() > reach[i].max_m) return true;

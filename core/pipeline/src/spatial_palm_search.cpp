@@ -7,34 +7,11 @@
 #include <numbers>
 #include <numeric>
 
+#include "graspkit/pipeline/palm_placement.hpp"
 #include "graspkit/pipeline/palm_spatial.hpp"
 
 namespace graspkit {
 namespace {
-
-// Per finger: its base in H and the farthest its fingertip centre gets from there (see
-// PalmSearchOptions::reach_slack_m), plus the slack.
-struct SpatialFingerReach {
-  Eigen::Vector3d base_H;
-  double max_m;
-};
-
-std::vector<SpatialFingerReach> spatial_finger_reach(const HandModel& hand, double slack_m) {
-  std::vector<SpatialFingerReach> reach;
-  for (const FingerModel& f : hand.fingers) {
-    SpatialFingerReach r{Eigen::Vector3d::Zero(), f.p_LF.norm() + slack_m};
-    for (std::size_t k = 0; k < f.joints.size(); ++k) {
-      const Eigen::Vector3d t = f.joints[k].X_PJ.translation();
-      if (k == 0) {
-        r.base_H = t;
-      } else {
-        r.max_m += t.norm();
-      }
-    }
-    reach.push_back(r);
-  }
-  return reach;
-}
 
 // One pose that passed IK and the joint margin, waiting for its collision check.
 struct SpatialPoseCandidate {
@@ -67,7 +44,7 @@ class SpatialPalmSearch {
         options_(options),
         budget_(budget),
         result_(result),
-        reach_(spatial_finger_reach(*hand, options.reach_slack_m)),
+        reach_(finger_reach_spheres(*hand, options.reach_slack_m)),
         permutations_(options.all_assignments ? finger_permutations(t.size())
                                               : finger_permutations(0)) {
     if (!options.all_assignments) {
@@ -193,7 +170,7 @@ class SpatialPalmSearch {
   const SpatialPalmOptions& options_;
   PalmSearchBudget* budget_;
   PalmSearchResult& result_;
-  std::vector<SpatialFingerReach> reach_;
+  std::vector<FingerReach> reach_;
   std::vector<std::vector<int>> permutations_;
   Eigen::Vector3d centroid_;
   IkRequest request_;

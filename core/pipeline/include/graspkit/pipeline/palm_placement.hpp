@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "graspkit/pipeline/hand_collision.hpp"
 #include "graspkit/interfaces.hpp"
+#include "graspkit/pipeline/hand_collision.hpp"
 
 namespace graspkit {
 
@@ -66,6 +66,15 @@ struct PalmSearchResult {
 [[nodiscard]] double joint_limit_margin(const HandModel& hand, const std::vector<double>& q_rad);
 
 // X_OH for a palm facing down at (x, y, height) with the given yaw: R = Rz(yaw) Rx(pi).
+// The reach prefilter of both palm searches: per finger, its base in the palm frame H and the
+// farthest its fingertip centre gets from there (the links' lengths plus the fingertip offset),
+// plus `slack_m`. A target outside that sphere needs no IK to be refused.
+struct FingerReach {
+  Eigen::Vector3d base_H = Eigen::Vector3d::Zero();
+  double max_m = 0.0;
+};
+[[nodiscard]] std::vector<FingerReach> finger_reach_spheres(const HandModel& hand, double slack_m);
+
 [[nodiscard]] Eigen::Isometry3d palm_down_pose(const Eigen::Vector3d& xyz, double yaw_rad);
 
 [[nodiscard]] PalmSearchResult search_palm_pose(const std::shared_ptr<const HandModel>& hand,
