@@ -8,7 +8,7 @@
 #
 #   graspkit plan configs/spatial_auto.yaml
 #   # another object: only its mesh and mass (and its pose keys when it is not z-up on the table)
-#   graspkit plan configs/spatial_auto.yaml --set object.mesh.file=/work/shared/objects/mug.obj \
+#   graspkit plan configs/spatial_auto.yaml --set object.mesh.file=../shared/objects/mug.obj \
 #       --set object.mass=0.118
 fingertip: {radius: 0.012, stiffness: 4.2e+5}
 grasp:

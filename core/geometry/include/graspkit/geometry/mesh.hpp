@@ -49,7 +49,8 @@ struct MeshLoadResult {
 // libassimp 5.2.5 on malformed files that no single input reproduced, and a crash, a corrupted
 // heap or a hang there (stopped after 120 s) then fails this load with a message instead of
 // reaching the caller. MeshReader::in_process is for fuzz targets, which need assimp's code
-// paths covered in their own process. The child costs about a millisecond per load.
+// paths covered in their own process. The child adds the fork and the copy back: 1-9 ms a load
+// on the YCB scans, which read in 6-80 ms in-process (measured under load).
 enum class MeshReader { child_process, in_process };
 
 [[nodiscard]] MeshLoadResult load_mesh(
