@@ -2,8 +2,9 @@
 # Installs graspkit into a scratch prefix, builds docs/examples/out_of_tree_plugin against it
 # with find_package(graspkit) (yaml-cpp hidden: a plugin needs Eigen alone), runs the *installed*
 # graspkit with the example plugins found through GRASPKIT_PLUGIN_PATH, then installs them with
-# the documented GRASPKIT_INSTALL_PLUGIN_DIR and runs again without it. Last, a Debug configure
-# must stop with the build-tag advice. Arguments: BUILD_DIR SOURCE_DIR BUILD_TYPE CXX_FLAGS
+# the documented GRASPKIT_INSTALL_PLUGIN_DIR and runs again without it, and compares the example
+# planner with the built-in min_force (the statistics in summary.json checked). Last, a Debug
+# configure must stop with the build-tag advice. Arguments: BUILD_DIR SOURCE_DIR BUILD_TYPE CXX_FLAGS
 set -euo pipefail
 build_dir=$1; source_dir=$2; build_type=$3; cxx_flags=${4:-}
 example="$source_dir/docs/examples/out_of_tree_plugin"
@@ -59,6 +60,25 @@ export GRASPKIT_PLUGIN_PATH=
 test -f "$installed/uniform_forces.so"
 "$graspkit" plugins show uniform_forces | grep -F "$installed/uniform_forces.so"
 plan_checks "$installed"
+
+# Compared against the built-in least-force planner, judged by the example index: the test reads
+# the comparison's statistics. Independent values: uniform_forces presses both fingertips with
+# two_finger.yaml's force, 3 N; min_force's least total force without gravity puts each at its
+# n_min, 0.01 N (min_force's default); epsilon depends on the contacts only, so it is the same.
+"$graspkit" compare "$example/compare.yaml" --output "$work/compare" --quiet --threads 1 \
+  > "$work/compare.log"
+python3 - "$work/compare/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+m = {x["name"]: x for x in s["measures"]}
+weakest, eps = m["weakest"]["summary"], m["epsilon"]["summary"]
+assert m["weakest"]["common_count"] == 2, m["weakest"]
+assert all(s["stats"][v]["planned"] == 2 for v in ("uniform", "min_force")), s["stats"]
+assert weakest["uniform"]["median"] == 3.0, weakest
+assert abs(weakest["min_force"]["median"] - 0.01) < 1e-6, weakest
+assert eps["uniform"]["median"] > 0 and eps["uniform"]["median"] == eps["min_force"]["median"], eps
+print("compare statistics: ok")
+PY
 
 # A Debug plugin against an NDEBUG graspkit (or the reverse) stops at configure time and says
 # what to do, instead of failing the loader's build-tag check later.
