@@ -7,6 +7,7 @@ add_library(graspkit_simulation OBJECT
   src/mass_properties.cpp
   src/rigid_body.cpp
   src/servo.cpp
+  src/mesh_nearest.cpp
   src/contact_geometry.cpp
   src/soft_contact.cpp
   src/grasp_world.cpp
@@ -25,9 +26,11 @@ set_target_properties(graspkit_simulation PROPERTIES
 target_compile_features(graspkit_simulation PUBLIC cxx_std_20)
 target_include_directories(graspkit_simulation PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-# Forward kinematics comes from core/kinematics and the value types from the interfaces.
+# Forward kinematics comes from core/kinematics, the box tree (mesh contacts) and the convex hull
+# (support points) from core/geometry, and the value types from the interfaces.
 target_include_directories(graspkit_simulation PRIVATE
-  $<TARGET_PROPERTY:graspkit_kinematics,INTERFACE_INCLUDE_DIRECTORIES>)
+  $<TARGET_PROPERTY:graspkit_kinematics,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:graspkit_geometry,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(graspkit_simulation PUBLIC Eigen3::Eigen graspkit::interfaces fmt::fmt)
 if(TARGET graspkit_warnings)
   target_link_libraries(graspkit_simulation PRIVATE graspkit_warnings)

@@ -7,30 +7,6 @@
 namespace graspkit::simulation {
 namespace {
 
-// Nearest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
-Eigen::Vector3d nearest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                    const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-    return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-  }
-  const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
-}
-
 SurfaceContact from_distance(double signed_distance, const Eigen::Vector3d& p_OC,
                              const Eigen::Vector3d& n_out, double r) {
   SurfaceContact c;
@@ -114,27 +90,30 @@ SurfaceContact sphere_prism(const PrismShape& prism, const Eigen::Vector3d& p_OS
   return from_distance(-depth, p_OS + depth * n, n, r);
 }
 
+namespace {
+
+// The contact from the surface point nearest the centre: inside or outside by that triangle's
+// face normal.
+SurfaceContact contact_from_nearest(const MeshNearestPoint& m, const Eigen::Vector3d& p_OS,
+                                    double r) {
+  if (m.triangle < 0 || !std::isfinite(m.squared_distance)) return {};
+  const Eigen::Vector3d d = p_OS - m.point;
+  const double dist = std::sqrt(m.squared_distance);
+  const bool inside = d.dot(m.face_normal) < 0;
+  const Eigen::Vector3d n =
+      dist > 1e-15 ? Eigen::Vector3d((inside ? -d : d) / dist) : m.face_normal;
+  return from_distance(inside ? -dist : dist, m.point, n, r);
+}
+
+}  // namespace
+
 SurfaceContact sphere_mesh(const MeshShape& mesh, const Eigen::Vector3d& p_OS, double r) {
-  double best = std::numeric_limits<double>::infinity();
-  Eigen::Vector3d q_best = Eigen::Vector3d::Zero(), face_n = Eigen::Vector3d::UnitZ();
-  for (const auto& t : mesh.triangles) {
-    const Eigen::Vector3d& a = mesh.vertices_O_m[t[0]];
-    const Eigen::Vector3d& b = mesh.vertices_O_m[t[1]];
-    const Eigen::Vector3d& c = mesh.vertices_O_m[t[2]];
-    const Eigen::Vector3d q = nearest_on_triangle(p_OS, a, b, c);
-    const double d2 = (p_OS - q).squaredNorm();
-    if (d2 < best) {
-      best = d2;
-      q_best = q;
-      face_n = (b - a).cross(c - a).normalized();
-    }
-  }
-  if (!std::isfinite(best)) return {};
-  const Eigen::Vector3d d = p_OS - q_best;
-  const double dist = std::sqrt(best);
-  const bool inside = d.dot(face_n) < 0;
-  const Eigen::Vector3d n = dist > 1e-15 ? Eigen::Vector3d((inside ? -d : d) / dist) : face_n;
-  return from_distance(inside ? -dist : dist, q_best, n, r);
+  return contact_from_nearest(mesh_nearest_brute_force(mesh, p_OS), p_OS, r);
+}
+
+SurfaceContact sphere_mesh(const MeshNearest& tree, const Eigen::Vector3d& p_OS, double r,
+                           std::int32_t* hint) {
+  return contact_from_nearest(tree.nearest(p_OS, hint), p_OS, r);
 }
 
 }  // namespace graspkit::simulation

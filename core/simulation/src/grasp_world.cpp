@@ -1,30 +1,58 @@
 #include "graspkit/simulation/grasp_world.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
+#include "graspkit/geometry/slice.hpp"
 #include "graspkit/kinematics/forward.hpp"
 #include "graspkit/simulation/joint_torque.hpp"
 
 namespace graspkit::simulation {
 namespace {
 
-std::vector<Eigen::Vector3d> lowest_points(const ObjectModel& object) {
+// At most this many support points: each is a spring and damper to the plane, and the dampers in
+// parallel must stay inside the explicit step's limit dt < 2 m / (n c) (n = 8, c = 20 N s/m,
+// m = 0.05 kg: 6e-4 s against the 2e-4 s default step); a scan's flat base has hundreds of
+// vertices.
+constexpr std::size_t kMaxSupportPoints = 8;
+
+// The base's convex hull (counter-clockwise) thinned to kMaxSupportPoints corners spread evenly
+// along it, at height z.
+std::vector<Eigen::Vector3d> support_corners(const std::vector<Eigen::Vector2d>& base, double z) {
+  const std::vector<Eigen::Vector2d> hull = geometry::convex_hull(base);
   std::vector<Eigen::Vector3d> out;
-  if (!object.mesh.triangles.empty()) {
-    double z_min = 1e300;
-    for (const auto& v : object.mesh.vertices_O_m) z_min = std::min(z_min, v.z());
-    // The base: vertices within 1 mm of the lowest (a flat-bottomed object stands on them).
-    for (const auto& v : object.mesh.vertices_O_m) {
-      if (v.z() < z_min + 1e-3) out.push_back(v);
-    }
-    return out;
+  const std::size_t n = hull.size(), keep = std::min(n, kMaxSupportPoints);
+  for (std::size_t k = 0; k < keep; ++k) {
+    const Eigen::Vector2d& v = hull[k * n / keep];
+    out.emplace_back(v.x(), v.y(), z);
   }
-  for (const auto& v : object.prism.polygon_O_m) out.emplace_back(v.x(), v.y(), 0.0);
   return out;
 }
 
+// Where the object stands on the support, in O: the convex hull of the prism's polygon at z = 0,
+// or of a mesh's vertices within 1 mm of its lowest one, at the lowest height (a flat base
+// stands on its corners; a scan's base, uneven by its noise, on the hull of its lowest patch).
+std::vector<Eigen::Vector3d> lowest_points(const ObjectModel& object) {
+  std::vector<Eigen::Vector2d> base;
+  if (!object.mesh.triangles.empty()) {
+    const double z_min = lowest_vertex_z(object.mesh);
+    for (const auto& v : object.mesh.vertices_O_m) {
+      if (v.z() < z_min + 1e-3) base.emplace_back(v.x(), v.y());
+    }
+    return support_corners(base, z_min);
+  }
+  return support_corners(object.prism.polygon_O_m, 0.0);
+}
+
 }  // namespace
+
+double lowest_vertex_z(const MeshShape& mesh) {
+  if (mesh.vertices_O_m.empty()) return 0.0;
+  double z_min = std::numeric_limits<double>::infinity();
+  for (const auto& v : mesh.vertices_O_m) z_min = std::min(z_min, v.z());
+  return z_min;
+}
 
 GraspWorld::GraspWorld(std::shared_ptr<const HandModel> hand, ObjectModel object,
                        WorldParams params, const Eigen::Isometry3d& X_WH, std::vector<double> q0,
@@ -47,6 +75,10 @@ GraspWorld::GraspWorld(std::shared_ptr<const HandModel> hand, ObjectModel object
   forces_.assign(n, {});
   memory_.assign(n, {});
   support_points_O_ = lowest_points(object_);
+  if (!object_.mesh.triangles.empty()) {
+    mesh_tree_ = std::make_shared<const MeshNearest>(object_.mesh);
+    mesh_hints_.assign(n, -1);
+  }
   update_fingertips(0.0);
 }
 
@@ -77,9 +109,9 @@ void GraspWorld::contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau) {
   const SoftContactParams& cp = params_.contact;
   for (std::size_t i = 0; i < tips_W_.size(); ++i) {
     const Eigen::Vector3d p_OS = X_OW * tips_W_[i];
-    const SurfaceContact g = object_.mesh.triangles.empty()
-                                 ? sphere_prism(object_.prism, p_OS, cp.radius_m)
-                                 : sphere_mesh(object_.mesh, p_OS, cp.radius_m);
+    const SurfaceContact g = mesh_tree_
+                                 ? sphere_mesh(*mesh_tree_, p_OS, cp.radius_m, &mesh_hints_[i])
+                                 : sphere_prism(object_.prism, p_OS, cp.radius_m);
     const Eigen::Vector3d v_obj = point_velocity(body_, X_WO * g.p_OC);
     forces_[i] = soft_contact_force(cp, g, X_WO, tips_v_W_[i] - v_obj, memory_[i]);
     F += forces_[i].force_on_object_W;
@@ -130,9 +162,9 @@ double GraspWorld::energy() const {
   const Eigen::Isometry3d X_OW = X_WO().inverse();
   for (const Eigen::Vector3d& tip : tips_W_) {
     const Eigen::Vector3d p_OS = X_OW * tip;
-    const SurfaceContact g = object_.mesh.triangles.empty()
-                                 ? sphere_prism(object_.prism, p_OS, params_.contact.radius_m)
-                                 : sphere_mesh(object_.mesh, p_OS, params_.contact.radius_m);
+    const SurfaceContact g = mesh_tree_
+                                 ? sphere_mesh(*mesh_tree_, p_OS, params_.contact.radius_m)
+                                 : sphere_prism(object_.prism, p_OS, params_.contact.radius_m);
     e += elastic_energy(params_.contact, g.depth_m);
   }
   return e;

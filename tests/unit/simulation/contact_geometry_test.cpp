@@ -2,7 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <random>
 
+#include "../../support/sanitizer.hpp"
+#include "graspkit/geometry/mesh.hpp"
 #include "graspkit/simulation/contact_geometry.hpp"
 
 namespace graspkit::simulation {
@@ -98,6 +102,75 @@ TEST(ContactGeometry, APointOnAFaceGetsThatFacesNormal) {
         << c.at.transpose() << ": " << s.n_out_O.transpose();
     EXPECT_LT((s.p_OC - c.at).norm(), 1e-15);
   }
+}
+
+}  // namespace
+}  // namespace graspkit::simulation
+
+// The contact through the bounding-box hierarchy (MeshNearest) against the loop over every
+// triangle, on random centres around the shipped rounded box and, when the folder is there, a
+// 16 384-triangle YCB scan: the same triangle, point, normal and depth (1e-12 m; the two share
+// the arithmetic, so they agree bitwise in practice).
+namespace graspkit::simulation {
+namespace {
+
+void expect_tree_equals_loop(const MeshShape& mesh, int points) {
+  ASSERT_FALSE(mesh.triangles.empty());
+  const MeshNearest tree(mesh);
+  Eigen::Vector3d lo = mesh.vertices_O_m[0], hi = lo;
+  for (const auto& v : mesh.vertices_O_m) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  // Centres from inside the object to 20 mm outside its box, and a hint carried along as the
+  // simulation does (it must not change the answer).
+  lo.array() -= 0.02;
+  hi.array() += 0.02;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::int32_t hint = -1;
+  for (int k = 0; k < points; ++k) {
+    const Eigen::Vector3d c = lo + (hi - lo).cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    const MeshNearestPoint a = tree.nearest(c, &hint), b = mesh_nearest_brute_force(mesh, c);
+    ASSERT_EQ(a.triangle, b.triangle) << c.transpose();
+    ASSERT_EQ(a.squared_distance, b.squared_distance);
+    const SurfaceContact s = sphere_mesh(tree, c, 0.012), t = sphere_mesh(mesh, c, 0.012);
+    ASSERT_EQ(s.touching, t.touching);
+    ASSERT_NEAR(s.depth_m, t.depth_m, 1e-12);
+    ASSERT_LT((s.p_OC - t.p_OC).norm(), 1e-12);
+    ASSERT_LT((s.n_out_O - t.n_out_O).norm(), 1e-12);
+  }
+}
+
+MeshShape mesh_shape_of(const std::filesystem::path& file) {
+  const geometry::MeshLoadResult r = geometry::load_mesh(file);
+  EXPECT_TRUE(r.ok) << r.message;
+  MeshShape m;
+  m.vertices_O_m = r.mesh.vertices_m;
+  m.triangles = r.mesh.triangles;
+  return m;
+}
+
+TEST(ContactGeometry, MeshTreeGivesTheLoopsAnswerOnTheRoundedBox) {
+  expect_tree_equals_loop(
+      mesh_shape_of(std::filesystem::path(GRASPKIT_SOURCE_DIR) / "configs/objects/rounded_box.stl"),
+      test::kSanitized ? 300 : 2000);
+}
+
+TEST(ContactGeometry, MeshTreeGivesTheLoopsAnswerOnAYcbScan) {
+  const std::filesystem::path file =
+      std::filesystem::path(GRASPKIT_OBJECTS_DIR) / "mustard_bottle.stl";
+  if (!std::filesystem::is_regular_file(file))
+    GTEST_SKIP() << "YCB scan not found: " << file;
+  // Each loop query is 16k triangle tests; 300 points (100 under ASan) keep it near 0.1 s.
+  expect_tree_equals_loop(mesh_shape_of(file), test::kSanitized ? 100 : 300);
+}
+
+TEST(ContactGeometry, MeshTreeOfNoTrianglesFindsNothing) {
+  const MeshNearest tree{MeshShape{}};
+  EXPECT_TRUE(tree.empty());
+  EXPECT_EQ(tree.nearest(Eigen::Vector3d::Zero()).triangle, -1);
+  EXPECT_FALSE(sphere_mesh(tree, Eigen::Vector3d::Zero(), 0.012).touching);
 }
 
 }  // namespace

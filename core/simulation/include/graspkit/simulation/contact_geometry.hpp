@@ -5,6 +5,7 @@
 // force acts there along the surface normal. The whole sphere counts, not only the hemisphere.
 #include <Eigen/Core>
 
+#include "graspkit/simulation/mesh_nearest.hpp"
 #include "graspkit/types.hpp"
 
 namespace graspkit::simulation {
@@ -23,11 +24,15 @@ struct SurfaceContact {
 [[nodiscard]] SurfaceContact sphere_prism(const PrismShape& prism, const Eigen::Vector3d& p_OS,
                                           double radius_m);
 
-// A closed, outward-oriented triangle mesh: the nearest point over all triangles (exact), inside
-// or outside decided by the nearest triangle's face normal (reliable while the centre is nearer
-// to a face interior than to a sharp edge, as for a pressed fingertip). Linear in the triangle
-// count: meant for the few-thousand-triangle objects of grasp tests.
+// A closed, outward-oriented triangle mesh: the exact nearest point over all triangles, inside or
+// outside decided by the nearest triangle's face normal (reliable while the centre is nearer to a
+// face interior than to a sharp edge, as for a pressed fingertip). This overload loops over every
+// triangle (the reference); the simulation uses the MeshNearest one, which gives the same answer
+// through the bounding-box hierarchy in O(log n) per query.
 [[nodiscard]] SurfaceContact sphere_mesh(const MeshShape& mesh, const Eigen::Vector3d& p_OS,
                                          double radius_m);
+// `hint`: as MeshNearest::nearest (the fingertip's last triangle; updated).
+[[nodiscard]] SurfaceContact sphere_mesh(const MeshNearest& tree, const Eigen::Vector3d& p_OS,
+                                         double radius_m, std::int32_t* hint = nullptr);
 
 }  // namespace graspkit::simulation

@@ -12,9 +12,13 @@
 #include <vector>
 
 #include "graspkit/hand.hpp"
+#include "graspkit/simulation/mesh_nearest.hpp"
 #include "graspkit/simulation/sim_world.hpp"
 
 namespace graspkit::simulation {
+
+// The lowest vertex's z (0 for no vertices).
+[[nodiscard]] double lowest_vertex_z(const MeshShape& mesh);
 
 struct ObjectModel {
   PrismShape prism;
@@ -24,7 +28,7 @@ struct ObjectModel {
 
 struct SupportParams {
   bool enabled = false;
-  double height_m = 0.0;   // z of the plane in W
+  double height_m = 0.0;   // z of the plane in W (sim_inputs: the object's lowest point)
   double stiffness = 1e4;  // N/m per support point (the object's lowest vertices)
   double damping = 20.0;   // N s/m per support point
   double friction = 0.5;
@@ -56,6 +60,8 @@ class GraspWorld final : public SimWorld {
   const std::vector<ContactForce>& contacts() const override { return forces_; }
   const std::vector<ContactMemory>& contact_memory() const override { return memory_; }
   const std::vector<Eigen::Vector3d>& fingertips_W() const { return tips_W_; }
+  // In O: where the object stands on the support (the base's hull corners).
+  const std::vector<Eigen::Vector3d>& support_points_O() const { return support_points_O_; }
   double hand_lift() const override { return lift_m_; }
   // Kinetic + gravitational + elastic (fingertips, k_e dr^3 / 3) energy: conserved when the
   // damping and friction are zero and the fingers still.
@@ -74,6 +80,8 @@ class GraspWorld final : public SimWorld {
   ServoBank servos_;
   BodyState body_;
   std::vector<Eigen::Vector3d> support_points_O_;
+  std::shared_ptr<const MeshNearest> mesh_tree_;  // a mesh object's contact queries; shared by copies
+  std::vector<std::int32_t> mesh_hints_;          // per finger: the last nearest triangle
   std::vector<Eigen::Vector3d> tips_W_, tips_v_W_;
   std::vector<ContactForce> forces_;
   std::vector<ContactMemory> memory_;
