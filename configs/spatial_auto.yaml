@@ -7,6 +7,7 @@
 # are planned for the largest spatial Psi.
 #
 #   graspkit plan configs/spatial_auto.yaml
+#   graspkit run configs/spatial_auto.yaml     # the same, then held/lost in the simulator
 #   # another object: only its mesh and mass (and its pose keys when it is not z-up on the table)
 #   graspkit plan configs/spatial_auto.yaml --set object.mesh.file=../shared/objects/mug.obj \
 #       --set object.mass=0.118
@@ -38,3 +39,8 @@ stages:
   forces: {plugin: spatial_max_psi}
   index:  {plugin: spatial_margin}
   ik:     {plugin: analytic}
+  # Executed in the simulator on the mesh (docs/spatial.md, "Execution"): the box stands on the
+  # table, the fingers close from open over execution.duration, hold 1 s, then lift it 5 cm.
+  actuator:
+    plugin: sim
+    with: {start: approach, support: true, lift_height: 0.05}

@@ -1,5 +1,6 @@
 #include "graspkit/simulation/grasp_world.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
@@ -75,6 +76,14 @@ GraspWorld::GraspWorld(std::shared_ptr<const HandModel> hand, ObjectModel object
   forces_.assign(n, {});
   memory_.assign(n, {});
   support_points_O_ = lowest_points(object_);
+  // Each support point's effective mass against a horizontal push, bounded below by the smallest
+  // principal inertia: 1 / m_eff = 1 / m + |r|^2 / I_min.
+  const double I_min =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(object_.mass.I_Bcm_O).eigenvalues().minCoeff();
+  for (const Eigen::Vector3d& p : support_points_O_) {
+    const double r2 = (p - object_.mass.p_OBcm).squaredNorm();
+    support_mass_.push_back(1.0 / (1.0 / object_.mass.mass_kg + (I_min > 0 ? r2 / I_min : 0.0)));
+  }
   if (!object_.mesh.triangles.empty()) {
     mesh_tree_ = std::make_shared<const MeshNearest>(object_.mesh);
     mesh_hints_.assign(n, -1);
@@ -119,18 +128,27 @@ void GraspWorld::contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau) {
   }
 }
 
-void GraspWorld::support_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau) const {
+void GraspWorld::support_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau, double dt) const {
   const SupportParams& s = params_.support;
   if (!s.enabled) return;
   const Eigen::Isometry3d X_WO = this->X_WO();
-  for (const Eigen::Vector3d& p_O : support_points_O_) {
-    const Eigen::Vector3d p = X_WO * p_O;
+  const double n_points = static_cast<double>(support_points_O_.size());
+  for (std::size_t i = 0; i < support_points_O_.size(); ++i) {
+    const Eigen::Vector3d p = X_WO * support_points_O_[i];
     const double pen = s.height_m - p.z();
     if (pen <= 0) continue;
     const Eigen::Vector3d v = point_velocity(body_, p);
     const double fn = std::max(0.0, s.stiffness * pen - s.damping * v.z());
     const Eigen::Vector3d vt(v.x(), v.y(), 0.0);
-    const Eigen::Vector3d ft = -s.friction * fn * vt / std::max(vt.norm(), s.slip_speed);
+    // The regularised Coulomb law is a damper mu f_n / slip_speed below slip_speed, stiffer than
+    // the explicit step allows for a light object (mu f_n / 1 mm/s = 245 N s/m for the 50 g box
+    // against 2 m_eff / dt, m_eff ~ 5 g in yaw): the velocity then overshoots zero every step
+    // and chatters at +-mu f_n dt / m. So the damper is capped at what stops the point in one
+    // step, shared among the points (dead-beat, half the stability limit); above it the object
+    // slides slowly under a sideways push instead of creeping more slowly.
+    const double c_cap = dt > 0 ? support_mass_[i] / (n_points * dt) : 0.0;
+    const double c = std::min(s.friction * fn / std::max(vt.norm(), s.slip_speed), c_cap);
+    const Eigen::Vector3d ft = -c * vt;
     const Eigen::Vector3d f = ft + Eigen::Vector3d(0, 0, fn);
     F += f;
     tau += (p - body_.p_WBcm).cross(f);
@@ -143,7 +161,7 @@ void GraspWorld::step(double dt) {
   Eigen::Vector3d F = object_.mass.mass_kg * params_.gravity_W;
   Eigen::Vector3d tau = Eigen::Vector3d::Zero();
   contact_forces(F, tau);
-  support_forces(F, tau);
+  support_forces(F, tau, dt);
   step_semi_implicit(body_, object_.mass, F, tau, dt);
   // Time from the step count: a running sum of dt drifts by ulps per step.
   ++steps_;

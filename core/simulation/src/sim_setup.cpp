@@ -1,9 +1,57 @@
 #include "graspkit/simulation/sim_setup.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <span>
 #include <stdexcept>
 
+#include "graspkit/kinematics/forward.hpp"
+
 namespace graspkit::simulation {
+namespace {
+
+// Signed distance from a fingertip centre (in O) to the object's surface (< 0 inside).
+double sim_setup_clearance(const ObjectModel& object, const Eigen::Vector3d& p_O) {
+  const SurfaceContact g = object.mesh.triangles.empty() ? sphere_prism(object.prism, p_O, 0.0)
+                                                         : sphere_mesh(object.mesh, p_O, 0.0);
+  return -g.depth_m;
+}
+
+// Each finger opened from its target: every joint but the first turned by `open` within its
+// limits, in the sense that leaves the fingertip centre farther from the object. For palm-down
+// planar grasps that is the flexion joints' negative sense (the fingers straighten); a spatial
+// grasp from the side or below may need the other one, which the fixed sense would drive into
+// the object instead (58 N on the rounded box's first contact).
+std::vector<double> approach_posture(const ActuatorSetup& setup, const ObjectModel& object,
+                                     double open) {
+  std::vector<double> q = setup.q_target_rad;
+  std::size_t k = 0;
+  for (const FingerModel& f : setup.hand->fingers) {
+    const std::size_t n = f.joints.size();
+    if (k + n > q.size()) break;
+    double best = -std::numeric_limits<double>::infinity();
+    std::vector<double> chosen(q.begin() + static_cast<std::ptrdiff_t>(k),
+                               q.begin() + static_cast<std::ptrdiff_t>(k + n));
+    for (const double sense : {-1.0, 1.0}) {
+      std::vector<double> qf(q.begin() + static_cast<std::ptrdiff_t>(k),
+                             q.begin() + static_cast<std::ptrdiff_t>(k + n));
+      for (std::size_t j = 1; j < n; ++j) {
+        qf[j] = std::clamp(qf[j] + sense * open, f.joints[j].lower_rad, f.joints[j].upper_rad);
+      }
+      const double d = sim_setup_clearance(
+          object, setup.X_OH * kinematics::fingertip_position(f, std::span<const double>(qf)));
+      if (d > best) {  // a tie keeps the negative sense
+        best = d;
+        chosen = qf;
+      }
+    }
+    std::copy(chosen.begin(), chosen.end(), q.begin() + static_cast<std::ptrdiff_t>(k));
+    k += n;
+  }
+  return q;
+}
+
+}  // namespace
 
 SimInputs sim_inputs(const ActuatorSetup& setup, const SimOptions& o, const char* who) {
   if (!setup.hand) throw std::invalid_argument(std::string(who) + ": the setup has no hand");
@@ -31,15 +79,7 @@ SimInputs sim_inputs(const ActuatorSetup& setup, const SimOptions& o, const char
   world.support.height_m = object.mesh.triangles.empty() ? 0.0 : lowest_vertex_z(object.mesh);
   std::vector<double>& q0 = in.q0_rad;
   q0 = setup.q_target_rad;
-  if (o.approach) {
-    std::size_t k = 0;
-    for (const FingerModel& f : setup.hand->fingers) {
-      for (std::size_t j = 0; j < f.joints.size(); ++j, ++k) {
-        if (j > 0 && k < q0.size())
-          q0[k] = std::max(f.joints[j].lower_rad, q0[k] - o.approach_open_rad);
-      }
-    }
-  }
+  if (o.approach) q0 = approach_posture(setup, object, o.approach_open_rad);
   const Eigen::Vector3d& r = o.initial_rpy_rad;
   in.X_WO = Eigen::Translation3d(o.initial_offset_m) *
             Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *

@@ -71,7 +71,7 @@ class GraspWorld final : public SimWorld {
  private:
   void update_fingertips(double dt);
   void contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau);
-  void support_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau) const;
+  void support_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau, double dt) const;
 
   std::shared_ptr<const HandModel> hand_;
   ObjectModel object_;
@@ -80,6 +80,7 @@ class GraspWorld final : public SimWorld {
   ServoBank servos_;
   BodyState body_;
   std::vector<Eigen::Vector3d> support_points_O_;
+  std::vector<double> support_mass_;  // per support point: effective mass for its friction cap
   std::shared_ptr<const MeshNearest> mesh_tree_;  // a mesh object's contact queries; shared by copies
   std::vector<std::int32_t> mesh_hints_;          // per finger: the last nearest triangle
   std::vector<Eigen::Vector3d> tips_W_, tips_v_W_;

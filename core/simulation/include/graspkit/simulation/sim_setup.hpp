@@ -11,7 +11,8 @@ struct SimOptions {
   Eigen::Vector3d initial_offset_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d initial_rpy_rad = Eigen::Vector3d::Zero();  // R = Rz(yaw) Ry(pitch) Rx(roll)
   bool approach = false;           // start open instead of at the targets
-  double approach_open_rad = 0.3;  // every joint but each finger's first opened by this much
+  double approach_open_rad = 0.3;  // every joint but each finger's first opened by this much,
+                                   // in the sense that moves the fingertip away from the object
   double object_mass_kg = 0.0;     // 0: the problem's
   double friction = -1.0;          // < 0: the problem's mu_0
   WorldParams world;               // contact radius and k_e are taken from the problem

@@ -1,0 +1,136 @@
+// Spatial plans executed in the `sim` actuator on the object's mesh, through the same host loop
+// as `graspkit run` (execute_plan with the config's actuator stage): configs/spatial_auto.yaml's
+// rounded box, and the five YCB scans with their masses (skipped by name when the folder is
+// absent). The actuator stage starts the fingers open (`start: approach`) with the object standing
+// on the table, closes them, holds, and lifts 5 cm.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "../../support/sanitizer.hpp"
+#include "graspkit/execution/execution.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
+
+namespace graspkit {
+namespace {
+
+struct SpatialRun {
+  PlanResult plan;
+  ExecutionResult exec;
+  double plan_s = 0.0, exec_s = 0.0;
+};
+
+double spatial_exec_field(const ExecutionReport& r, const std::string& key) {
+  for (const auto& [k, v] : r.fields) {
+    if (k == key && std::holds_alternative<double>(v)) return std::get<double>(v);
+  }
+  ADD_FAILURE() << "no numeric field " << key;
+  return 0.0;
+}
+bool spatial_exec_flag(const ExecutionReport& r, const std::string& key) {
+  for (const auto& [k, v] : r.fields) {
+    if (k == key && std::holds_alternative<bool>(v)) return std::get<bool>(v);
+  }
+  ADD_FAILURE() << "no boolean field " << key;
+  return false;
+}
+
+// Shorter phases than the config's for CI (the grasp settles within ~0.3 s of closing).
+SpatialRun run_spatial_auto(std::vector<std::string> overrides) {
+  overrides.push_back("execution.duration=0.5");
+  overrides.push_back("stages.actuator.with.hold_time=0.5");
+  overrides.push_back("stages.actuator.with.lift_hold=0.2");
+  overrides.push_back("stages.actuator.with.write_csv=false");
+  const Config config = Config::load_file(
+      std::string(GRASPKIT_SOURCE_DIR) + "/configs/spatial_auto.yaml", overrides);
+  const PluginLoader loader(loader_options(config));
+  const Pipeline pipeline(config, loader);
+  SpatialRun out;
+  auto t0 = std::chrono::steady_clock::now();
+  out.plan = pipeline.plan();
+  out.plan_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!out.plan.feasible) return out;
+  EXPECT_TRUE(pipeline.actuator()) << "configs/spatial_auto.yaml has no actuator stage";
+  if (!pipeline.actuator()) return out;
+  t0 = std::chrono::steady_clock::now();
+  out.exec = execute_plan(out.plan, *pipeline.actuator(), "sim", execution_options(config), {},
+                          "test");
+  out.exec_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+void expect_held_through_the_lift(const SpatialRun& r) {
+  ASSERT_TRUE(r.exec.executed) << r.exec.reason;
+  const ExecutionReport& rep = r.exec.report;
+  EXPECT_EQ(rep.status, StageStatus::kOk) << rep.reason;
+  EXPECT_TRUE(spatial_exec_flag(rep, "held")) << rep.reason;
+  EXPECT_FALSE(spatial_exec_flag(rep, "lost"));
+  EXPECT_EQ(spatial_exec_field(rep, "contacts_at_end"), 3.0);
+  // The object rose with the hand: within 1 mm of its 5 cm path (held_tolerance is 5 mm).
+  EXPECT_LT(spatial_exec_field(rep, "lift_error_m"), 1e-3);
+}
+
+TEST(SpatialExecution, RoundedBoxIsHeldThroughTheLift) {
+  const SpatialRun r = run_spatial_auto({});
+  ASSERT_TRUE(r.plan.feasible) << r.plan.reason;
+  expect_held_through_the_lift(r);
+  std::printf("[ spatial  ] rounded box: plan %.2f s, sim %.2f s; %s\n", r.plan_s, r.exec_s,
+              r.exec.report.reason.c_str());
+}
+
+struct SpatialYcb {
+  const char* file;
+  double mass_kg;  // the YCB object list
+};
+const SpatialYcb kSpatialYcb[] = {{"cracker_box.obj", 0.411},
+                                  {"mustard_bottle.stl", 0.603},
+                                  {"mug.obj", 0.118},
+                                  {"banana.ply", 0.066},
+                                  {"power_drill.stl", 0.895}};
+void PrintTo(const SpatialYcb& y, std::ostream* os) { *os << y.file << ", " << y.mass_kg << " kg"; }
+
+class SpatialYcbExecution : public ::testing::TestWithParam<SpatialYcb> {};
+
+// Each scan is either planned, reached and held through the lift, or infeasible with the limit
+// named (the weight against what the friction cones allow at f_max, or no reachable pose).
+TEST_P(SpatialYcbExecution, HeldThroughTheLiftOrTheLimitNamed) {
+  const std::filesystem::path dir = GRASPKIT_OBJECTS_DIR;
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "object meshes folder not found: " << dir;
+  if (test::kSanitized) {
+    GTEST_SKIP() << "the five 16k-triangle scans' plans take seconds each under ASan; the mesh "
+                    "contact path is covered there by SpatialExecution.RoundedBoxIsHeldThroughTheLift "
+                    "and ContactGeometry.MeshTreeGivesTheLoopsAnswerOnAYcbScan";
+  }
+  const SpatialYcb& o = GetParam();
+  const SpatialRun r = run_spatial_auto({"object.mesh.file=" + (dir / o.file).string(),
+                                         "object.mass=" + std::to_string(o.mass_kg),
+                                         "hand.search_time_limit=2"});
+  std::printf("[ ycb exec ] %-18s %.3f kg: %s; plan %.2f s, sim %.2f s%s%s\n", o.file, o.mass_kg,
+              !r.plan.feasible ? "infeasible"
+              : r.exec.executed && spatial_exec_flag(r.exec.report, "held") ? "held"
+                                                                              : "not held",
+              r.plan_s, r.exec_s, r.plan.feasible ? "" : ": ", r.plan.reason.c_str());
+  if (!r.plan.feasible) {
+    EXPECT_THAT(r.plan.reason, ::testing::AnyOf(::testing::HasSubstr("exceeds"),
+                                                ::testing::HasSubstr("reach"),
+                                                ::testing::HasSubstr("collision")));
+    return;
+  }
+  expect_held_through_the_lift(r);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scans, SpatialYcbExecution, ::testing::ValuesIn(kSpatialYcb),
+                         [](const ::testing::TestParamInfo<SpatialYcb>& info) {
+                           std::string name = info.param.file;
+                           return name.substr(0, name.find('.'));
+                         });
+
+}  // namespace
+}  // namespace graspkit
