@@ -30,8 +30,13 @@ add_test(NAME bench.contacts_smoke COMMAND bench_contacts --benchmark_min_time=0
 add_executable(bench_sim bench_sim.cpp)
 target_compile_definitions(bench_sim PRIVATE GRASPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bench_sim PRIVATE graspkit::core benchmark::benchmark graspkit_warnings)
+target_compile_definitions(bench_sim PRIVATE
+  GRASPKIT_OBJECTS_DIR="${PROJECT_SOURCE_DIR}/../shared/objects")
 add_dependencies(bench_sim graspkit_actuator_sim graspkit_fixed graspkit_pinv_polygon
-                 graspkit_contact_margin graspkit_ik_analytic)
+                 graspkit_contact_margin graspkit_ik_analytic
+                 # the spatial lift: configs/spatial_auto.yaml's stages
+                 graspkit_surface_sampler graspkit_min_force graspkit_ferrari_canny
+                 graspkit_spatial_max_psi graspkit_spatial_margin)
 add_test(NAME bench.sim_smoke COMMAND bench_sim --benchmark_min_time=0.001)
 if(GRASPKIT_HAVE_MUJOCO)
   # The mujoco actuator's second beside sim's (issue 15).

@@ -85,7 +85,8 @@ GraspWorld::GraspWorld(std::shared_ptr<const HandModel> hand, ObjectModel object
     support_mass_.push_back(1.0 / (1.0 / object_.mass.mass_kg + (I_min > 0 ? r2 / I_min : 0.0)));
   }
   if (!object_.mesh.triangles.empty()) {
-    mesh_tree_ = std::make_shared<const MeshNearest>(object_.mesh);
+    mesh_tree_ =
+        object_.mesh_tree ? object_.mesh_tree : std::make_shared<const MeshNearest>(object_.mesh);
     mesh_hints_.assign(n, -1);
   }
   update_fingertips(0.0);

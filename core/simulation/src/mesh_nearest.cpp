@@ -58,8 +58,7 @@ MeshNearest::MeshNearest(const MeshShape& mesh) {
   }
 }
 
-MeshNearestPoint MeshNearest::nearest(const Eigen::Vector3d& p,
-                                      std::int32_t* hint) const noexcept {
+MeshNearestPoint MeshNearest::nearest(const Eigen::Vector3d& p, std::int32_t* hint) const noexcept {
   MeshNearestPoint best;
   best.squared_distance = std::numeric_limits<double>::infinity();
   if (nodes_.empty()) return best;

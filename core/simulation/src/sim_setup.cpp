@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 #include <span>
 #include <stdexcept>
 
@@ -12,8 +13,8 @@ namespace {
 
 // Signed distance from a fingertip centre (in O) to the object's surface (< 0 inside).
 double sim_setup_clearance(const ObjectModel& object, const Eigen::Vector3d& p_O) {
-  const SurfaceContact g = object.mesh.triangles.empty() ? sphere_prism(object.prism, p_O, 0.0)
-                                                         : sphere_mesh(object.mesh, p_O, 0.0);
+  const SurfaceContact g = object.mesh_tree ? sphere_mesh(*object.mesh_tree, p_O, 0.0)
+                                            : sphere_prism(object.prism, p_O, 0.0);
   return -g.depth_m;
 }
 
@@ -67,6 +68,8 @@ SimInputs sim_inputs(const ActuatorSetup& setup, const SimOptions& o, const char
   }
   object.mass = object.mesh.triangles.empty() ? prism_mass_properties(object.prism, mass)
                                               : mesh_mass_properties(object.mesh, mass);
+  if (!object.mesh.triangles.empty())
+    object.mesh_tree = std::make_shared<const MeshNearest>(object.mesh);
   WorldParams& world = in.world;
   world = o.world;
   world.contact.radius_m = setup.problem.fingertip.radius_m;

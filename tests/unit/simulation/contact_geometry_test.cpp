@@ -160,8 +160,7 @@ TEST(ContactGeometry, MeshTreeGivesTheLoopsAnswerOnTheRoundedBox) {
 TEST(ContactGeometry, MeshTreeGivesTheLoopsAnswerOnAYcbScan) {
   const std::filesystem::path file =
       std::filesystem::path(GRASPKIT_OBJECTS_DIR) / "mustard_bottle.stl";
-  if (!std::filesystem::is_regular_file(file))
-    GTEST_SKIP() << "YCB scan not found: " << file;
+  if (!std::filesystem::is_regular_file(file)) GTEST_SKIP() << "YCB scan not found: " << file;
   // Each loop query is 16k triangle tests; 100 points (30 under ASan) keep it near 0.1 s.
   expect_tree_equals_loop(mesh_shape_of(file), test::kSanitized ? 30 : 100);
 }

@@ -48,8 +48,8 @@ SpatialRun run_spatial_auto(std::vector<std::string> overrides) {
   overrides.push_back("stages.actuator.with.hold_time=0.5");
   overrides.push_back("stages.actuator.with.lift_hold=0.2");
   overrides.push_back("stages.actuator.with.write_csv=false");
-  const Config config = Config::load_file(
-      std::string(GRASPKIT_SOURCE_DIR) + "/configs/spatial_auto.yaml", overrides);
+  const Config config =
+      Config::load_file(std::string(GRASPKIT_SOURCE_DIR) + "/configs/spatial_auto.yaml", overrides);
   const PluginLoader loader(loader_options(config));
   const Pipeline pipeline(config, loader);
   SpatialRun out;
@@ -60,8 +60,8 @@ SpatialRun run_spatial_auto(std::vector<std::string> overrides) {
   EXPECT_TRUE(pipeline.actuator()) << "configs/spatial_auto.yaml has no actuator stage";
   if (!pipeline.actuator()) return out;
   t0 = std::chrono::steady_clock::now();
-  out.exec = execute_plan(out.plan, *pipeline.actuator(), "sim", execution_options(config), {},
-                          "test");
+  out.exec =
+      execute_plan(out.plan, *pipeline.actuator(), "sim", execution_options(config), {}, "test");
   out.exec_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
@@ -102,25 +102,27 @@ class SpatialYcbExecution : public ::testing::TestWithParam<SpatialYcb> {};
 // named (the weight against what the friction cones allow at f_max, or no reachable pose).
 TEST_P(SpatialYcbExecution, HeldThroughTheLiftOrTheLimitNamed) {
   const std::filesystem::path dir = GRASPKIT_OBJECTS_DIR;
-  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "object meshes folder not found: " << dir;
+  if (!std::filesystem::is_directory(dir))
+    GTEST_SKIP() << "object meshes folder not found: " << dir;
   if (test::kSanitized) {
-    GTEST_SKIP() << "the five 16k-triangle scans' plans take seconds each under ASan; the mesh "
-                    "contact path is covered there by SpatialExecution.RoundedBoxIsHeldThroughTheLift "
-                    "and ContactGeometry.MeshTreeGivesTheLoopsAnswerOnAYcbScan";
+    GTEST_SKIP()
+        << "the five 16k-triangle scans' plans take seconds each under ASan; the mesh "
+           "contact path is covered there by SpatialExecution.RoundedBoxIsHeldThroughTheLift "
+           "and ContactGeometry.MeshTreeGivesTheLoopsAnswerOnAYcbScan";
   }
   const SpatialYcb& o = GetParam();
-  const SpatialRun r = run_spatial_auto({"object.mesh.file=" + (dir / o.file).string(),
-                                         "object.mass=" + std::to_string(o.mass_kg),
-                                         "hand.search_time_limit=2"});
+  const SpatialRun r =
+      run_spatial_auto({"object.mesh.file=" + (dir / o.file).string(),
+                        "object.mass=" + std::to_string(o.mass_kg), "hand.search_time_limit=2"});
   std::printf("[ ycb exec ] %-18s %.3f kg: %s; plan %.2f s, sim %.2f s%s%s\n", o.file, o.mass_kg,
-              !r.plan.feasible ? "infeasible"
+              !r.plan.feasible                                              ? "infeasible"
               : r.exec.executed && spatial_exec_flag(r.exec.report, "held") ? "held"
-                                                                              : "not held",
+                                                                            : "not held",
               r.plan_s, r.exec_s, r.plan.feasible ? "" : ": ", r.plan.reason.c_str());
   if (!r.plan.feasible) {
-    EXPECT_THAT(r.plan.reason, ::testing::AnyOf(::testing::HasSubstr("exceeds"),
-                                                ::testing::HasSubstr("reach"),
-                                                ::testing::HasSubstr("collision")));
+    EXPECT_THAT(r.plan.reason,
+                ::testing::AnyOf(::testing::HasSubstr("exceeds"), ::testing::HasSubstr("reach"),
+                                 ::testing::HasSubstr("collision")));
     return;
   }
   expect_held_through_the_lift(r);

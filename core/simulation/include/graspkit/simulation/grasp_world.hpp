@@ -23,6 +23,8 @@ namespace graspkit::simulation {
 struct ObjectModel {
   PrismShape prism;
   MeshShape mesh;  // when it has triangles, contacts use it instead of the prism
+  // The mesh's contact queries (built by GraspWorld when null; sim_inputs builds it once).
+  std::shared_ptr<const MeshNearest> mesh_tree;
   MassProperties mass;
 };
 
@@ -81,8 +83,9 @@ class GraspWorld final : public SimWorld {
   BodyState body_;
   std::vector<Eigen::Vector3d> support_points_O_;
   std::vector<double> support_mass_;  // per support point: effective mass for its friction cap
-  std::shared_ptr<const MeshNearest> mesh_tree_;  // a mesh object's contact queries; shared by copies
-  std::vector<std::int32_t> mesh_hints_;          // per finger: the last nearest triangle
+  std::shared_ptr<const MeshNearest>
+      mesh_tree_;                         // a mesh object's contact queries; shared by copies
+  std::vector<std::int32_t> mesh_hints_;  // per finger: the last nearest triangle
   std::vector<Eigen::Vector3d> tips_W_, tips_v_W_;
   std::vector<ContactForce> forces_;
   std::vector<ContactMemory> memory_;

@@ -42,7 +42,7 @@ class MeshNearest {
     Eigen::Vector3d lo, hi;
     std::int32_t first, count;
   };
-  std::vector<Triangle> tris_;  // in leaf order
+  std::vector<Triangle> tris_;         // in leaf order
   std::vector<std::int32_t> slot_of_;  // mesh triangle index -> position in tris_
   std::vector<Node> nodes_;
 };
