@@ -36,14 +36,9 @@ ContactForce soft_contact_force(const SoftContactParams& p, const SurfaceContact
   if (mag > cap) {
     out.mode = ContactMode::kSlip;
     F_t = mag > 0 ? Eigen::Vector3d(F_t * (cap / mag)) : Eigen::Vector3d::Zero();
-    // The anchor follows so that spring and damper together carry the sliding force at this
-    // velocity. (With the spring alone carrying it, the damper's share came back on the next
-    // step: a contact at the cone's edge chattered between stick and slip every step, a
-    // period-2 ringing of ~1e-5 rad that kept a held object from counting as converged.)
-    const Eigen::Vector3d spring_part = F_t - p.stick_damping * v_t;
+    // The anchor follows so that the spring alone carries the sliding force.
     const Eigen::Vector3d new_anchor_W =
-        p.stick_stiffness > 0 ? Eigen::Vector3d(out.p_WC - spring_part / p.stick_stiffness)
-                              : out.p_WC;
+        p.stick_stiffness > 0 ? Eigen::Vector3d(out.p_WC - F_t / p.stick_stiffness) : out.p_WC;
     memory.slip_m += (new_anchor_W - anchor_W).norm();
     memory.anchor_O = X_WO.inverse() * new_anchor_W;
   }
