@@ -1,30 +1,59 @@
 #include "graspkit/simulation/grasp_world.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
+#include "graspkit/geometry/slice.hpp"
 #include "graspkit/kinematics/forward.hpp"
 #include "graspkit/simulation/joint_torque.hpp"
 
 namespace graspkit::simulation {
 namespace {
 
-std::vector<Eigen::Vector3d> lowest_points(const ObjectModel& object) {
+// At most this many support points: each is a spring and damper to the plane, and the dampers in
+// parallel must stay inside the explicit step's limit dt < 2 m / (n c) (n = 8, c = 20 N s/m,
+// m = 0.05 kg: 6e-4 s against the 2e-4 s default step); a scan's flat base has hundreds of
+// vertices.
+constexpr std::size_t kMaxSupportPoints = 8;
+
+// The base's convex hull (counter-clockwise) thinned to kMaxSupportPoints corners spread evenly
+// along it, at height z.
+std::vector<Eigen::Vector3d> support_corners(const std::vector<Eigen::Vector2d>& base, double z) {
+  const std::vector<Eigen::Vector2d> hull = geometry::convex_hull(base);
   std::vector<Eigen::Vector3d> out;
-  if (!object.mesh.triangles.empty()) {
-    double z_min = 1e300;
-    for (const auto& v : object.mesh.vertices_O_m) z_min = std::min(z_min, v.z());
-    // The base: vertices within 1 mm of the lowest (a flat-bottomed object stands on them).
-    for (const auto& v : object.mesh.vertices_O_m) {
-      if (v.z() < z_min + 1e-3) out.push_back(v);
-    }
-    return out;
+  const std::size_t n = hull.size(), keep = std::min(n, kMaxSupportPoints);
+  for (std::size_t k = 0; k < keep; ++k) {
+    const Eigen::Vector2d& v = hull[k * n / keep];
+    out.emplace_back(v.x(), v.y(), z);
   }
-  for (const auto& v : object.prism.polygon_O_m) out.emplace_back(v.x(), v.y(), 0.0);
   return out;
 }
 
+// Where the object stands on the support, in O: the convex hull of the prism's polygon at z = 0,
+// or of a mesh's vertices within 1 mm of its lowest one, at the lowest height (a flat base
+// stands on its corners; a scan's base, uneven by its noise, on the hull of its lowest patch).
+std::vector<Eigen::Vector3d> lowest_points(const ObjectModel& object) {
+  std::vector<Eigen::Vector2d> base;
+  if (!object.mesh.triangles.empty()) {
+    const double z_min = lowest_vertex_z(object.mesh);
+    for (const auto& v : object.mesh.vertices_O_m) {
+      if (v.z() < z_min + 1e-3) base.emplace_back(v.x(), v.y());
+    }
+    return support_corners(base, z_min);
+  }
+  return support_corners(object.prism.polygon_O_m, 0.0);
+}
+
 }  // namespace
+
+double lowest_vertex_z(const MeshShape& mesh) {
+  if (mesh.vertices_O_m.empty()) return 0.0;
+  double z_min = std::numeric_limits<double>::infinity();
+  for (const auto& v : mesh.vertices_O_m) z_min = std::min(z_min, v.z());
+  return z_min;
+}
 
 GraspWorld::GraspWorld(std::shared_ptr<const HandModel> hand, ObjectModel object,
                        WorldParams params, const Eigen::Isometry3d& X_WH, std::vector<double> q0,
@@ -47,6 +76,19 @@ GraspWorld::GraspWorld(std::shared_ptr<const HandModel> hand, ObjectModel object
   forces_.assign(n, {});
   memory_.assign(n, {});
   support_points_O_ = lowest_points(object_);
+  // Each support point's effective mass against a horizontal push, bounded below by the smallest
+  // principal inertia: 1 / m_eff = 1 / m + |r|^2 / I_min.
+  const double I_min =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(object_.mass.I_Bcm_O).eigenvalues().minCoeff();
+  for (const Eigen::Vector3d& p : support_points_O_) {
+    const double r2 = (p - object_.mass.p_OBcm).squaredNorm();
+    support_mass_.push_back(1.0 / (1.0 / object_.mass.mass_kg + (I_min > 0 ? r2 / I_min : 0.0)));
+  }
+  if (!object_.mesh.triangles.empty()) {
+    mesh_tree_ =
+        object_.mesh_tree ? object_.mesh_tree : std::make_shared<const MeshNearest>(object_.mesh);
+    mesh_hints_.assign(n, -1);
+  }
   update_fingertips(0.0);
 }
 
@@ -77,9 +119,9 @@ void GraspWorld::contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau) {
   const SoftContactParams& cp = params_.contact;
   for (std::size_t i = 0; i < tips_W_.size(); ++i) {
     const Eigen::Vector3d p_OS = X_OW * tips_W_[i];
-    const SurfaceContact g = object_.mesh.triangles.empty()
-                                 ? sphere_prism(object_.prism, p_OS, cp.radius_m)
-                                 : sphere_mesh(object_.mesh, p_OS, cp.radius_m);
+    const SurfaceContact g = mesh_tree_
+                                 ? sphere_mesh(*mesh_tree_, p_OS, cp.radius_m, &mesh_hints_[i])
+                                 : sphere_prism(object_.prism, p_OS, cp.radius_m);
     const Eigen::Vector3d v_obj = point_velocity(body_, X_WO * g.p_OC);
     forces_[i] = soft_contact_force(cp, g, X_WO, tips_v_W_[i] - v_obj, memory_[i]);
     F += forces_[i].force_on_object_W;
@@ -87,18 +129,27 @@ void GraspWorld::contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau) {
   }
 }
 
-void GraspWorld::support_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau) const {
+void GraspWorld::support_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau, double dt) const {
   const SupportParams& s = params_.support;
   if (!s.enabled) return;
   const Eigen::Isometry3d X_WO = this->X_WO();
-  for (const Eigen::Vector3d& p_O : support_points_O_) {
-    const Eigen::Vector3d p = X_WO * p_O;
+  const double n_points = static_cast<double>(support_points_O_.size());
+  for (std::size_t i = 0; i < support_points_O_.size(); ++i) {
+    const Eigen::Vector3d p = X_WO * support_points_O_[i];
     const double pen = s.height_m - p.z();
     if (pen <= 0) continue;
     const Eigen::Vector3d v = point_velocity(body_, p);
     const double fn = std::max(0.0, s.stiffness * pen - s.damping * v.z());
     const Eigen::Vector3d vt(v.x(), v.y(), 0.0);
-    const Eigen::Vector3d ft = -s.friction * fn * vt / std::max(vt.norm(), s.slip_speed);
+    // The regularised Coulomb law is a damper mu f_n / slip_speed below slip_speed, stiffer than
+    // the explicit step allows for a light object (mu f_n / 1 mm/s = 245 N s/m for the 50 g box
+    // against 2 m_eff / dt, m_eff ~ 5 g in yaw): the velocity then overshoots zero every step
+    // and chatters at +-mu f_n dt / m. So the damper is capped at what stops the point in one
+    // step, shared among the points (dead-beat, half the stability limit); above it the object
+    // slides slowly under a sideways push instead of creeping more slowly.
+    const double c_cap = dt > 0 ? support_mass_[i] / (n_points * dt) : 0.0;
+    const double c = std::min(s.friction * fn / std::max(vt.norm(), s.slip_speed), c_cap);
+    const Eigen::Vector3d ft = -c * vt;
     const Eigen::Vector3d f = ft + Eigen::Vector3d(0, 0, fn);
     F += f;
     tau += (p - body_.p_WBcm).cross(f);
@@ -111,7 +162,7 @@ void GraspWorld::step(double dt) {
   Eigen::Vector3d F = object_.mass.mass_kg * params_.gravity_W;
   Eigen::Vector3d tau = Eigen::Vector3d::Zero();
   contact_forces(F, tau);
-  support_forces(F, tau);
+  support_forces(F, tau, dt);
   step_semi_implicit(body_, object_.mass, F, tau, dt);
   // Time from the step count: a running sum of dt drifts by ulps per step.
   ++steps_;
@@ -130,9 +181,9 @@ double GraspWorld::energy() const {
   const Eigen::Isometry3d X_OW = X_WO().inverse();
   for (const Eigen::Vector3d& tip : tips_W_) {
     const Eigen::Vector3d p_OS = X_OW * tip;
-    const SurfaceContact g = object_.mesh.triangles.empty()
-                                 ? sphere_prism(object_.prism, p_OS, params_.contact.radius_m)
-                                 : sphere_mesh(object_.mesh, p_OS, params_.contact.radius_m);
+    const SurfaceContact g = mesh_tree_
+                                 ? sphere_mesh(*mesh_tree_, p_OS, params_.contact.radius_m)
+                                 : sphere_prism(object_.prism, p_OS, params_.contact.radius_m);
     e += elastic_energy(params_.contact, g.depth_m);
   }
   return e;

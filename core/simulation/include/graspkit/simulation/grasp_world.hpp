@@ -12,19 +12,25 @@
 #include <vector>
 
 #include "graspkit/hand.hpp"
+#include "graspkit/simulation/mesh_nearest.hpp"
 #include "graspkit/simulation/sim_world.hpp"
 
 namespace graspkit::simulation {
 
+// The lowest vertex's z (0 for no vertices).
+[[nodiscard]] double lowest_vertex_z(const MeshShape& mesh);
+
 struct ObjectModel {
   PrismShape prism;
   MeshShape mesh;  // when it has triangles, contacts use it instead of the prism
+  // The mesh's contact queries (built by GraspWorld when null; sim_inputs builds it once).
+  std::shared_ptr<const MeshNearest> mesh_tree;
   MassProperties mass;
 };
 
 struct SupportParams {
   bool enabled = false;
-  double height_m = 0.0;   // z of the plane in W
+  double height_m = 0.0;   // z of the plane in W (sim_inputs: the object's lowest point)
   double stiffness = 1e4;  // N/m per support point (the object's lowest vertices)
   double damping = 20.0;   // N s/m per support point
   double friction = 0.5;
@@ -56,6 +62,8 @@ class GraspWorld final : public SimWorld {
   const std::vector<ContactForce>& contacts() const override { return forces_; }
   const std::vector<ContactMemory>& contact_memory() const override { return memory_; }
   const std::vector<Eigen::Vector3d>& fingertips_W() const { return tips_W_; }
+  // In O: where the object stands on the support (the base's hull corners).
+  const std::vector<Eigen::Vector3d>& support_points_O() const { return support_points_O_; }
   double hand_lift() const override { return lift_m_; }
   // Kinetic + gravitational + elastic (fingertips, k_e dr^3 / 3) energy: conserved when the
   // damping and friction are zero and the fingers still.
@@ -65,7 +73,7 @@ class GraspWorld final : public SimWorld {
  private:
   void update_fingertips(double dt);
   void contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau);
-  void support_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau) const;
+  void support_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau, double dt) const;
 
   std::shared_ptr<const HandModel> hand_;
   ObjectModel object_;
@@ -74,6 +82,10 @@ class GraspWorld final : public SimWorld {
   ServoBank servos_;
   BodyState body_;
   std::vector<Eigen::Vector3d> support_points_O_;
+  std::vector<double> support_mass_;  // per support point: effective mass for its friction cap
+  std::shared_ptr<const MeshNearest>
+      mesh_tree_;                         // a mesh object's contact queries; shared by copies
+  std::vector<std::int32_t> mesh_hints_;  // per finger: the last nearest triangle
   std::vector<Eigen::Vector3d> tips_W_, tips_v_W_;
   std::vector<ContactForce> forces_;
   std::vector<ContactMemory> memory_;
