@@ -67,7 +67,7 @@ std::string cells_csv(const ComparisonResult& r) {
       for (const auto& [name, value] : measure_columns(c.measures[m])) names[m].insert(name);
     }
   }
-  std::vector<std::string> header{"problem",  "variant", "planned",
+  std::vector<std::string> header{"problem",  "variant", "planned",    "reachable",
                                   "feasible", "reason",  "method_used"};
   for (std::size_t i = 0; i < forces; ++i) header.push_back(fmt::format("n{}_N", i + 1));
   for (std::size_t i = 0; i < forces; ++i) header.push_back(fmt::format("t{}_N", i + 1));
@@ -83,9 +83,11 @@ std::string cells_csv(const ComparisonResult& r) {
     for (std::size_t v = 0; v < r.spec.variants.size(); ++v) {
       const CellResult& c = r.cell(p, v);
       if (!c.done) continue;
-      std::vector<std::string> row{r.spec.problems[p].name, r.spec.variants[v].name,
-                                   c.planned ? "1" : "0",   c.feasible ? "1" : "0",
-                                   field(c.reason),         field(c.method_used)};
+      // reachable is empty without a hand (nothing to reach).
+      const std::string reachable = c.reachable ? (*c.reachable ? "1" : "0") : "";
+      std::vector<std::string> row{
+          r.spec.problems[p].name, r.spec.variants[v].name, c.planned ? "1" : "0", reachable,
+          c.feasible ? "1" : "0",  field(c.reason),         field(c.method_used)};
       for (std::size_t i = 0; i < forces; ++i) {
         row.push_back(i < c.normal_n.size() ? num(c.normal_n[i]) : "");
       }
@@ -269,6 +271,10 @@ std::vector<std::filesystem::path> write_comparison(const ComparisonResult& r,
     write("cells.csv", cells_csv(r));
     for (std::size_t m = 0; m < r.spec.measures.size(); ++m) {
       write(r.spec.measures[m].name + ".csv", wide_csv(r, primary_values(r, m)));
+    }
+    // Success per problem and variant, 1 or 0 (empty: not done, or no hand to reach with).
+    for (const char* outcome : {"planned", "reachable", "feasible"}) {
+      write(std::string(outcome) + ".csv", wide_csv(r, success_values(r, outcome)));
     }
     if (r.spec.simulate.samples > 0) write("sim_hold_rate.csv", wide_csv(r, hold_rates(r)));
     for (const std::string& stage : r.timed_stages()) {

@@ -144,6 +144,7 @@ json cell_json(const ComparisonResult& r, std::size_t p, std::size_t v) {
               {"variant", r.spec.variants[v].name},
               {"done", c.done},
               {"planned", c.planned},
+              {"reachable", c.reachable ? json(*c.reachable) : json(nullptr)},
               {"feasible", c.feasible},
               {"reason", c.reason},
               {"method_used", c.method_used},
@@ -187,19 +188,25 @@ std::string comparison_table(const ComparisonResult& r) {
       with_hand == 0   ? "feasible"
       : with_hand == P ? "feasible (with hand)"
                        : fmt::format("feasible ({} of {} problems with hand)", with_hand, P);
-  std::vector<std::string> planned{"planned"}, feasible{feasible_label};
+  std::vector<std::string> planned{"planned"}, feasible{feasible_label},
+      reachable{"reachable (palm found)"};
   for (std::size_t v = 0; v < V; ++v) {
-    std::size_t n_planned = 0, n_feasible = 0, n_done = 0;
+    std::size_t n_planned = 0, n_feasible = 0, n_done = 0, n_reachable = 0, n_hand = 0;
     for (std::size_t p = 0; p < P; ++p) {
       const CellResult& c = r.cell(p, v);
       n_done += c.done ? 1 : 0;
       n_planned += c.planned ? 1 : 0;
       n_feasible += c.feasible ? 1 : 0;
+      n_hand += c.done && c.reachable ? 1 : 0;
+      n_reachable += c.done && c.reachable.value_or(false) ? 1 : 0;
     }
     planned.push_back(fmt::format("{}/{}", n_planned, n_done));
     feasible.push_back(fmt::format("{}/{}", n_feasible, n_done));
+    // Over the cells with a hand: without one there is nothing to reach.
+    reachable.push_back(n_hand ? fmt::format("{}/{}", n_reachable, n_hand) : "-");
   }
   t.rows.push_back(planned);
+  if (with_hand > 0) t.rows.push_back(reachable);
   t.rows.push_back(feasible);
   for (std::size_t m = 0; m < spec.measures.size(); ++m) {
     const std::string primary = measure_primary(r, m);
@@ -317,23 +324,36 @@ std::string comparison_json(const ComparisonResult& r) {
     times_by_stage.emplace_back(stage, statistics_values(spec, times));
   }
   for (std::size_t v = 0; v < V; ++v) {
-    std::size_t n_planned = 0, n_feasible = 0, n_done = 0;
+    std::size_t n_planned = 0, n_feasible = 0, n_done = 0, n_reachable = 0, n_hand = 0;
+    std::size_t n_simulated = 0, n_held_all = 0;
     std::int64_t runs = 0, held = 0;
     for (std::size_t p = 0; p < P; ++p) {
       const CellResult& c = r.cell(p, v);
       n_done += c.done;
       n_planned += c.planned;
       n_feasible += c.feasible;
+      n_hand += c.done && c.reachable;
+      n_reachable += c.done && c.reachable.value_or(false);
       runs += c.sim_runs;
       held += c.sim_held;
+      n_simulated += c.sim_runs > 0;
+      n_held_all += c.sim_runs > 0 && c.sim_held == c.sim_runs;
     }
     json times = json::object();
     for (const auto& [stage, values] : times_by_stage) {
       times[stage] = summary_json(summarize(column(values, v)));
     }
-    stats[spec.variants[v].name] = {{"done", n_done},         {"planned", n_planned},
-                                    {"feasible", n_feasible}, {"sim_runs", runs},
-                                    {"sim_held", held},       {"time_s", times}};
+    // reachable is over the cells with a hand (with_hand), null when none has one.
+    stats[spec.variants[v].name] = {{"done", n_done},
+                                    {"planned", n_planned},
+                                    {"with_hand", n_hand},
+                                    {"reachable", n_hand ? json(n_reachable) : json(nullptr)},
+                                    {"feasible", n_feasible},
+                                    {"sim_runs", runs},
+                                    {"sim_held", held},
+                                    {"simulated_problems", n_simulated},
+                                    {"held_problems", n_held_all},
+                                    {"time_s", times}};
   }
   json correlations = json::object();
   if (psi && kept)

@@ -187,6 +187,16 @@ void simulate(const ComparisonSpec& spec, const PluginLoader& loader, const Conf
   }
 }
 
+// With a hand: a palm pose reaches every contact, within the joint limits and without collision.
+// A searched pose (hand.palm_pose: auto) is found or not; a fixed one must pass IK and the
+// collision check. A selector that checks reachability returns no tuple when none is reachable,
+// so then there is no plan and no pose.
+bool palm_found(const PlanResult& plan) {
+  if (plan.palm_search) return plan.palm_search->found;
+  return plan.ik && plan.ik->status == StageStatus::kOk &&
+         (!plan.collision || plan.collision->collision_free);
+}
+
 CellResult run_cell(const ComparisonSpec& spec, const PluginLoader& loader, WorkerJudges& judges,
                     ProblemStagesCache& stages, std::size_t problem, std::size_t variant,
                     const std::atomic<bool>* stop) {
@@ -206,6 +216,7 @@ CellResult run_cell(const ComparisonSpec& spec, const PluginLoader& loader, Work
   cell.feasible = plan.feasible;
   const YAML::Node hand = config.root()["hand"];
   cell.has_hand = hand.IsDefined() && !hand.IsNull();
+  if (cell.has_hand) cell.reachable = palm_found(plan);
   cell.reason = plan.reason;
   cell.planned = plan.selection.status == StageStatus::kOk && !plan.contacts.contacts.empty() &&
                  plan.forces.status == StageStatus::kOk && !plan.forces.normal_n.empty();
@@ -302,8 +313,13 @@ void validate_comparison(const ComparisonSpec& spec, const PluginLoader& loader)
   std::set<std::pair<std::string, std::string>> seen;  // (config, kind)
   for (const ComparisonProblem& p : spec.problems) {
     const bool generated = p.kind == "random_planar" || p.kind == "random_spatial";
-    if (!seen.insert({p.config.string(), p.kind}).second && generated) continue;
-    for (const ComparisonVariant& v : spec.variants) {
+    const bool first = seen.insert({p.config.string(), p.kind}).second;
+    if (!first && generated) continue;
+    // Every variant on the first mesh of a config; each further mesh is loaded once (with the
+    // first variant), so a bad scan fails before work without loading every scan V times.
+    const std::size_t variants = !first && p.kind == "mesh" ? 1 : spec.variants.size();
+    for (std::size_t i = 0; i < variants; ++i) {
+      const ComparisonVariant& v = spec.variants[i];
       const Config config = cell_config(p, v);
       (void)cell_pipeline(config, loader, p, v);
     }

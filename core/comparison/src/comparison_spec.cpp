@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <regex>
 #include <set>
 
@@ -177,6 +178,104 @@ std::vector<ComparisonVariant> read_variants(const Config& config) {
   return variants;
 }
 
+// The keys of a mesh problem; any of the first five makes an entry one.
+const std::vector<std::string> kMeshProblemKeys = {"mesh",  "mass", "xyz",    "rpy",
+                                                   "scale", "name", "config", "set"};
+
+bool is_mesh_problem(const YAML::Node& p) {
+  for (const char* key : {"mesh", "mass", "xyz", "rpy", "scale"}) {
+    if (p[key].IsDefined()) return true;
+  }
+  return false;
+}
+
+// A finite number at `key` of `p` (and > 0 when `positive`), as override text.
+std::string number_text(const Config& config, const YAML::Node& p, const std::string& path,
+                        const char* key, bool positive) {
+  const YAML::Node node = p[key];
+  double value = std::nan("");
+  if (is_scalar(node)) {
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+    }
+  }
+  const std::string where = path + "." + key;
+  if (!std::isfinite(value)) config.fail(node, where, "expected a number");
+  if (positive ? value <= 0.0 : value < 0.0) {
+    config.fail(node, where, positive ? "must be > 0" : "must be >= 0");
+  }
+  return fmt::format("{}", value);
+}
+
+// [x, y, z] of finite numbers at `key` of `p`, as override text.
+std::string triple_text(const Config& config, const YAML::Node& p, const std::string& path,
+                        const char* key, const char* unit) {
+  const YAML::Node node = p[key];
+  const std::string where = path + "." + key;
+  std::vector<double> values;
+  if (node.IsSequence() && node.size() == 3) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      double v = std::nan("");
+      if (is_scalar(node[i])) {
+        try {
+          v = node[i].as<double>();
+        } catch (const YAML::Exception&) {
+        }
+      }
+      values.push_back(v);
+    }
+  }
+  if (values.size() != 3 ||
+      !std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); })) {
+    config.fail(node, where, fmt::format("expected [x, y, z] in {}", unit));
+  }
+  return fmt::format("[{}, {}, {}]", values[0], values[1], values[2]);
+}
+
+// {name, mesh, mass, xyz, rpy, scale, config, set}: `config` (default: base) with its object's
+// mesh and mass replaced, so one comparison runs over a set of scans. The mesh path is relative
+// to the comparison file, like every path in it; the pose keys are object.mesh's.
+ComparisonProblem mesh_problem(const Config& config, const YAML::Node& p, const std::string& path,
+                               const std::filesystem::path& base) {
+  check_keys(config, p, path, kMeshProblemKeys);
+  if (!is_scalar(p["mesh"])) {
+    config.fail(p, path + ".mesh", "missing: the object's mesh file (STL, OBJ, PLY, ...)");
+  }
+  if (!p["mass"].IsDefined()) config.fail(p, path + ".mass", "missing: the object's mass in kg");
+  const std::filesystem::path mesh = config.resolve_path(p["mesh"].Scalar());
+  if (!std::filesystem::is_regular_file(mesh)) {
+    config.fail(p["mesh"], path + ".mesh", "no such file: " + mesh.string());
+  }
+  std::filesystem::path file = base;
+  if (p["config"].IsDefined()) {
+    if (!is_scalar(p["config"])) config.fail(p["config"], path + ".config", "expected a path");
+    file = config.resolve_path(p["config"].Scalar());
+    if (!std::filesystem::is_regular_file(file)) {
+      config.fail(p["config"], path + ".config", "no such file: " + file.string());
+    }
+  }
+  const std::string name = p["name"].IsDefined() ? p["name"].Scalar() : mesh.stem().string();
+  check_name(config, p["name"].IsDefined() ? p["name"] : p["mesh"], path + ".name", name);
+  // The mesh replaces the config's object shape: a prism there would make the object two.
+  std::vector<std::string> overrides = {
+      "object.prism=null", "object.mesh.file=" + flow_yaml(YAML::Node(mesh.string())),
+      "object.mass=" + number_text(config, p, path, "mass", false)};
+  if (p["scale"].IsDefined()) {
+    overrides.push_back("object.mesh.scale=" + number_text(config, p, path, "scale", true));
+  }
+  if (p["xyz"].IsDefined()) {
+    overrides.push_back("object.mesh.xyz=" + triple_text(config, p, path, "xyz", "m"));
+  }
+  if (p["rpy"].IsDefined()) {
+    overrides.push_back("object.mesh.rpy=" + triple_text(config, p, path, "rpy", "rad"));
+  }
+  for (std::string& o : overrides_of(config, p["set"], path + ".set")) {
+    overrides.push_back(std::move(o));
+  }
+  return {name, "mesh", file, overrides};
+}
+
 std::vector<ComparisonProblem> read_problems(const Config& config,
                                              const std::filesystem::path& base) {
   const YAML::Node node = config.root()["problems"];
@@ -184,7 +283,8 @@ std::vector<ComparisonProblem> read_problems(const Config& config,
   if (!node.IsDefined() || node.IsNull()) return {{stem, "config", base, {}}};
   if (!node.IsSequence()) {
     config.fail(node, "problems",
-                "expected a list of: base, {name, config}, {random_planar}, {random_spatial}");
+                "expected a list of: base, {name, config}, {name, mesh, mass}, {random_planar}, "
+                "{random_spatial}");
   }
   std::vector<ComparisonProblem> problems;
   for (std::size_t i = 0; i < node.size(); ++i) {
@@ -196,7 +296,8 @@ std::vector<ComparisonProblem> read_problems(const Config& config,
     }
     if (!p.IsMap())
       config.fail(p, path,
-                  "expected base, {name, config}, {random_planar: ...} or {random_spatial: ...}");
+                  "expected base, {name, config}, {name, mesh, mass}, {random_planar: ...} or "
+                  "{random_spatial: ...}");
     const bool spatial = p["random_spatial"].IsDefined();
     if (p["random_planar"].IsDefined() || spatial) {
       const std::string kind = spatial ? "random_spatial" : "random_planar";
@@ -245,6 +346,10 @@ std::vector<ComparisonProblem> read_problems(const Config& config,
       }
       continue;
     }
+    if (is_mesh_problem(p)) {
+      problems.push_back(mesh_problem(config, p, path, base));
+      continue;
+    }
     check_keys(config, p, path, {"name", "config", "set"});
     if (!is_scalar(p["config"])) config.fail(p, path + ".config", "missing: a pipeline config");
     const std::filesystem::path file = config.resolve_path(p["config"].Scalar());
@@ -281,8 +386,9 @@ std::vector<ComparisonMeasure> read_measures(const Config& config, const PluginL
       config.fail(node[i], path + ".name", "'" + name + "' is used twice");
     }
     // A measure's CSV is <name>.csv beside the folder's other files.
-    static const std::set<std::string> kTaken = {"cells", "summary", "curves", "kept_vs_error",
-                                                 "sim_hold_rate"};
+    static const std::set<std::string> kTaken = {"cells",         "summary",       "curves",
+                                                 "kept_vs_error", "sim_hold_rate", "planned",
+                                                 "reachable",     "feasible"};
     if (kTaken.count(name) || name.rfind("time_", 0) == 0) {
       config.fail(node[i], path + ".name", "'" + name + "' would overwrite another results file");
     }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "graspkit/comparison/comparison_report.hpp"
 
@@ -135,6 +136,24 @@ std::vector<std::vector<double>> hold_rates(const ComparisonResult& result) {
       if (c.done && c.sim_runs > 0) {
         out[p][v] = static_cast<double>(c.sim_held) / static_cast<double>(c.sim_runs);
       }
+    }
+  }
+  return out;
+}
+
+std::vector<std::vector<double>> success_values(const ComparisonResult& result,
+                                                const std::string& outcome) {
+  const std::size_t P = result.spec.problems.size(), V = result.spec.variants.size();
+  std::vector<std::vector<double>> out(P, std::vector<double>(V, kNaN));
+  for (std::size_t p = 0; p < P; ++p) {
+    for (std::size_t v = 0; v < V; ++v) {
+      const CellResult& c = result.cell(p, v);
+      if (!c.done) continue;
+      std::optional<bool> value;
+      if (outcome == "planned") value = c.planned;
+      if (outcome == "feasible") value = c.feasible;
+      if (outcome == "reachable") value = c.reachable;
+      if (value) out[p][v] = *value ? 1.0 : 0.0;
     }
   }
   return out;

@@ -33,6 +33,10 @@ Correlation correlate(const std::vector<std::vector<double>>& x,
 std::vector<std::vector<double>> primary_values(const ComparisonResult& result,
                                                 std::size_t measure);
 std::vector<std::vector<double>> hold_rates(const ComparisonResult& result);
+// [problem][variant] of an outcome, "planned", "reachable" or "feasible": 1 or 0, NaN where the
+// cell is not done or (reachable) has no hand.
+std::vector<std::vector<double>> success_values(const ComparisonResult& result,
+                                                const std::string& outcome);
 std::vector<std::vector<double>> stage_times(const ComparisonResult& result,
                                              const std::string& stage);
 

@@ -30,7 +30,10 @@ struct CellResult {
   bool planned = false;   // contacts and forces succeeded: the measures apply
   bool feasible = false;  // the whole pipeline succeeded (IK and collision too, with a hand)
   bool has_hand = false;  // the cell's config has a hand: feasible includes IK and collision
-  std::string reason;     // why not feasible
+  // With a hand: a palm pose was found that reaches every contact without collision (empty
+  // without a hand). A selector that filters by reachability plans only reachable tuples.
+  std::optional<bool> reachable;
+  std::string reason;  // why not feasible
   std::string method_used;
   std::vector<double> normal_n, tangential_n;
   std::vector<MeasureValue> measures;  // per spec measure (empty when not planned)

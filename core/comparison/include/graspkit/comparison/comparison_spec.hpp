@@ -24,9 +24,9 @@ struct ComparisonVariant {
 
 struct ComparisonProblem {
   std::string name;
-  std::string kind;                    // "config" or "random_planar"
+  std::string kind;                    // "config", "mesh", "random_planar" or "random_spatial"
   std::filesystem::path config;        // the pipeline config it starts from
-  std::vector<std::string> overrides;  // what makes it this problem (random_planar)
+  std::vector<std::string> overrides;  // what makes it this problem (mesh, generated, set:)
 };
 
 // An index plugin every plan is judged by, whatever the variant's own index stage is.

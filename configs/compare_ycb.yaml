@@ -1,0 +1,33 @@
+# Force planners and selector rankings compared over the five YCB scans in ../shared/objects
+# (docs/comparison.md, "Over a set of objects"): each object is configs/spatial_auto.yaml with
+# its mesh and its YCB mass (kg, from the YCB object list), contacts sampled on the scan, the
+# reference hand's palm searched from any side, standing on the table.
+#   graspkit compare configs/compare_ycb.yaml        # ~4 min wall on 2 cores, most of it palm search
+#   scripts/plot compare results/compare-compare_ycb-<UTC time>/
+# The palm search is the slow part (docs/spatial.md, "Numbers"): an unreachable candidate costs
+# the selector seconds on a 16k-triangle scan. So every cell has a budget: hand.search_time_limit
+# (30 s here, 10 s in spatial_auto.yaml) bounds the selector's palm checks, and top_k 1 stops the
+# selector at the first reachable candidate. A budget that ends the search leaves the best found
+# so far (none: not planned), so the reachable counts can depend on the machine's load.
+# Mesh paths are relative to this file: ../../shared is the shared folder beside the checkout.
+base: spatial_auto.yaml
+variants:
+  # The selection is the same for the two force planners (it ranks by min_force + epsilon): they
+  # differ in the forces on the same contacts.
+  - {name: max_psi, set: {stages.forces.plugin: spatial_max_psi}}
+  - {name: min_force, set: {stages.forces.plugin: min_force}}
+  # Another selector ranking: the candidates ranked by their largest spatial Psi instead.
+  - name: rank_psi
+    set:
+      stages.forces.plugin: spatial_max_psi
+      stages.contacts.rank: {forces: {plugin: spatial_max_psi}, index: {plugin: spatial_margin}, scalar: psi}
+problems:
+  - {name: cracker_box, mesh: ../../shared/objects/cracker_box.obj, mass: 0.411, set: &budget {hand.search_time_limit: 30, stages.contacts.with.top_k: 1}}
+  - {name: mustard_bottle, mesh: ../../shared/objects/mustard_bottle.stl, mass: 0.603, set: *budget}
+  - {name: mug, mesh: ../../shared/objects/mug.obj, mass: 0.118, set: *budget}
+  - {name: banana, mesh: ../../shared/objects/banana.ply, mass: 0.066, set: *budget}
+  - {name: power_drill, mesh: ../../shared/objects/power_drill.stl, mass: 0.895, set: *budget}
+measures:
+  - {name: psi, plugin: spatial_margin}
+  - {name: epsilon, plugin: ferrari_canny}
+curves: null
