@@ -12,15 +12,22 @@
 # Mesh paths are relative to this file: ../../shared is the shared folder beside the checkout.
 base: spatial_auto.yaml
 variants:
-  # The selection is the same for the two force planners (it ranks by min_force + epsilon): they
-  # differ in the forces on the same contacts.
+  # With the hand: the selector returns only tuples it can reach, so planned = reachable here.
+  # Its ranking (min_force + epsilon) does not depend on the forces stage: the two planners get
+  # the same contacts and differ in the forces (and, in simulation, in what holds).
   - {name: max_psi, set: {stages.forces.plugin: spatial_max_psi}}
   - {name: min_force, set: {stages.forces.plugin: min_force}}
-  # Another selector ranking: the candidates ranked by their largest spatial Psi instead.
-  - name: rank_psi
+  # Without the hand (planning only, no palm search): what the planners and the selector's two
+  # rankings give on each scan when reaching is left out.
+  - {name: max_psi_free, set: {stages.forces.plugin: spatial_max_psi, hand: null, stages.ik: null, stages.actuator: null}}
+  - {name: min_force_free, set: {stages.forces.plugin: min_force, hand: null, stages.ik: null, stages.actuator: null}}
+  - name: rank_psi_free
     set:
       stages.forces.plugin: spatial_max_psi
       stages.contacts.rank: {forces: {plugin: spatial_max_psi}, index: {plugin: spatial_margin}, scalar: psi}
+      hand: null
+      stages.ik: null
+      stages.actuator: null
 problems:
   - {name: cracker_box, mesh: ../../shared/objects/cracker_box.obj, mass: 0.411, set: &budget {hand.search_time_limit: 30, stages.contacts.with.top_k: 1}}
   - {name: mustard_bottle, mesh: ../../shared/objects/mustard_bottle.stl, mass: 0.603, set: *budget}
@@ -31,3 +38,6 @@ measures:
   - {name: psi, plugin: spatial_margin}
   - {name: epsilon, plugin: ferrari_canny}
 curves: null
+# Each variant's own planned problems: the variants with the hand may plan none of them, so the
+# common subset (the default) would be empty.
+statistics: per_variant

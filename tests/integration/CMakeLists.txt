@@ -131,6 +131,19 @@ graspkit_cli_test(compare_switched_plugin_drops_with 0 "variant 'x': stages.forc
                   --variant x:stages.forces.plugin=exact_max_psi --output ${CMAKE_CURRENT_BINARY_DIR}/compare/switched)
 graspkit_cli_test(compare_without_variants 1 "no variants: add variants: or --variant NAME:KEY=VALUE"
                   compare ${paper} --output ${CMAKE_CURRENT_BINARY_DIR}/compare/bad)
+# Issue 19: problems given as meshes with masses (configs/compare_ycb.yaml's problems replaced by two
+# on the shipped rounded box, so no YCB file is needed; 40 samples keep it to ~1 s of CPU): one
+# with the hand (reachable 1/1), one without (no reachable count: nothing to reach).
+set(ycb_cheap "{stages.contacts.with: {samples: 40, seed: 1, max_scored: 20, top_k: 1}}")
+graspkit_cli_test(compare_mesh_problems 0 "reachable \\(palm found\\) +1/1 +1/1$"
+                  compare ${PROJECT_SOURCE_DIR}/configs/compare_ycb.yaml --quiet
+                  --set "variants=[{name: max_psi, set: {}}, {name: min_force, set: {stages.forces.plugin: min_force}}]"
+                  --set "problems=[{name: box, mesh: objects/rounded_box.stl, mass: 0.05, set: ${ycb_cheap}}, {name: turned, mesh: objects/rounded_box.stl, mass: 0.2, rpy: [0, 0, 1.5708], set: {stages.contacts.with: {samples: 40, seed: 1, max_scored: 20, top_k: 1}, hand: null, stages.ik: null, stages.actuator: null}}]"
+                  --output ${CMAKE_CURRENT_BINARY_DIR}/compare/mesh_problems)
+graspkit_cli_test(compare_mesh_problem_without_mass 1 "--set problems=.*: problems\\[0\\]\\.mass: missing: the object's mass in kg"
+                  compare ${PROJECT_SOURCE_DIR}/configs/compare_ycb.yaml --quiet
+                  --set "problems=[{name: box, mesh: objects/rounded_box.stl}]"
+                  --output ${CMAKE_CURRENT_BINARY_DIR}/compare/bad)
 # scripts/plot compare on a synthetic results folder (tests/reference/make_fake_compare_results.py).
 add_test(NAME scripts.plot_compare
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/plot_compare.sh" "${PROJECT_SOURCE_DIR}")

@@ -5,9 +5,10 @@ graspkit_add_gtest(ompl_log_test
   LIBS graspkit::core)
 
 # graspkit compare's library side (issue 9) on tests/fixtures/configs/compare_tiny.yaml.
-# With comparison_trust_test.cpp (issue 17): plugin folders, switched stages, common subsets, units.
+# With comparison_trust_test.cpp (issue 17): plugin folders, switched stages, common subsets, units;
+# comparison_mesh_test.cpp (issue 19): problems given as meshes with masses, success counts.
 graspkit_add_gtest(comparison_test
-  SOURCES comparison_test.cpp comparison_trust_test.cpp
+  SOURCES comparison_test.cpp comparison_trust_test.cpp comparison_mesh_test.cpp
   LIBS graspkit::core)
 target_compile_definitions(comparison_test PRIVATE
   GRASPKIT_FIXTURE_PLUGIN_DIR="${GRASPKIT_FIXTURE_PLUGIN_DIR}")
