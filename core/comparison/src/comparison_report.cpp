@@ -154,8 +154,11 @@ json cell_json(const ComparisonResult& r, std::size_t p, std::size_t v) {
               {"kept_sweep", c.kept_sweep},
               {"time_s", times}};
   if (r.spec.simulate.samples > 0) {
-    out["simulation"] = {
-        {"runs", c.sim_runs}, {"held", c.sim_held}, {"lost", c.sim_lost}, {"reason", c.sim_reason}};
+    out["simulation"] = {{"runs", c.sim_runs},
+                         {"held", c.sim_held},
+                         {"lost", c.sim_lost},
+                         {"lifted", c.sim_lifted},
+                         {"reason", c.sim_reason}};
   }
   if (!c.error.empty()) out["error"] = c.error;
   return out;
@@ -225,7 +228,16 @@ std::string comparison_table(const ComparisonResult& r) {
                      spec, false);
   }
   if (spec.simulate.samples > 0) {
-    std::vector<std::string> held{"sim held (all trials)"};
+    std::int64_t all_runs = 0, all_lifted = 0;
+    for (const CellResult& c : r.cells) {
+      all_runs += c.sim_runs;
+      all_lifted += c.sim_lifted;
+    }
+    // Without a lift the actuator reports no `held`: the row then counts the objects not lost.
+    std::vector<std::string> held{
+        all_lifted == all_runs ? std::string("sim held (all trials)")
+                               : fmt::format("sim held ({} of {} trials without a lift: not lost)",
+                                             all_runs - all_lifted, all_runs)};
     for (std::size_t v = 0; v < V; ++v) {
       std::int64_t runs = 0, ok = 0;
       for (std::size_t p = 0; p < P; ++p) {

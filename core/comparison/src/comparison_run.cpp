@@ -179,6 +179,7 @@ void simulate(const ComparisonSpec& spec, const PluginLoader& loader, const Conf
     const bool is_lost = std::holds_alternative<bool>(lost) && std::get<bool>(lost);
     // Without a lift `held` is null: holding means not losing the object.
     const bool is_held = std::holds_alternative<bool>(held) ? std::get<bool>(held) : !is_lost;
+    cell.sim_lifted += std::holds_alternative<bool>(held) ? 1 : 0;
     cell.sim_lost += is_lost ? 1 : 0;
     cell.sim_held += is_held ? 1 : 0;
     if (!is_held && cell.sim_reason.empty()) {

@@ -28,7 +28,8 @@ const std::string kConfigs = kMeshSource + "/configs";
 // A comparison config read as if it were configs/<name>.
 ComparisonSpec load_mesh_spec(const std::string& yaml) {
   const Config config = Config::load_string(yaml, "cmp.yaml", kConfigs);
-  const PluginLoader loader(comparison_loader_options(config));
+  // Scanned once: every spec here names the same plugin folders (none beyond the build tree).
+  static const PluginLoader loader(comparison_loader_options(config));
   return load_comparison(config, loader);
 }
 
@@ -159,6 +160,27 @@ TEST(SuccessCounts, ReachableIsOverTheCellsWithAHand) {
   write_comparison(r, dir.path() / "out");
   EXPECT_EQ(read_mesh_test_file(dir.path() / "out" / "reachable.csv"),
             "problem,a,b\nbox,1,0\nmug,0,0\nprism,,\n");
+}
+
+TEST(SuccessCounts, TheHeldRowSaysWhichTrialsHadNoLift) {
+  ComparisonResult r;
+  r.spec.name = "objects";
+  r.spec.variants = {{"a", {}}};
+  r.spec.problems = {{"lifted", "mesh", "a.yaml", {}}, {"spatial", "mesh", "b.yaml", {}}};
+  r.spec.simulate.samples = 2;
+  r.cells = {success_cell(true, true, true), success_cell(true, true, true)};
+  // Two trials lifted (one held); two without a lift report no `held`: held = not lost.
+  r.cells[0].sim_runs = 2;
+  r.cells[0].sim_held = 1;
+  r.cells[0].sim_lifted = 2;
+  r.cells[1].sim_runs = 2;
+  r.cells[1].sim_held = 2;
+  EXPECT_THAT(comparison_table(r),
+              ::testing::ContainsRegex(
+                  R"(sim held \(2 of 4 trials without a lift: not lost\) +3/4 \(75 %\))"));
+  r.cells[1].sim_lifted = 2;
+  EXPECT_THAT(comparison_table(r),
+              ::testing::ContainsRegex(R"(sim held \(all trials\) +3/4 \(75 %\))"));
 }
 
 // configs/compare_ycb.yaml names the five scans of ../shared/objects with their YCB masses.

@@ -45,6 +45,9 @@ struct CellResult {
   std::optional<Curve> curve;  // contact_margin's dr_i(theta), for the curves problem
   // Simulation (spec.simulate.samples > 0 and a plan with joint targets).
   std::int64_t sim_runs = 0, sim_held = 0, sim_lost = 0;
+  // Trials whose actuator reported `held` (it lifted the object); in the others, held means the
+  // object was not lost (no lift: e.g. a spatial plan in a sim actuator that does not lift one).
+  std::int64_t sim_lifted = 0;
   std::string sim_reason;  // why not simulated, or the first failure's reason
 };
 
