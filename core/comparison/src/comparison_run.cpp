@@ -192,7 +192,7 @@ void simulate(const ComparisonSpec& spec, const PluginLoader& loader, const Conf
 // A searched pose (hand.palm_pose: auto) is found or not; a fixed one must pass IK and the
 // collision check. A selector that checks reachability returns no tuple when none is reachable,
 // so then there is no plan and no pose.
-bool palm_found(const PlanResult& plan) {
+bool cell_palm_found(const PlanResult& plan) {
   if (plan.palm_search) return plan.palm_search->found;
   return plan.ik && plan.ik->status == StageStatus::kOk &&
          (!plan.collision || plan.collision->collision_free);
@@ -217,7 +217,7 @@ CellResult run_cell(const ComparisonSpec& spec, const PluginLoader& loader, Work
   cell.feasible = plan.feasible;
   const YAML::Node hand = config.root()["hand"];
   cell.has_hand = hand.IsDefined() && !hand.IsNull();
-  if (cell.has_hand) cell.reachable = palm_found(plan);
+  if (cell.has_hand) cell.reachable = cell_palm_found(plan);
   cell.reason = plan.reason;
   cell.planned = plan.selection.status == StageStatus::kOk && !plan.contacts.contacts.empty() &&
                  plan.forces.status == StageStatus::kOk && !plan.forces.normal_n.empty();

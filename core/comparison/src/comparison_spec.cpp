@@ -190,8 +190,8 @@ bool is_mesh_problem(const YAML::Node& p) {
 }
 
 // A finite number at `key` of `p` (and > 0 when `positive`), as override text.
-std::string number_text(const Config& config, const YAML::Node& p, const std::string& path,
-                        const char* key, bool positive) {
+std::string mesh_entry_number(const Config& config, const YAML::Node& p, const std::string& path,
+                              const char* key, bool positive) {
   const YAML::Node node = p[key];
   double value = std::nan("");
   if (is_scalar(node)) {
@@ -209,8 +209,8 @@ std::string number_text(const Config& config, const YAML::Node& p, const std::st
 }
 
 // [x, y, z] of finite numbers at `key` of `p`, as override text.
-std::string triple_text(const Config& config, const YAML::Node& p, const std::string& path,
-                        const char* key, const char* unit) {
+std::string mesh_entry_triple(const Config& config, const YAML::Node& p, const std::string& path,
+                              const char* key, const char* unit) {
   const YAML::Node node = p[key];
   const std::string where = path + "." + key;
   std::vector<double> values;
@@ -260,15 +260,15 @@ ComparisonProblem mesh_problem(const Config& config, const YAML::Node& p, const 
   // The mesh replaces the config's object shape: a prism there would make the object two.
   std::vector<std::string> overrides = {
       "object.prism=null", "object.mesh.file=" + flow_yaml(YAML::Node(mesh.string())),
-      "object.mass=" + number_text(config, p, path, "mass", false)};
+      "object.mass=" + mesh_entry_number(config, p, path, "mass", false)};
   if (p["scale"].IsDefined()) {
-    overrides.push_back("object.mesh.scale=" + number_text(config, p, path, "scale", true));
+    overrides.push_back("object.mesh.scale=" + mesh_entry_number(config, p, path, "scale", true));
   }
   if (p["xyz"].IsDefined()) {
-    overrides.push_back("object.mesh.xyz=" + triple_text(config, p, path, "xyz", "m"));
+    overrides.push_back("object.mesh.xyz=" + mesh_entry_triple(config, p, path, "xyz", "m"));
   }
   if (p["rpy"].IsDefined()) {
-    overrides.push_back("object.mesh.rpy=" + triple_text(config, p, path, "rpy", "rad"));
+    overrides.push_back("object.mesh.rpy=" + mesh_entry_triple(config, p, path, "rpy", "rad"));
   }
   for (std::string& o : overrides_of(config, p["set"], path + ".set")) {
     overrides.push_back(std::move(o));
