@@ -30,7 +30,10 @@ struct CellResult {
   bool planned = false;   // contacts and forces succeeded: the measures apply
   bool feasible = false;  // the whole pipeline succeeded (IK and collision too, with a hand)
   bool has_hand = false;  // the cell's config has a hand: feasible includes IK and collision
-  std::string reason;     // why not feasible
+  // With a hand: a palm pose was found that reaches every contact without collision (empty
+  // without a hand). A selector that filters by reachability plans only reachable tuples.
+  std::optional<bool> reachable;
+  std::string reason;  // why not feasible
   std::string method_used;
   std::vector<double> normal_n, tangential_n;
   std::vector<MeasureValue> measures;  // per spec measure (empty when not planned)
@@ -42,6 +45,9 @@ struct CellResult {
   std::optional<Curve> curve;  // contact_margin's dr_i(theta), for the curves problem
   // Simulation (spec.simulate.samples > 0 and a plan with joint targets).
   std::int64_t sim_runs = 0, sim_held = 0, sim_lost = 0;
+  // Trials whose actuator reported `held` (it lifted the object); in the others, held means the
+  // object was not lost (no lift: e.g. a spatial plan in a sim actuator that does not lift one).
+  std::int64_t sim_lifted = 0;
   std::string sim_reason;  // why not simulated, or the first failure's reason
 };
 
