@@ -6,7 +6,7 @@ graspkit_add_gtest(mechanics_equilibrium_test
   SOURCES planar_contacts_test.cpp equilibrium_test.cpp
   LIBS graspkit_mechanics)
 graspkit_add_gtest(mechanics_cone_test
-  SOURCES cone_test.cpp
+  SOURCES cone_test.cpp spatial_plans_regression_test.cpp
   LIBS graspkit_mechanics)
 graspkit_add_gtest(mechanics_pinv_polygon_test
   SOURCES pinv_polygon_test.cpp paper_example_test.cpp

@@ -1,0 +1,178 @@
+// The spatial force planners' answers (solve_spatial_forces with the barrier solver) stay what
+// they were before the speed work of issue #18 (docs/spatial.md, "Speed"): the table
+// spatial_plans_reference.inc holds, per case, whether it was feasible, Psi and every contact's
+// (n, t1, t2, m), as the solver of commit 693bb9a (before any speed change) printed them.
+//
+// Cases: the first draws of random_spatial_grasp for the benchmark's seed (20261217, the default
+// limits: the benchmark's prisms are the holdable ones among them) and for a second seed with
+// other limits (mu 0.8, f_max 10 N, n_min 0.05 N), each with soft torsion and without, and each
+// planned three ways: max-Psi, max-Psi with the least-force tie-break, min-force.
+//
+// Tolerances (what "equal to the solver tolerance" means here):
+// - feasibility: identical;
+// - Psi: 1e-7 relative to the Psi scale (gain sqrt(f_max / k_e)). One barrier solve closes its gap
+//   to 1e-9 of that scale; the torsion rounds stop once a round raises Psi by < 1e-6 relative, so
+//   two runs whose rounds end one round apart differ by up to ~5e-7 of Psi (docs/spatial.md);
+// - forces: 1e-4 of f_max. Max-Psi's maximisers are not unique (only the contacts that set the
+//   minimum are pinned); the barrier's answer is a central point, which moves with the path
+//   taken to it by far more than Psi does.
+// Regenerate (only with a solver whose answers you mean to keep):
+//   GRASPKIT_WRITE_SPATIAL_REFERENCE=path build/bin/mechanics_cone_test
+//     --gtest_filter='SpatialPlansRegression.*'   (one command line)
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+#include "graspkit/mechanics/random_spatial_grasp.hpp"
+#include "graspkit/mechanics/spatial_forces.hpp"
+
+namespace graspkit::mechanics {
+namespace {
+
+struct SpatialPlanReference {
+  int seed_set;  // 0: the benchmark's seed and limits; 1: the second seed, tight limits
+  int draw;      // index of the draw from random_spatial_grasp
+  int torsion;   // 1 soft, 0 none
+  int mode;      // 0 max-Psi, 1 max-Psi + least-force tie-break, 2 min-force
+  int feasible;
+  double psi_m_rad;
+  std::array<double, 12> x;  // (n, t1, t2, m) per contact; m = 0 without torsion
+};
+
+const SpatialPlanReference kSpatialPlanReferences[] = {
+#include "spatial_plans_reference.inc"
+};
+
+constexpr int kRegressionDraws[2] = {96, 32};
+constexpr unsigned kRegressionSeeds[2] = {20261217u, 7301u};
+
+SpatialForceLimits regression_limits(int seed_set) {
+  SpatialForceLimits l;
+  if (seed_set == 1) {
+    l.mu = 0.8;
+    l.f_max = 10.0;
+    l.n_min = 0.05;
+  }
+  return l;
+}
+
+std::vector<RandomSpatialGrasp> regression_draws(int seed_set) {
+  std::mt19937 rng(kRegressionSeeds[seed_set]);
+  std::vector<RandomSpatialGrasp> out;
+  for (int k = 0; k < kRegressionDraws[seed_set]; ++k) out.push_back(random_spatial_grasp(rng));
+  return out;
+}
+
+SpatialPlanReference plan_case(const RandomSpatialGrasp& g, int seed_set, int draw, int torsion,
+                               int mode) {
+  static const std::vector<Eigen::Vector3d> xyz = {
+      Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  SpatialPlanReference r{seed_set, draw, torsion, mode, 0, 0.0, {}};
+  const SpatialGraspResult grasp =
+      make_spatial_grasp(g.p_OC, g.n_hat, torsion != 0, g.mass_kg, g.p_OBcm_m, {0, 0, -9.81});
+  if (!grasp.ok) return r;
+  const SpatialForceProblemResult p =
+      make_spatial_force_problem(grasp.grasp, regression_limits(seed_set), 0.25, xyz);
+  if (!p.ok) return r;
+  const SpatialInnerSolver inner = [](const SpatialForceProblem& q, SpatialObjective o,
+                                      const SpatialForces* s) {
+    return solve_spatial_barrier(q, o, s);
+  };
+  const SpatialSolveResult s = solve_spatial_forces(
+      p.problem, mode == 2 ? SpatialObjective::kMinForce : SpatialObjective::kMaxPsi, mode == 1,
+      inner);
+  if (!s.feasible) return r;
+  r.feasible = 1;
+  r.psi_m_rad = s.psi_m_rad;
+  const int vars = grasp.grasp.vars_per_contact;
+  for (int i = 0; i < grasp.grasp.contact_count; ++i) {
+    for (int j = 0; j < vars; ++j) r.x[4 * i + j] = s.x(vars * i + j);
+  }
+  return r;
+}
+
+std::vector<SpatialPlanReference> plan_all_cases() {
+  std::vector<SpatialPlanReference> out;
+  for (int set = 0; set < 2; ++set) {
+    const std::vector<RandomSpatialGrasp> draws = regression_draws(set);
+    for (int k = 0; k < static_cast<int>(draws.size()); ++k) {
+      for (int torsion = 1; torsion >= 0; --torsion) {
+        for (int mode = 0; mode < 3; ++mode) {
+          out.push_back(plan_case(draws[k], set, k, torsion, mode));
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// The Psi scale of the tolerance: max_i gain_i sqrt(f_max / k_e) of the case's problem.
+double regression_psi_scale(const RandomSpatialGrasp& g, int seed_set) {
+  const SpatialForceLimits l = regression_limits(seed_set);
+  const std::vector<Eigen::Vector3d> xyz = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                            Eigen::Vector3d::UnitZ()};
+  const SpatialGraspResult grasp =
+      make_spatial_grasp(g.p_OC, g.n_hat, false, g.mass_kg, g.p_OBcm_m, {0, 0, -9.81});
+  const SpatialForceProblemResult p = make_spatial_force_problem(grasp.grasp, l, 0.25, xyz);
+  double s = 1e-12;
+  for (int i = 0; i < grasp.grasp.contact_count; ++i) {
+    s = std::max(s, p.problem.margin[i].gain * std::sqrt(l.f_max / l.stiffness_N_per_m2));
+  }
+  return s;
+}
+
+TEST(SpatialPlansRegression, PlansEqualTheReferenceTableToSolverTolerance) {
+  const std::vector<SpatialPlanReference> now = plan_all_cases();
+  if (const char* path = std::getenv("GRASPKIT_WRITE_SPATIAL_REFERENCE")) {
+    std::FILE* f = std::fopen(path, "w");
+    ASSERT_NE(f, nullptr) << path;
+    for (const SpatialPlanReference& r : now) {
+      std::fprintf(f, "{%d, %d, %d, %d, %d, %.17g, {", r.seed_set, r.draw, r.torsion, r.mode,
+                   r.feasible, r.psi_m_rad);
+      for (std::size_t j = 0; j < r.x.size(); ++j) {
+        std::fprintf(f, "%s%.17g", j ? ", " : "", r.x[j]);
+      }
+      std::fprintf(f, "}},\n");
+    }
+    std::fclose(f);
+  }
+  const std::size_t expected = sizeof kSpatialPlanReferences / sizeof kSpatialPlanReferences[0];
+  ASSERT_EQ(now.size(), expected);
+  std::array<std::vector<RandomSpatialGrasp>, 2> draws = {regression_draws(0), regression_draws(1)};
+  int feasible_cases = 0;
+  double worst_psi = 0.0, worst_force = 0.0;
+  for (std::size_t c = 0; c < expected; ++c) {
+    const SpatialPlanReference& ref = kSpatialPlanReferences[c];
+    const SpatialPlanReference& got = now[c];
+    SCOPED_TRACE(testing::Message() << "seed set " << ref.seed_set << ", draw " << ref.draw
+                                    << ", torsion " << ref.torsion << ", mode " << ref.mode);
+    ASSERT_EQ(got.seed_set, ref.seed_set);
+    ASSERT_EQ(got.draw, ref.draw);
+    ASSERT_EQ(got.feasible, ref.feasible);
+    if (!ref.feasible) continue;
+    ++feasible_cases;
+    const double scale = regression_psi_scale(draws[ref.seed_set][ref.draw], ref.seed_set);
+    const double psi_err = std::abs(got.psi_m_rad - ref.psi_m_rad) / scale;
+    worst_psi = std::max(worst_psi, psi_err);
+    EXPECT_LE(psi_err, 1e-7) << got.psi_m_rad << " vs " << ref.psi_m_rad;
+    const double f_max = regression_limits(ref.seed_set).f_max;
+    for (std::size_t j = 0; j < ref.x.size(); ++j) {
+      const double err = std::abs(got.x[j] - ref.x[j]) / f_max;
+      worst_force = std::max(worst_force, err);
+      EXPECT_LE(err, 1e-4) << "variable " << j << ": " << got.x[j] << " vs " << ref.x[j];
+    }
+  }
+  // The table must exercise the solver: 127 of its 768 cases are feasible (about one draw in five
+  // of the first seed holds the prism at mu 0.5 and f_max 5 N).
+  EXPECT_EQ(feasible_cases, 127);
+  std::printf("worst Psi difference %.3g of the Psi scale, worst force difference %.3g of f_max\n",
+              worst_psi, worst_force);
+}
+
+}  // namespace
+}  // namespace graspkit::mechanics
