@@ -18,20 +18,62 @@ std::string format(const char* pattern, Args... args) {
 }
 
 constexpr int kMaxDim = kMaxSpatialForceVars + 1;
-using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDim, 1>;
-using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDim, kMaxDim>;
-using LocalJacobian = Eigen::Matrix<double, 5, Eigen::Dynamic, 0, 5, kMaxDim>;
+
+// The Newton systems are tiny (three soft contacts: 12 forces, 6 internal-force coordinates), so
+// the barrier is a template on the dimension of z: fixed-size Eigen types for the common sizes
+// (no runtime size dispatch, unrolled products), Eigen::Dynamic with fixed capacity otherwise.
+template <int Dim>
+struct BarrierTypes {
+  static constexpr int kCap = Dim == Eigen::Dynamic ? kMaxDim : Dim;
+  using Vec = Eigen::Matrix<double, Dim, 1, 0, kCap, 1>;
+  using Mat = Eigen::Matrix<double, Dim, Dim, 0, kCap, kCap>;
+  // One contact's (n, t1, t2, m, extra) as a function of z: local = offset + J z.
+  using LocalJacobian = Eigen::Matrix<double, 5, Dim, 0, 5, kCap>;
+};
+
+constexpr double kBarrierGrowth = 50.0;  // t multiplies by this between centrings
+
+template <int D>
+inline constexpr int kSpatialPlusOne = D == Eigen::Dynamic ? Eigen::Dynamic : D + 1;
 
 // The three problems the barrier method minimises: phase I (z = (y, u), find a strictly feasible
 // point by shifting every constraint by u), max-Psi (z = (y, s)) and min-force (z = y).
 enum class Stage { kPhaseOne, kMaxPsi, kMinForce };
 
+template <int Dim>
 struct Barrier {
+  using Vec = typename BarrierTypes<Dim>::Vec;
+  using Mat = typename BarrierTypes<Dim>::Mat;
+  using LocalJacobian = typename BarrierTypes<Dim>::LocalJacobian;
+
   const SpatialForceProblem& p;
   Stage stage;
   int d;    // null-space dimension
   int dim;  // d, or d + 1 with the extra variable (u or s)
   double psi_ref;
+  // Per contact: the rows of Z for its variables (and a unit row for the extra variable), and the
+  // matching entries of x_p; built once, so an evaluation touches only its own contact's rows.
+  std::array<LocalJacobian, kMaxSpatialContacts> J;
+  std::array<Eigen::Matrix<double, 4, 1>, kMaxSpatialContacts> x_local;
+  Vec force_gradient;  // d(sum n_i)/dz, for the min-force objective
+  double force_at_zero = 0.0;
+
+  Barrier(const SpatialForceProblem& problem, Stage s, int null_dim, int z_dim, double ref)
+      : p(problem), stage(s), d(null_dim), dim(z_dim), psi_ref(ref) {
+    force_gradient.setZero(dim);
+    for (int i = 0; i < p.grasp.contact_count; ++i) {
+      const int v = p.grasp.normal_var(i);
+      J[i].setZero(5, dim);
+      x_local[i].setZero();
+      for (int j = 0; j < p.grasp.vars_per_contact; ++j) {
+        J[i].row(j).head(d) = p.Z.row(v + j);
+        x_local[i](j) = p.x_p(v + j);
+      }
+      if (extra()) J[i](4, d) = 1.0;
+      force_gradient.head(d) += p.Z.row(v).transpose();
+      force_at_zero += p.x_p(v);
+    }
+  }
 
   [[nodiscard]] bool extra() const noexcept { return dim > d; }
 
@@ -53,16 +95,9 @@ struct Barrier {
       case Stage::kMaxPsi:
         if (grad) (*grad)(d) = -1.0 / psi_ref;
         return -z(d) / psi_ref;
-      case Stage::kMinForce: {
-        const SpatialForces x = forces(z);
-        double sum = 0.0;
-        for (int i = 0; i < p.grasp.contact_count; ++i) {
-          const int v = p.grasp.normal_var(i);
-          sum += x(v);
-          if (grad) grad->head(d) += p.Z.row(v).transpose() / p.limits.f_max;
-        }
-        return sum / p.limits.f_max;
-      }
+      case Stage::kMinForce:
+        if (grad) *grad = force_gradient / p.limits.f_max;
+        return (force_at_zero + force_gradient.dot(z)) / p.limits.f_max;
     }
     return 0.0;
   }
@@ -70,93 +105,97 @@ struct Barrier {
   // -sum log c_j, and (when grad is non-null) its gradient and Hessian in z. Returns +inf
   // outside the strict interior.
   double value(const Vec& z, Vec* grad, Mat* hess) const {
-    const SpatialForces x = forces(z);
     const double shift = stage == Stage::kPhaseOne ? z(d) : 0.0;
     const double k = p.limits.stiffness_N_per_m2;
     const double mu = p.limits.mu;
+    const bool torsion = p.grasp.torsion();
+    const bool shifted = stage == Stage::kPhaseOne;
+    const bool psi_constraint =
+        stage == Stage::kMaxPsi || (stage == Stage::kMinForce && std::isfinite(p.psi_floor));
     if (grad) {
       grad->setZero(dim);
       hess->setZero(dim, dim);
     }
     double phi = 0.0;
-    LocalJacobian J(5, dim);
-    Eigen::Matrix<double, 5, 1> g_sum;
-    Eigen::Matrix<double, 5, 5> H_sum;
-    // Adds -log(c) for a constraint of one contact with local gradient gl and Hessian Hl over
-    // (n, t1, t2, m, extra); every constraint involves one contact only, so the Hessian in x is
-    // block diagonal and is mapped into z once per contact.
-    auto add = [&](double c, const Eigen::Matrix<double, 5, 1>& gl,
-                   const Eigen::Matrix<double, 5, 5>& Hl) {
-      phi -= std::log(c);
-      if (!grad) return;
-      g_sum -= gl / c;
-      H_sum.noalias() += gl * gl.transpose() / (c * c);
-      H_sum -= Hl / c;
-    };
     for (int i = 0; i < p.grasp.contact_count; ++i) {
-      const int v = p.grasp.normal_var(i);
-      const double n = x(v), t1 = x(v + 1), t2 = x(v + 2);
-      const double m = p.grasp.torsion() ? x(v + 3) : 0.0;
-      const double inv_e2 = p.grasp.torsion() ? 1.0 / (p.lever_m[i] * p.lever_m[i]) : 0.0;
+      const Eigen::Matrix<double, 4, 1> x = x_local[i] + J[i].template topRows<4>() * z;
+      const double n = x(0), t1 = x(1), t2 = x(2), m = x(3);
+      const double inv_e2 = torsion ? 1.0 / (p.lever_m[i] * p.lever_m[i]) : 0.0;
       const double a = mu * n + shift;
       const double h = a * a - t1 * t1 - t2 * t2 - m * m * inv_e2;
       const double upper = p.limits.f_max - n + shift;
       const double lower = n - p.n_lo[i] + shift;
       if (!(a > 0.0 && h > 0.0 && upper > 0.0 && lower > 0.0)) return HUGE_VAL;
       double psi_c = 1.0;
-      double dpsi = 0.0, d2psi = 0.0;
-      const bool psi_constraint =
-          stage == Stage::kMaxPsi || (stage == Stage::kMinForce && std::isfinite(p.psi_floor));
       if (psi_constraint) {
         const double floor = stage == Stage::kMaxPsi ? z(d) : p.psi_floor;
-        const double g = p.margin[i].gain;
-        psi_c = g * std::sqrt(n / k) + p.margin[i].offset - floor;
+        psi_c = p.margin[i].gain * std::sqrt(n / k) + p.margin[i].offset - floor;
         if (!(psi_c > 0.0)) return HUGE_VAL;
-        dpsi = g / (2.0 * std::sqrt(k * n));
-        d2psi = -g / (4.0 * std::sqrt(k) * n * std::sqrt(n));
       }
-      g_sum.setZero();
-      H_sum.setZero();
-      Eigen::Matrix<double, 5, 1> gl = Eigen::Matrix<double, 5, 1>::Zero();
-      Eigen::Matrix<double, 5, 5> Hl = Eigen::Matrix<double, 5, 5>::Zero();
-      const bool shifted = stage == Stage::kPhaseOne;
+      phi -= std::log(h) + std::log(upper) + std::log(lower) +
+             (psi_constraint ? std::log(psi_c) : 0.0);
+      if (!grad) continue;
+      // The gradient and Hessian of this contact's terms over (n, t1, t2, m, extra); every
+      // constraint involves one contact only, so the Hessian in x is block diagonal and is mapped
+      // into z once per contact.
+      Eigen::Matrix<double, 5, 1> g_sum;
+      Eigen::Matrix<double, 5, 5> H_sum;
       // Second-order cone: h = (mu n + u)^2 - t1^2 - t2^2 - m^2 / e^2.
+      Eigen::Matrix<double, 5, 1> gl;
       gl << 2.0 * a * mu, -2.0 * t1, -2.0 * t2, -2.0 * m * inv_e2, shifted ? 2.0 * a : 0.0;
-      Hl.diagonal() << 2.0 * mu * mu, -2.0, -2.0, -2.0 * inv_e2, shifted ? 2.0 : 0.0;
-      if (shifted) Hl(0, 4) = Hl(4, 0) = 2.0 * mu;
-      add(h, gl, Hl);
-      Hl.setZero();
-      gl << -1.0, 0.0, 0.0, 0.0, shifted ? 1.0 : 0.0;
-      add(upper, gl, Hl);
-      gl << 1.0, 0.0, 0.0, 0.0, shifted ? 1.0 : 0.0;
-      add(lower, gl, Hl);
+      g_sum = -gl / h;
+      H_sum.noalias() = gl * gl.transpose() / (h * h);
+      H_sum.diagonal() -= Eigen::Matrix<double, 5, 1>(2.0 * mu * mu, -2.0, -2.0, -2.0 * inv_e2,
+                                                      shifted ? 2.0 : 0.0) /
+                          h;
+      if (shifted) {
+        H_sum(0, 4) -= 2.0 * mu / h;
+        H_sum(4, 0) -= 2.0 * mu / h;
+      }
+      // The bounds: upper = f_max - n + u, lower = n - n_lo + u (linear: no Hessian of their own).
+      const double e = shifted ? 1.0 : 0.0;
+      const double iu = 1.0 / upper, il = 1.0 / lower;
+      g_sum(0) += iu - il;
+      g_sum(4) -= (iu + il) * e;
+      const double iu2 = iu * iu, il2 = il * il;
+      H_sum(0, 0) += iu2 + il2;
+      H_sum(0, 4) += (il2 - iu2) * e;
+      H_sum(4, 0) += (il2 - iu2) * e;
+      H_sum(4, 4) += (iu2 + il2) * e;
       if (psi_constraint) {
-        gl << dpsi, 0.0, 0.0, 0.0, stage == Stage::kMaxPsi ? -1.0 : 0.0;
-        Hl(0, 0) = d2psi;
-        add(psi_c, gl, Hl);
+        const double dpsi = p.margin[i].gain / (2.0 * std::sqrt(k * n));
+        const double d2psi = -p.margin[i].gain / (4.0 * std::sqrt(k) * n * std::sqrt(n));
+        const double es = stage == Stage::kMaxPsi ? -1.0 : 0.0;
+        const double ip = 1.0 / psi_c, ip2 = ip * ip;
+        g_sum(0) -= dpsi * ip;
+        g_sum(4) -= es * ip;
+        H_sum(0, 0) += dpsi * dpsi * ip2 - d2psi * ip;
+        H_sum(0, 4) += dpsi * es * ip2;
+        H_sum(4, 0) += dpsi * es * ip2;
+        H_sum(4, 4) += es * es * ip2;
       }
-      if (grad) {
-        J.setZero();
-        for (int j = 0; j < p.grasp.vars_per_contact; ++j) J.row(j).head(d) = p.Z.row(v + j);
-        if (extra()) J(4, d) = 1.0;
-        grad->noalias() += J.transpose() * g_sum;
-        hess->noalias() += J.transpose() * H_sum * J;
-      }
+      grad->noalias() += J[i].transpose() * g_sum;
+      const LocalJacobian HJ = H_sum * J[i];
+      hess->noalias() += J[i].transpose() * HJ;
     }
     return phi;
   }
 };
 
+template <int Dim>
 struct CentreResult {
-  Vec z;
+  typename BarrierTypes<Dim>::Vec z;
   int steps = 0;
   bool ok = true;  // false: the step limit was hit
 };
 
 // Damped Newton on t f0 + phi from a strictly feasible z. `stop` ends early (phase I: feasible).
-template <class Stop>
-CentreResult centre(const Barrier& b, Vec z, double t, int max_steps, Stop stop) {
-  CentreResult out;
+template <int Dim, class Stop>
+CentreResult<Dim> centre(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec z, double t,
+                         int max_steps, Stop stop) {
+  using Vec = typename BarrierTypes<Dim>::Vec;
+  using Mat = typename BarrierTypes<Dim>::Mat;
+  CentreResult<Dim> out;
   Vec g0(b.dim), gb(b.dim);
   Mat H(b.dim, b.dim);
   for (;;) {
@@ -265,9 +304,50 @@ double spatial_psi(const SpatialForceProblem& p, const SpatialForces& x) noexcep
   return psi;
 }
 
-SpatialSolveResult solve_spatial_barrier(const SpatialForceProblem& p, SpatialObjective objective,
-                                         const SpatialForces* start,
-                                         const SpatialSolveOptions& options) {
+namespace {
+
+// The barrier's main stage (max-Psi or min-force) from the strictly feasible y, with z of
+// dimension Dim.
+template <int Dim, class VecY>
+SpatialSolveResult finish_barrier(const SpatialForceProblem& p, Stage stage, const VecY& y,
+                                  double psi_ref, int budget, const SpatialSolveOptions& options,
+                                  SpatialSolveResult& out) {
+  const int d = static_cast<int>(p.Z.cols());
+  const Barrier<Dim> b(p, stage, d, stage == Stage::kMaxPsi ? d + 1 : d, psi_ref);
+  typename BarrierTypes<Dim>::Vec z(b.dim);
+  z.head(d) = y;
+  if (stage == Stage::kMaxPsi) z(d) = spatial_psi(p, b.forces(z)) - psi_ref;
+  if (!std::isfinite(b.value(z, nullptr, nullptr))) {
+    out.reason = "the start is not strictly inside the Psi floor";
+    return out;
+  }
+  bool converged = false;
+  for (double t = 1.0;; t *= kBarrierGrowth) {
+    const auto c = centre(b, z, t, budget, [](const auto&) { return false; });
+    budget -= c.steps;
+    out.newton_steps += c.steps;
+    z = c.z;
+    if (b.degree() / t < options.gap_rel) {
+      converged = c.ok;
+      break;
+    }
+    if (budget <= 0) break;
+  }
+  out.feasible = true;
+  out.converged = converged;
+  out.x = b.forces(z);
+  out.psi_m_rad = spatial_psi(p, out.x);
+  if (!converged) out.reason = "the Newton step limit was reached before the gap closed";
+  return out;
+}
+
+// solve_spatial_barrier for a null space of dimension D (Eigen::Dynamic: any).
+template <int D>
+SpatialSolveResult solve_barrier_sized(const SpatialForceProblem& p, SpatialObjective objective,
+                                       const SpatialForces* start,
+                                       const SpatialSolveOptions& options) {
+  using VecY = typename BarrierTypes<D>::Vec;
+  using VecZ = typename BarrierTypes<kSpatialPlusOne<D>>::Vec;
   SpatialSolveResult out;
   const int d = static_cast<int>(p.Z.cols());
   const double f_max = p.limits.f_max;
@@ -276,17 +356,16 @@ SpatialSolveResult solve_spatial_barrier(const SpatialForceProblem& p, SpatialOb
     psi_ref = std::max(psi_ref, p.margin[i].gain * std::sqrt(f_max / p.limits.stiffness_N_per_m2));
   }
   psi_ref = std::max(psi_ref, 1e-12);
-  constexpr double kGrowth = 50.0;  // t multiplies by this between centrings
   constexpr double kStartRoomRel = 1e-3;
   int budget = options.max_newton_steps;
 
   // A strictly feasible y: the caller's start, or phase I.
-  Vec y(d);
+  VecY y(d);
   bool have_start = false;
   if (start && start->size() == p.grasp.var_count()) {
     y = p.Z.transpose() * (*start - p.x_p);
-    Barrier check{p, Stage::kPhaseOne, d, d + 1, psi_ref};
-    Vec z(d + 1);
+    const Barrier<kSpatialPlusOne<D>> check(p, Stage::kPhaseOne, d, d + 1, psi_ref);
+    VecZ z(d + 1);
     z << y, 0.0;
     have_start = std::isfinite(check.value(z, nullptr, nullptr));
     // For max-Psi, a start on the edge of its lower bound (the torsion rounds raise n_lo to just
@@ -294,15 +373,14 @@ SpatialSolveResult solve_spatial_barrier(const SpatialForceProblem& p, SpatialOb
     // phase I from scratch, so such a start is dropped. A min-force start is always kept: the
     // tie-break's set Psi >= Psi* (1 - 1e-9) is too thin for phase I, which ignores Psi.
     const SpatialForces x = p.x_p + p.Z * y;
-    for (int i = 0; have_start && objective == SpatialObjective::kMaxPsi &&
-                    i < p.grasp.contact_count;
-         ++i) {
+    for (int i = 0;
+         have_start && objective == SpatialObjective::kMaxPsi && i < p.grasp.contact_count; ++i) {
       have_start = x(p.grasp.normal_var(i)) - p.n_lo[i] > kStartRoomRel * f_max;
     }
   }
   if (!have_start) {
-    Barrier b{p, Stage::kPhaseOne, d, d + 1, psi_ref};
-    Vec z = Vec::Zero(d + 1);
+    const Barrier<kSpatialPlusOne<D>> b(p, Stage::kPhaseOne, d, d + 1, psi_ref);
+    VecZ z = VecZ::Zero(d + 1);
     const SpatialForces x = p.x_p;
     double u = 0.0;
     for (int i = 0; i < p.grasp.contact_count; ++i) {
@@ -314,9 +392,8 @@ SpatialSolveResult solve_spatial_barrier(const SpatialForceProblem& p, SpatialOb
     }
     z(d) = u + f_max;
     bool feasible = false;
-    for (double t = 1.0;; t *= kGrowth) {
-      const CentreResult c =
-          centre(b, z, t, budget, [&](const Vec& zz) { return zz(d) < -1e-3 * f_max; });
+    for (double t = 1.0;; t *= kBarrierGrowth) {
+      const auto c = centre(b, z, t, budget, [&](const VecZ& zz) { return zz(d) < -1e-3 * f_max; });
       budget -= c.steps;
       out.newton_steps += c.steps;
       z = c.z;
@@ -340,33 +417,26 @@ SpatialSolveResult solve_spatial_barrier(const SpatialForceProblem& p, SpatialOb
     y = z.head(d);
   }
 
-  const Stage stage = objective == SpatialObjective::kMaxPsi ? Stage::kMaxPsi : Stage::kMinForce;
-  Barrier b{p, stage, d, stage == Stage::kMaxPsi ? d + 1 : d, psi_ref};
-  Vec z(b.dim);
-  z.head(d) = y;
-  if (stage == Stage::kMaxPsi) z(d) = spatial_psi(p, b.forces(z)) - psi_ref;
-  if (!std::isfinite(b.value(z, nullptr, nullptr))) {
-    out.reason = "the start is not strictly inside the Psi floor";
-    return out;
+  if (objective == SpatialObjective::kMaxPsi) {
+    return finish_barrier<kSpatialPlusOne<D>>(p, Stage::kMaxPsi, y, psi_ref, budget, options, out);
   }
-  bool converged = false;
-  for (double t = 1.0;; t *= kGrowth) {
-    const CentreResult c = centre(b, z, t, budget, [](const Vec&) { return false; });
-    budget -= c.steps;
-    out.newton_steps += c.steps;
-    z = c.z;
-    if (b.degree() / t < options.gap_rel) {
-      converged = c.ok;
-      break;
-    }
-    if (budget <= 0) break;
+  return finish_barrier<D>(p, Stage::kMinForce, y, psi_ref, budget, options, out);
+}
+
+}  // namespace
+
+SpatialSolveResult solve_spatial_barrier(const SpatialForceProblem& p, SpatialObjective objective,
+                                         const SpatialForces* start,
+                                         const SpatialSolveOptions& options) {
+  // Three contacts: 3 internal-force coordinates without torsion, 6 with.
+  switch (p.Z.cols()) {
+    case 3:
+      return solve_barrier_sized<3>(p, objective, start, options);
+    case 6:
+      return solve_barrier_sized<6>(p, objective, start, options);
+    default:
+      return solve_barrier_sized<Eigen::Dynamic>(p, objective, start, options);
   }
-  out.feasible = true;
-  out.converged = converged;
-  out.x = b.forces(z);
-  out.psi_m_rad = spatial_psi(p, out.x);
-  if (!converged) out.reason = "the Newton step limit was reached before the gap closed";
-  return out;
 }
 
 }  // namespace graspkit::mechanics

@@ -10,12 +10,21 @@
 //
 // Tolerances (what "equal to the solver tolerance" means here):
 // - feasibility: identical;
-// - Psi: 1e-7 relative to the Psi scale (gain sqrt(f_max / k_e)). One barrier solve closes its gap
-//   to 1e-9 of that scale; the torsion rounds stop once a round raises Psi by < 1e-6 relative, so
-//   two runs whose rounds end one round apart differ by up to ~5e-7 of Psi (docs/spatial.md);
-// - forces: 1e-4 of f_max. Max-Psi's maximisers are not unique (only the contacts that set the
-//   minimum are pinned); the barrier's answer is a central point, which moves with the path
-//   taken to it by far more than Psi does.
+// - Psi, every mode: 1e-7 of the Psi scale (gain sqrt(f_max / k_e)). One barrier solve closes its
+//   gap to 1e-9 of that scale; the torsion rounds stop once a round raises Psi by < 1e-6
+//   relative, so two runs whose rounds end one round apart may differ by up to ~5e-7 of Psi;
+// - min-force: every force to 1e-6 of f_max (its optimum is a single point here);
+// - max-Psi without torsion (one convex solve): every force to 1e-5 of f_max. The maximisers are
+//   not unique (only the contacts that set the minimum are pinned); the barrier returns the
+//   central point at its last t, which is unique, reached to the centring's precision;
+// - max-Psi with torsion: forces to 1e-2 of f_max only. Each torsion round raises n_lo to the
+//   last answer, so a different maximiser in round 1 (rounding: the maximisers are not unique)
+//   leads the rounds elsewhere within the same Psi (docs/spatial.md: seen 1.8e-3 of f_max);
+// - the least-force tie-break: the total normal force no larger than the reference's (+1e-6 of
+//   f_max; with torsion +1e-2, the rounds' path dependence: seen 2.4e-3). Its set (Psi >= Psi* (1 -
+//   1e-9)) is so thin that the barrier stops where precision ends; the reference solver stopped 4 %
+//   above the least total on one case (seed set 0, draw 19, no torsion), so the forces themselves
+//   are not a reproducible answer.
 // Regenerate (only with a solver whose answers you mean to keep):
 //   GRASPKIT_WRITE_SPATIAL_REFERENCE=path build/bin/mechanics_cone_test
 //     --gtest_filter='SpatialPlansRegression.*'   (one command line)
@@ -145,7 +154,8 @@ TEST(SpatialPlansRegression, PlansEqualTheReferenceTableToSolverTolerance) {
   ASSERT_EQ(now.size(), expected);
   std::array<std::vector<RandomSpatialGrasp>, 2> draws = {regression_draws(0), regression_draws(1)};
   int feasible_cases = 0;
-  double worst_psi = 0.0, worst_force = 0.0;
+  double worst_psi = 0.0;
+  double worst_force[3] = {0.0, 0.0, 0.0};  // max-Psi without torsion, with, min-force
   for (std::size_t c = 0; c < expected; ++c) {
     const SpatialPlanReference& ref = kSpatialPlanReferences[c];
     const SpatialPlanReference& got = now[c];
@@ -161,17 +171,33 @@ TEST(SpatialPlansRegression, PlansEqualTheReferenceTableToSolverTolerance) {
     worst_psi = std::max(worst_psi, psi_err);
     EXPECT_LE(psi_err, 1e-7) << got.psi_m_rad << " vs " << ref.psi_m_rad;
     const double f_max = regression_limits(ref.seed_set).f_max;
+    double total_ref = 0.0, total_got = 0.0, force_err = 0.0;
     for (std::size_t j = 0; j < ref.x.size(); ++j) {
-      const double err = std::abs(got.x[j] - ref.x[j]) / f_max;
-      worst_force = std::max(worst_force, err);
-      EXPECT_LE(err, 1e-4) << "variable " << j << ": " << got.x[j] << " vs " << ref.x[j];
+      force_err = std::max(force_err, std::abs(got.x[j] - ref.x[j]) / f_max);
+      if (j % 4 == 0) {
+        total_ref += ref.x[j];
+        total_got += got.x[j];
+      }
     }
+    if (ref.mode == 1) {
+      // With torsion the floor of each n_i is where the rounds left it (the path dependence
+      // above), so the least total moves with them.
+      const double slack = ref.torsion ? 1e-2 : 1e-6;
+      EXPECT_LE(total_got, total_ref + slack * f_max) << "the tie-break presses harder than before";
+      continue;
+    }
+    const double force_tol = ref.mode == 2 ? 1e-6 : (ref.torsion ? 1e-2 : 1e-5);
+    EXPECT_LE(force_err, force_tol);
+    worst_force[ref.mode == 2 ? 2 : ref.torsion] =
+        std::max(worst_force[ref.mode == 2 ? 2 : ref.torsion], force_err);
   }
   // The table must exercise the solver: 127 of its 768 cases are feasible (about one draw in five
   // of the first seed holds the prism at mu 0.5 and f_max 5 N).
   EXPECT_EQ(feasible_cases, 127);
-  std::printf("worst Psi difference %.3g of the Psi scale, worst force difference %.3g of f_max\n",
-              worst_psi, worst_force);
+  std::printf(
+      "worst Psi difference %.3g of the Psi scale; worst force difference (of f_max): max-Psi "
+      "%.3g without torsion, %.3g with; min-force %.3g\n",
+      worst_psi, worst_force[0], worst_force[1], worst_force[2]);
 }
 
 }  // namespace
