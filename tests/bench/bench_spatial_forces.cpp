@@ -53,10 +53,14 @@ BENCHMARK(BM_Baseline_GraspMap);
 void BM_SpatialMaxPsi(benchmark::State& state) {
   const auto& set = problems(state.range(0) != 0);
   std::size_t k = 0;
+  double steps = 0.0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(gm::solve_spatial_forces(
-        set[k++ % set.size()], gm::SpatialObjective::kMaxPsi, state.range(1) != 0, barrier()));
+    const gm::SpatialSolveResult r = gm::solve_spatial_forces(
+        set[k++ % set.size()], gm::SpatialObjective::kMaxPsi, state.range(1) != 0, barrier());
+    steps += r.newton_steps;
+    benchmark::DoNotOptimize(r);
   }
+  state.counters["newton_steps"] = benchmark::Counter(steps, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_SpatialMaxPsi)
     ->Args({1, 1})
@@ -67,10 +71,14 @@ BENCHMARK(BM_SpatialMaxPsi)
 void BM_MinForce(benchmark::State& state) {
   const auto& set = problems(state.range(0) != 0);
   std::size_t k = 0;
+  double steps = 0.0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(gm::solve_spatial_forces(
-        set[k++ % set.size()], gm::SpatialObjective::kMinForce, false, barrier()));
+    const gm::SpatialSolveResult r = gm::solve_spatial_forces(
+        set[k++ % set.size()], gm::SpatialObjective::kMinForce, false, barrier());
+    steps += r.newton_steps;
+    benchmark::DoNotOptimize(r);
   }
+  state.counters["newton_steps"] = benchmark::Counter(steps, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_MinForce)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 

@@ -356,7 +356,6 @@ SpatialSolveResult solve_barrier_sized(const SpatialForceProblem& p, SpatialObje
     psi_ref = std::max(psi_ref, p.margin[i].gain * std::sqrt(f_max / p.limits.stiffness_N_per_m2));
   }
   psi_ref = std::max(psi_ref, 1e-12);
-  constexpr double kStartRoomRel = 1e-3;
   int budget = options.max_newton_steps;
 
   // A strictly feasible y: the caller's start, or phase I.
@@ -367,16 +366,13 @@ SpatialSolveResult solve_barrier_sized(const SpatialForceProblem& p, SpatialObje
     const Barrier<kSpatialPlusOne<D>> check(p, Stage::kPhaseOne, d, d + 1, psi_ref);
     VecZ z(d + 1);
     z << y, 0.0;
+    // Any strictly feasible start is kept. The torsion rounds' starts sit 1e-6 n_i above their
+    // raised lower bounds; from there the main stage costs fewer Newton steps than phase I from
+    // scratch plus the main stage (over the benchmark's prisms, 280 against 360 a max-Psi plan),
+    // and the answer is the same central point (the regression table in mechanics_cone_test).
+    // A min-force start must be kept: the tie-break's set Psi >= Psi* (1 - 1e-9) is too thin for
+    // phase I, which ignores Psi.
     have_start = std::isfinite(check.value(z, nullptr, nullptr));
-    // For max-Psi, a start on the edge of its lower bound (the torsion rounds raise n_lo to just
-    // below the last answer) cost up to 400 damped Newton steps from t = 1 here, more than
-    // phase I from scratch, so such a start is dropped. A min-force start is always kept: the
-    // tie-break's set Psi >= Psi* (1 - 1e-9) is too thin for phase I, which ignores Psi.
-    const SpatialForces x = p.x_p + p.Z * y;
-    for (int i = 0;
-         have_start && objective == SpatialObjective::kMaxPsi && i < p.grasp.contact_count; ++i) {
-      have_start = x(p.grasp.normal_var(i)) - p.n_lo[i] > kStartRoomRel * f_max;
-    }
   }
   if (!have_start) {
     const Barrier<kSpatialPlusOne<D>> b(p, Stage::kPhaseOne, d, d + 1, psi_ref);

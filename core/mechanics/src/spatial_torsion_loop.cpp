@@ -87,7 +87,10 @@ SpatialSolveResult min_force(SpatialForceProblem& p, const SpatialInnerSolver& i
   SpatialSolveResult r = inner(p, SpatialObjective::kMinForce, nullptr);
   int steps = r.newton_steps;
   for (int round = 0; round < 8 && r.feasible; ++round) {
-    if (meets_true_limit(p, r.x)) return r;
+    if (meets_true_limit(p, r.x)) {
+      r.newton_steps = steps;  // every solve's steps, as the other returns count them
+      return r;
+    }
     for (int i = 0; i < p.grasp.contact_count; ++i) {
       p.lever_m[i] = lever_at(p, std::max(p.limits.n_min, r.x(p.grasp.normal_var(i))));
     }
