@@ -1,7 +1,7 @@
 // The spatial force planners' answers (solve_spatial_forces with the barrier solver) stay what
-// they were before the speed work of issue #18 (docs/spatial.md, "Speed"): the table
-// spatial_plans_reference.inc holds, per case, whether it was feasible, Psi and every contact's
-// (n, t1, t2, m), as the solver of commit 693bb9a (before any speed change) printed them.
+// they were before the speed work of issue #18 (docs/spatial.md, the performance paragraph): the
+// table spatial_plans_reference.inc holds, per case, whether it was feasible, Psi and every
+// contact's (n, t1, t2, m), as the solver of commit 693bb9a (before any speed change) printed them.
 //
 // Cases: the first draws of random_spatial_grasp for the benchmark's seed (20261217, the default
 // limits: the benchmark's prisms are the holdable ones among them) and for a second seed with
