@@ -139,12 +139,13 @@ graspkit_cli_test(compare_mesh_problems 0 "reachable \\(palm found\\) +1/1 +1/1$
                   compare ${PROJECT_SOURCE_DIR}/configs/compare_ycb.yaml --quiet
                   --set "variants=[{name: max_psi, set: {}}, {name: min_force, set: {stages.forces.plugin: min_force}}]"
                   --set "problems=[{name: box, mesh: objects/rounded_box.stl, mass: 0.05, set: ${ycb_cheap}}, {name: turned, mesh: objects/rounded_box.stl, mass: 0.2, rpy: [0, 0, 1.5708], set: {stages.contacts.with: {samples: 40, seed: 1, max_scored: 20, top_k: 1}, hand: null, stages.ik: null, stages.actuator: null}}]"
-                  --output ${CMAKE_CURRENT_BINARY_DIR}/compare/mesh_problems)
+                  --output ${CMAKE_CURRENT_BINARY_DIR}/compare_mesh_problems)
 set_tests_properties(cli.compare_mesh_problems PROPERTIES FIXTURES_SETUP compare_mesh_results)
-# scripts/plot success on that folder: one "wrote" line with the counts per outcome and variant.
+# scripts/plot success on that folder (not under compare/, which cli.compare_tiny clears when it
+# starts): one "wrote" line with the counts per outcome and variant.
 add_test(NAME scripts.plot_success
          COMMAND "${expect}" 0 "wrote .*success_per_problem.png: planned max_psi 2/2; .*reachable \\(palm found\\) max_psi 1/1;"
-                 -- "${PROJECT_SOURCE_DIR}/scripts/plot" success ${CMAKE_CURRENT_BINARY_DIR}/compare/mesh_problems)
+                 -- "${PROJECT_SOURCE_DIR}/scripts/plot" success ${CMAKE_CURRENT_BINARY_DIR}/compare_mesh_problems)
 set_tests_properties(scripts.plot_success PROPERTIES FIXTURES_REQUIRED compare_mesh_results)
 graspkit_cli_test(compare_mesh_problem_without_mass 1 "--set problems=.*: problems\\[0\\]\\.mass: missing: the object's mass in kg"
                   compare ${PROJECT_SOURCE_DIR}/configs/compare_ycb.yaml --quiet

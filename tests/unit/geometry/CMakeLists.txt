@@ -17,7 +17,8 @@ graspkit_add_gtest(geometry_ycb_test
   SOURCES ycb_mesh_test.cpp
   LIBS graspkit_geometry)
 graspkit_add_gtest(geometry_sphere_reach_test
-  SOURCES sphere_reach_test.cpp spatial_pose_error_test.cpp
+  SOURCES spatial_pose_error_test.cpp
+  OPTIMIZED sphere_reach_test.cpp  # brute force over 16k triangles: 131 s at -O0
   LIBS graspkit_geometry)
 foreach(_t geometry_mesh_test geometry_slice_test geometry_collision_test geometry_ycb_test
         geometry_sphere_reach_test)

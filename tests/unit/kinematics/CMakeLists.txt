@@ -4,7 +4,7 @@ graspkit_add_gtest(kinematics_hand_test SOURCES hand_loader_test.cpp hostile_han
                    LIBS graspkit_kinematics)
 graspkit_add_gtest(kinematics_fk_test SOURCES forward_test.cpp LIBS graspkit_kinematics)
 # The IK test uses kinematics through libgraspkit, as the plugins do (the objects are in it).
-graspkit_add_gtest(kinematics_ik_test SOURCES ik_test.cpp LIBS graspkit::core)
+graspkit_add_gtest(kinematics_ik_test OPTIMIZED ik_test.cpp LIBS graspkit::core)  # FK in the test
 add_dependencies(kinematics_ik_test graspkit_actuator_sim graspkit_ik_analytic graspkit_ik_nlopt)
 graspkit_add_gtest(kinematics_palm_test SOURCES palm_placement_test.cpp LIBS graspkit::core)
 add_dependencies(kinematics_palm_test graspkit_ik_analytic graspkit_ik_nlopt graspkit_fixed
