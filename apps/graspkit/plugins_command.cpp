@@ -5,9 +5,9 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "graspkit/util/atomic_file.hpp"
 #include "graspkit/host/manifest.hpp"
 #include "graspkit/host/plugin_loader.hpp"
+#include "graspkit/util/atomic_file.hpp"
 
 namespace graspkit::cli {
 namespace {
@@ -33,21 +33,51 @@ nlohmann::json class_json(const ClassListing& c) {
                       {"choices", p.choices},
                       {"doc", p.doc}});
   }
-  return {{"name", c.info.name},
-          {"interface", c.info.interface_name},
-          {"version", fmt::format("{}.{}", c.info.version_major, c.info.version_minor)},
-          {"description", c.info.description},
-          {"library", c.library_path.string()},
-          {"manifest", c.manifest_path.string()},
-          {"parameters", params}};
+  nlohmann::json doc = {
+      {"name", c.info.name},
+      {"interface", c.info.interface_name},
+      {"version", fmt::format("{}.{}", c.info.version_major, c.info.version_minor)},
+      {"description", c.info.description},
+      {"library", c.library_path.string()},
+      {"manifest", c.manifest_path.string()},
+      {"parameters", params}};
+  // IndexEvaluators only (the interface that declares outputs); [] when the class declares none.
+  if (c.info.interface_name == IndexEvaluator::kInterfaceName) {
+    nlohmann::json outputs = nlohmann::json::array();
+    for (const OutputInfo& o : c.info.outputs) {
+      outputs.push_back({{"name", o.name},
+                         {"kind", to_string(o.kind)},
+                         {"unit", o.unit},
+                         {"doc", o.doc},
+                         {"primary", o.primary},
+                         {"better", to_string(o.better)}});
+    }
+    doc["outputs"] = outputs;
+  }
+  return doc;
+}
+
+void print_outputs(const ClassListing& c) {
+  if (c.info.interface_name != IndexEvaluator::kInterfaceName) return;
+  if (c.info.outputs.empty()) {
+    fmt::print("\n  no declared outputs (units are printed as ?)\n");
+    return;
+  }
+  fmt::print("\n  {:<24} {:<11} {:<8} {:<16} {}\n", "output", "kind", "unit", "rank",
+             "description");
+  for (const OutputInfo& o : c.info.outputs) {
+    const std::string rank = o.primary ? fmt::format("primary, {}", to_string(o.better)) : "";
+    fmt::print("  {:<24} {:<11} {:<8} {:<16} {}\n", o.name, to_string(o.kind), o.unit, rank, o.doc);
+  }
 }
 
 void print_show(const ClassListing& c) {
   fmt::print("{}  ({} {}.{})\n  {}\n  library   {}\n  manifest  {}\n", c.info.name,
-             c.info.interface_name, c.info.version_major, c.info.version_minor,
-             c.info.description, c.library_path.string(), c.manifest_path.string());
+             c.info.interface_name, c.info.version_major, c.info.version_minor, c.info.description,
+             c.library_path.string(), c.manifest_path.string());
   if (c.info.params.empty()) {
     fmt::print("\n  no parameters\n");
+    print_outputs(c);
     return;
   }
   fmt::print("\n  {:<16} {:<7} {:<12} {:<8} {:<16} {}\n", "parameter", "type", "default", "unit",
@@ -57,12 +87,14 @@ void print_show(const ClassListing& c) {
     fmt::print("  {:<16} {:<7} {:<12} {:<8} {:<16} {}\n", p.name, to_string(p.type),
                p.default_yaml ? *p.default_yaml : "(required)", p.unit, range, p.doc);
   }
+  print_outputs(c);
 }
 
 }  // namespace
 
 void add_plugins_command(CLI::App& app, int& exit_code) {
-  CLI::App* plugins = app.add_subcommand("plugins", "List and describe plugins (reads manifests only)");
+  CLI::App* plugins =
+      app.add_subcommand("plugins", "List and describe plugins (reads manifests only)");
   plugins->require_subcommand(1);
 
   auto json = std::make_shared<bool>(false);
@@ -95,7 +127,8 @@ void add_plugins_command(CLI::App& app, int& exit_code) {
 
   auto show_name = std::make_shared<std::string>();
   auto show_json = std::make_shared<bool>(false);
-  CLI::App* show = plugins->add_subcommand("show", "One plugin's description and parameters");
+  CLI::App* show = plugins->add_subcommand(
+      "show", "One plugin's description, parameters and (IndexEvaluators) outputs");
   show->add_option("NAME", *show_name, "plugin class name")->required();
   show->add_flag("--json", *show_json, "print JSON");
   show->callback([show_name, show_json, &exit_code] {

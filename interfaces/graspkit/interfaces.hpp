@@ -39,8 +39,7 @@ class GRASPKIT_EXPORT ContactSelector {
   static constexpr unsigned kVersionMajor = 2;
   static constexpr unsigned kVersionMinor = 1;
   virtual ~ContactSelector();
-  virtual ContactSelection select(const GraspProblem& problem,
-                                  const SelectionContext& context) = 0;
+  virtual ContactSelection select(const GraspProblem& problem, const SelectionContext& context) = 0;
 };
 
 // 2.0: ForcePlan gained the spatial fields. Appending to a struct the plugin *returns by value*
@@ -56,11 +55,14 @@ class GRASPKIT_EXPORT ForceDistributor {
 };
 
 // 1.1: GraspProblem and ForcePlan gained the spatial fields (read-only here).
+// 1.2: a class may declare its outputs (static kOutputs, graspkit/plugin.hpp: units, meaning,
+// the primary scalar's direction), and the host checks reports against them. Nothing a 1.1
+// plugin sees changed, so 1.1 plugins load (outputs undeclared, units printed "?").
 class GRASPKIT_EXPORT IndexEvaluator {
  public:
   static constexpr const char* kInterfaceName = "graspkit.IndexEvaluator";
   static constexpr unsigned kVersionMajor = 1;
-  static constexpr unsigned kVersionMinor = 1;
+  static constexpr unsigned kVersionMinor = 2;
   virtual ~IndexEvaluator();
   virtual IndexReport evaluate(const GraspProblem& problem, const ContactSet& contacts,
                                const ForcePlan& forces) = 0;

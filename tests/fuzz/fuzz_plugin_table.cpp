@@ -61,7 +61,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // real memory is the one thing no validator can check (the table is trusted that far).
     r.param_count = r.params ? real_params : (flags & 16 ? in.byte() : 0);
   }
-  graspkit::PluginTable table{graspkit::kPluginAbi, "tag", nullptr, 0};
+  graspkit::PluginTable table{graspkit::kPluginAbi, "tag", nullptr, 0, nullptr};
   const std::uint8_t table_flags = in.byte();
   table.classes = (table_flags & 1) && real_rows ? rows.data() : nullptr;
   table.class_count = table.classes ? real_rows : (table_flags & 2 ? in.byte() : 0);

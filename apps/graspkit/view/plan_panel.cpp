@@ -63,11 +63,30 @@ json plan_section(const json& plan) {
 json index_section(const json& plan) {
   json rows = json::array();
   const json* index = child(plan, "index");
+  // index.units (IndexEvaluator 1.2): each value's declared unit, "?" when undeclared; plans
+  // written before it have none, and then no unit is shown rather than a guessed one.
+  const json* units = index ? child(*index, "units") : nullptr;
+  const auto unit_of = [&](const std::string& key) -> std::string {
+    const json* u = units ? child(*units, key.c_str()) : nullptr;
+    return u && u->is_string() ? u->get<std::string>() : "";
+  };
+  const auto label = [](const std::string& key) {
+    return key == "psi" ? std::string("Psi") : key == "phi" ? std::string("Phi_i") : key;
+  };
+  std::string title = "Index";
   if (index) {
-    if (const json* p = child(*index, "primary")) rows.push_back({"primary", text(p)});
+    const json* p = child(*index, "primary");
+    if (p) {
+      rows.push_back({"primary", text(p)});
+      const std::string unit = p->is_string() ? unit_of(p->get<std::string>()) : "";
+      if (!unit.empty()) title += " (" + label(p->get<std::string>()) + " in " + unit + ")";
+    }
     for (const auto& [key, value] : index->items()) {
-      if (key == "curves" || key == "primary" || key == "reason" || key == "status") continue;
-      const std::string name = key == "psi" ? "Psi" : key == "phi" ? "Phi_i" : key;
+      if (key == "curves" || key == "primary" || key == "reason" || key == "status" ||
+          key == "units" || key == "primary_better")
+        continue;
+      const std::string unit = unit_of(key);
+      const std::string name = label(key) + (unit.empty() ? "" : " [" + unit + "]");
       rows.push_back({name, value.is_array() ? list(value, 5) : panel_number(value, 5)});
     }
     if (const json* s = child(*index, "status"); s && text(s) != "ok")
@@ -80,7 +99,7 @@ json index_section(const json& plan) {
     }
   }
   if (rows.empty()) return nullptr;
-  return {{"title", "Index (Psi and Phi_i in m rad)"}, {"rows", rows}};
+  return {{"title", title}, {"rows", rows}};
 }
 
 json contacts_section(const json& plan) {

@@ -213,7 +213,12 @@ std::string comparison_table(const ComparisonResult& r) {
   t.rows.push_back(feasible);
   for (std::size_t m = 0; m < spec.measures.size(); ++m) {
     const std::string primary = measure_primary(r, m);
-    add_summary_rows(t, spec.measures[m].name + (primary.empty() ? "" : "." + primary),
+    // The unit the plugin declares for its primary ("?" when it declares none).
+    const std::string unit =
+        primary.empty()
+            ? ""
+            : " [" + output_unit(spec.measures[m].outputs, primary, OutputKind::kScalar) + "]";
+    add_summary_rows(t, spec.measures[m].name + (primary.empty() ? "" : "." + primary) + unit,
                      primary_values(r, m), spec, ranges);
   }
   for (std::size_t k = 0; k < spec.sweep.translations_m.size(); ++k) {
@@ -312,20 +317,31 @@ std::string comparison_json(const ComparisonResult& r) {
     }
     json units = json::object();
     for (const auto& [key, unit] : spec.measures[m].units) units[key] = unit;
+    // The declared outputs' units (IndexEvaluator 1.2); "units" above are the parameters'.
+    json output_units = json::object();
+    for (const OutputInfo& o : spec.measures[m].outputs) output_units[o.name] = o.unit;
+    const OutputInfo* declared_primary = primary_output(spec.measures[m].outputs);
     json params = json::object();
     for (const auto& [key, value] : spec.measures[m].params.values()) {
       params[key] = std::visit([](const auto& x) { return json(x); }, value);
     }
-    measures.push_back({{"name", spec.measures[m].name},
-                        {"plugin", spec.measures[m].plugin},
-                        {"params", params},
-                        {"primary", primary},
-                        {"units", units},
-                        {"file", spec.measures[m].name + ".csv"},
-                        {"statistics", spec.statistics},
-                        {"common_count", common_count(values)},
-                        {"summary", per_variant},
-                        {"summary_per_variant", own}});
+    measures.push_back(
+        {{"name", spec.measures[m].name},
+         {"plugin", spec.measures[m].plugin},
+         {"params", params},
+         {"primary", primary},
+         {"units", units},
+         {"primary_unit", primary.empty() ? json(nullptr)
+                                          : json(output_unit(spec.measures[m].outputs, primary,
+                                                             OutputKind::kScalar))},
+         {"primary_better",
+          declared_primary ? json(to_string(declared_primary->better)) : json(nullptr)},
+         {"output_units", output_units},
+         {"file", spec.measures[m].name + ".csv"},
+         {"statistics", spec.statistics},
+         {"common_count", common_count(values)},
+         {"summary", per_variant},
+         {"summary_per_variant", own}});
   }
   json stats = json::object();
   std::vector<std::pair<std::string, std::vector<std::vector<double>>>> times_by_stage;

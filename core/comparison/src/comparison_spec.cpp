@@ -153,7 +153,7 @@ ComparisonMeasure make_measure(const Config& config, const PluginLoader& loader,
                     IndexEvaluator::kInterfaceName);
   }
   ComparisonMeasure measure{
-      name, plugin, bind_params(info.params, with, config, path + ".with"), {}};
+      name, plugin, bind_params(info.params, with, config, path + ".with"), {}, info.outputs};
   for (const ParamInfo& p : info.params) measure.units[p.name] = p.unit;
   return measure;
 }

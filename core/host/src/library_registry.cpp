@@ -3,10 +3,10 @@
 #include <cxxabi.h>
 #include <dlfcn.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <map>
 #include <mutex>
-#include <cctype>
 
 #include "graspkit/host/plugin_error.hpp"
 #include "plugin_table_check.hpp"
@@ -86,11 +86,13 @@ std::shared_ptr<const LoadedLibrary> open_library(const fs::path& library,
   const PluginTable* table = reinterpret_cast<Entry>(symbol)();
   // The abi field is first in every version of the table, so it is safe to read before the
   // rest of the layout is known to match.
-  if (!table || table->abi != kPluginAbi) {
+  // ABI 2 only appended to the table, so ABI 1 tables are read as they are (plugin.hpp).
+  if (!table || table->abi < kPluginAbiOldest || table->abi > kPluginAbi) {
     throw PluginError(Kind::kAbiMismatch,
                       what + ": " + key.string() + " has plugin ABI " +
                           (table ? std::to_string(table->abi) : std::string("(null table)")) +
-                          ", this graspkit has ABI " + std::to_string(kPluginAbi) +
+                          ", this graspkit reads ABI " + std::to_string(kPluginAbiOldest) + " to " +
+                          std::to_string(kPluginAbi) +
                           "; rebuild the plugin against this graspkit");
   }
   const std::string host_tag = GRASPKIT_BUILD_TAG_COMPUTED;

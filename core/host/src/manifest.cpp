@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "graspkit/config/config.hpp"
-#include "graspkit/host/plugin_error.hpp"
 #include "graspkit/config/yaml_structure.hpp"
+#include "graspkit/host/plugin_error.hpp"
 
 namespace graspkit {
 namespace fs = std::filesystem;
@@ -37,6 +37,85 @@ ClassInfo ClassInfo::from_row(const ClassRow& row) {
     info.params.push_back(ParamInfo::from_decl(row.params[i]));
   }
   return info;
+}
+
+OutputInfo OutputInfo::from_decl(const OutputDecl& decl) {
+  OutputInfo info;
+  info.name = decl.name ? decl.name : "";
+  info.kind = decl.kind;
+  info.unit = decl.unit ? decl.unit : "";
+  info.doc = decl.doc ? decl.doc : "";
+  info.primary = decl.primary;
+  info.better = decl.better;
+  return info;
+}
+
+const ClassOutputs* table_outputs(const PluginTable& table, std::size_t row) {
+  // ABI 1 tables end before class_outputs: reading it would read past the plugin's table.
+  if (table.abi < 2 || table.class_outputs == nullptr) return nullptr;
+  const ClassOutputs& outputs = table.class_outputs[row];
+  return outputs.count > 0 ? &outputs : nullptr;
+}
+
+ClassInfo ClassInfo::from_table(const PluginTable& table, std::size_t row) {
+  ClassInfo info = from_row(table.classes[row]);
+  if (const ClassOutputs* outputs = table_outputs(table, row)) {
+    for (std::size_t i = 0; i < outputs->count; ++i) {
+      info.outputs.push_back(OutputInfo::from_decl(outputs->outputs[i]));
+    }
+  }
+  return info;
+}
+
+const OutputInfo* find_output(const std::vector<OutputInfo>& outputs, const std::string& name,
+                              OutputKind kind) {
+  for (const OutputInfo& o : outputs) {
+    if (o.name == name && o.kind == kind) return &o;
+  }
+  return nullptr;
+}
+
+std::string output_unit(const std::vector<OutputInfo>& outputs, const std::string& name,
+                        OutputKind kind) {
+  const OutputInfo* o = find_output(outputs, name, kind);
+  return o ? o->unit : "?";
+}
+
+const OutputInfo* primary_output(const std::vector<OutputInfo>& outputs) {
+  for (const OutputInfo& o : outputs) {
+    if (o.primary) return &o;
+  }
+  return nullptr;
+}
+
+const char* to_string(OutputKind kind) {
+  return kind == OutputKind::kPerContact ? "per_contact" : "scalar";
+}
+
+const char* to_string(Better better) {
+  switch (better) {
+    case Better::kLarger:
+      return "larger";
+    case Better::kSmaller:
+      return "smaller";
+    case Better::kNone:
+      break;
+  }
+  return "none";
+}
+
+std::optional<OutputKind> output_kind_from_string(const std::string& text) {
+  for (OutputKind k : {OutputKind::kScalar, OutputKind::kPerContact}) {
+    if (text == to_string(k)) return k;
+  }
+  return std::nullopt;
+}
+
+std::optional<Better> better_from_string(const std::string& text) {
+  for (Better b : {Better::kNone, Better::kLarger, Better::kSmaller}) {
+    if (text == to_string(b)) return b;
+  }
+  return std::nullopt;
 }
 
 std::optional<ParamType> param_type_from_string(const std::string& text) {
@@ -77,7 +156,8 @@ T scalar(const fs::path& path, const YAML::Node& node, const std::string& what) 
   }
 }
 
-double limit(const fs::path& path, const YAML::Node& node, double fallback, const std::string& what) {
+double limit(const fs::path& path, const YAML::Node& node, double fallback,
+             const std::string& what) {
   if (!node.IsDefined()) return fallback;
   const double value = scalar<double>(path, node, what);
   if (std::isnan(value)) bad(path, node, what + " is NaN (a range limit is a number or +-.inf)");
@@ -142,8 +222,8 @@ Manifest parse_manifest(const std::string& text, const fs::path& path) {
         "format " + std::to_string(format) + " (this graspkit reads format " +
             std::to_string(kManifestFormat) + ")");
   }
-  const auto library = scalar<std::string>(path, require_key(path, root, "library", "manifest"),
-                                           "library");
+  const auto library =
+      scalar<std::string>(path, require_key(path, root, "library", "manifest"), "library");
   manifest.library_path = fs::absolute(path.parent_path() / library).lexically_normal();
   manifest.abi = scalar<std::uint32_t>(path, require_key(path, root, "abi", "manifest"), "abi");
   manifest.build_tag =
@@ -190,6 +270,34 @@ Manifest parse_manifest(const std::string& text, const fs::path& path) {
         info.params.push_back(std::move(param));
       }
     }
+    // Optional (IndexEvaluator 1.2): manifests of classes without outputs have no key.
+    const YAML::Node outputs = c["outputs"];
+    if (outputs.IsDefined() && !outputs.IsNull()) {
+      if (!outputs.IsSequence()) bad(path, outputs, where + ".outputs is not a list");
+      for (std::size_t j = 0; j < outputs.size(); ++j) {
+        const YAML::Node o = outputs[j];
+        const std::string ow = where + ".outputs[" + std::to_string(j) + "]";
+        OutputInfo output;
+        output.name = scalar<std::string>(path, require_key(path, o, "name", ow), ow + ".name");
+        const auto kind_text =
+            scalar<std::string>(path, require_key(path, o, "kind", ow), ow + ".kind");
+        const auto kind = output_kind_from_string(kind_text);
+        if (!kind) bad(path, o["kind"], ow + ".kind '" + kind_text + "' is not scalar|per_contact");
+        output.kind = *kind;
+        if (o["unit"].IsDefined()) output.unit = scalar<std::string>(path, o["unit"], ow + ".unit");
+        if (o["doc"].IsDefined()) output.doc = scalar<std::string>(path, o["doc"], ow + ".doc");
+        if (o["primary"].IsDefined())
+          output.primary = scalar<bool>(path, o["primary"], ow + ".primary");
+        if (o["better"].IsDefined()) {
+          const auto text = scalar<std::string>(path, o["better"], ow + ".better");
+          const auto better = better_from_string(text);
+          if (!better)
+            bad(path, o["better"], ow + ".better '" + text + "' is not none|larger|smaller");
+          output.better = *better;
+        }
+        info.outputs.push_back(std::move(output));
+      }
+    }
     manifest.classes.push_back(std::move(info));
   }
   return manifest;
@@ -205,7 +313,7 @@ std::string manifest_text(const PluginTable& table, const std::string& library_f
   out << YAML::Key << "build_tag" << YAML::Value << YAML::DoubleQuoted << table.build_tag;
   out << YAML::Key << "classes" << YAML::Value << YAML::BeginSeq;
   for (std::size_t i = 0; i < table.class_count; ++i) {
-    const ClassInfo info = ClassInfo::from_row(table.classes[i]);
+    const ClassInfo info = ClassInfo::from_table(table, i);
     out << YAML::BeginMap;
     out << YAML::Key << "name" << YAML::Value << info.name;
     out << YAML::Key << "interface" << YAML::Value << info.interface_name;
@@ -227,7 +335,22 @@ std::string manifest_text(const PluginTable& table, const std::string& library_f
       out << YAML::Key << "doc" << YAML::Value << YAML::DoubleQuoted << p.doc;
       out << YAML::EndMap;
     }
-    out << YAML::EndSeq << YAML::EndMap;
+    out << YAML::EndSeq;
+    if (!info.outputs.empty()) {  // no key without outputs: those manifests read as before
+      out << YAML::Key << "outputs" << YAML::Value << YAML::BeginSeq;
+      for (const OutputInfo& o : info.outputs) {
+        out << YAML::BeginMap;
+        out << YAML::Key << "name" << YAML::Value << o.name;
+        out << YAML::Key << "kind" << YAML::Value << to_string(o.kind);
+        out << YAML::Key << "unit" << YAML::Value << YAML::DoubleQuoted << o.unit;
+        out << YAML::Key << "doc" << YAML::Value << YAML::DoubleQuoted << o.doc;
+        out << YAML::Key << "primary" << YAML::Value << o.primary;
+        out << YAML::Key << "better" << YAML::Value << to_string(o.better);
+        out << YAML::EndMap;
+      }
+      out << YAML::EndSeq;
+    }
+    out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
@@ -244,7 +367,7 @@ std::string manifest_disagreement(const Manifest& manifest, const PluginTable& t
   }
   std::vector<ClassInfo> in_table;
   for (std::size_t i = 0; i < table.class_count; ++i) {
-    in_table.push_back(ClassInfo::from_row(table.classes[i]));
+    in_table.push_back(ClassInfo::from_table(table, i));
   }
   for (const ClassInfo& listed : manifest.classes) {
     auto it = std::find_if(in_table.begin(), in_table.end(),
@@ -252,8 +375,8 @@ std::string manifest_disagreement(const Manifest& manifest, const PluginTable& t
     if (it == in_table.end()) {
       out << "class '" << listed.name << "' is in the manifest but not in the library; ";
     } else if (!(*it == listed)) {
-      out << "class '" << listed.name << "' differs (interface, version, description or "
-          << "parameters); ";
+      out << "class '" << listed.name << "' differs (interface, version, description, "
+          << "parameters or outputs); ";
     }
   }
   for (const ClassInfo& present : in_table) {

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "graspkit/util/did_you_mean.hpp"
 #include "graspkit/host/plugin_error.hpp"
+#include "graspkit/util/did_you_mean.hpp"
 #include "library_registry.hpp"
 
 namespace graspkit {
@@ -78,8 +78,9 @@ PluginLoader::PluginLoader(LoaderOptions options) {
         continue;
       }
       for (ClassInfo& info : manifest.classes) {
-        auto existing = std::find_if(classes_.begin(), classes_.end(),
-                                     [&](const ClassListing& c) { return c.info.name == info.name; });
+        auto existing = std::find_if(classes_.begin(), classes_.end(), [&](const ClassListing& c) {
+          return c.info.name == info.name;
+        });
         if (existing != classes_.end()) {
           warnings_.push_back("plugin '" + info.name + "' in " + manifest_path.string() +
                               " is shadowed by the one in " + existing->manifest_path.string());
@@ -117,6 +118,7 @@ namespace {
 struct OpenedClass {
   std::shared_ptr<const detail::LoadedLibrary> library;
   const ClassRow* row = nullptr;
+  std::size_t index = 0;  // of row in the table
 };
 
 OpenedClass open_class(const ClassListing& listing) {
@@ -128,12 +130,15 @@ OpenedClass open_class(const ClassListing& listing) {
   if (std::string diff = manifest_disagreement(manifest, *opened.library->table); !diff.empty()) {
     throw PluginError(Kind::kManifestMismatch,
                       what + ": manifest " + listing.manifest_path.string() +
-                          " does not match library " + opened.library->path.string() + ": " +
-                          diff + " (regenerate it with `graspkit plugins manifest`)");
+                          " does not match library " + opened.library->path.string() + ": " + diff +
+                          " (regenerate it with `graspkit plugins manifest`)");
   }
   const PluginTable& table = *opened.library->table;
   for (std::size_t i = 0; i < table.class_count; ++i) {
-    if (listing.info.name == table.classes[i].name) opened.row = &table.classes[i];
+    if (listing.info.name == table.classes[i].name) {
+      opened.row = &table.classes[i];
+      opened.index = i;
+    }
   }
   return opened;  // row is non-null: the manifest agrees with the table and lists the class
 }
@@ -141,15 +146,16 @@ OpenedClass open_class(const ClassListing& listing) {
 }  // namespace
 
 ClassInfo PluginLoader::load_class(std::string_view name) const {
-  return ClassInfo::from_row(*open_class(find(name)).row);
+  const OpenedClass opened = open_class(find(name));
+  return ClassInfo::from_table(*opened.library->table, opened.index);
 }
 
 std::shared_ptr<void> PluginLoader::create_raw(std::string_view name, const char* interface_name,
-                                               unsigned major, unsigned minor,
-                                               const Params& params,
+                                               unsigned major, unsigned minor, const Params& params,
                                                void (*before_destroy)(void*)) const {
   const ClassListing& listing = find(name);
-  const std::string what = "plugin '" + listing.info.name + "' (" + listing.library_path.string() + ")";
+  const std::string what =
+      "plugin '" + listing.info.name + "' (" + listing.library_path.string() + ")";
   OpenedClass opened = open_class(listing);
   const ClassRow& row = *opened.row;
   if (std::string_view(row.interface_name) != interface_name) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 #include <string_view>
+#include <utility>
 
 namespace graspkit {
 namespace {
@@ -51,6 +52,56 @@ std::string row_problem(const ClassRow& row) {
   return "";
 }
 
+// The outputs of one class (ABI >= 2): names, kinds, one primary scalar with a direction.
+std::string outputs_problem(const ClassRow& row, const ClassOutputs& outputs) {
+  if (outputs.count == 0) return "";
+  if (outputs.count > kMaxClassParams) {
+    return "declares " + std::to_string(outputs.count) + " outputs (more than " +
+           std::to_string(kMaxClassParams) + ")";
+  }
+  if (!outputs.outputs) {
+    return "has outputs null but output count " + std::to_string(outputs.count);
+  }
+  if (std::string_view(row.interface_name) != IndexEvaluator::kInterfaceName) {
+    return "declares outputs but is a " + std::string(row.interface_name) +
+           " (only IndexEvaluators do)";
+  }
+  std::set<std::pair<std::string_view, int>> names;
+  int primaries = 0;
+  for (std::size_t i = 0; i < outputs.count; ++i) {
+    const OutputDecl& o = outputs.outputs[i];
+    const std::string which = "output " + std::to_string(i);
+    if (!o.name || !*o.name) return which + " has no name";
+    if (o.kind != OutputKind::kScalar && o.kind != OutputKind::kPerContact) {
+      return which + " ('" + o.name + "') has an unknown kind (" + std::to_string(int(o.kind)) +
+             ")";
+    }
+    if (o.better != Better::kNone && o.better != Better::kLarger && o.better != Better::kSmaller) {
+      return which + " ('" + o.name + "') has an unknown direction (" +
+             std::to_string(int(o.better)) + ")";
+    }
+    if (!names.insert({o.name, int(o.kind)}).second) {
+      return "declares output '" + std::string(o.name) + "' twice";
+    }
+    if (o.primary) {
+      ++primaries;
+      if (o.kind != OutputKind::kScalar) {
+        return "output '" + std::string(o.name) + "' is primary but not a scalar";
+      }
+      if (o.better == Better::kNone) {
+        return "primary output '" + std::string(o.name) +
+               "' has no direction (better = kLarger or kSmaller)";
+      }
+    } else if (o.better != Better::kNone) {
+      return "output '" + std::string(o.name) + "' has a direction but is not the primary";
+    }
+  }
+  if (primaries != 1) {
+    return "declares " + std::to_string(primaries) + " primary outputs (needs exactly one)";
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string plugin_table_problem(const PluginTable& table) {
@@ -70,6 +121,11 @@ std::string plugin_table_problem(const PluginTable& table) {
     }
     if (!names.insert(row.name).second) {
       return "class '" + std::string(row.name) + "' is listed twice";
+    }
+    if (table.abi >= 2 && table.class_outputs) {
+      if (std::string why = outputs_problem(row, table.class_outputs[i]); !why.empty()) {
+        return "class '" + std::string(row.name) + "' " + why;
+      }
     }
   }
   return "";

@@ -6,17 +6,17 @@
 #include <limits>
 #include <variant>
 
-#include "graspkit/pipeline/contact_ranking.hpp"
-#include "graspkit/pipeline/palm_spatial_plan.hpp"
-#include "graspkit/util/did_you_mean.hpp"
+#include "graspkit/config/problem_config.hpp"
+#include "graspkit/geometry/mesh.hpp"
 #include "graspkit/host/param_binding.hpp"
 #include "graspkit/host/plugin_error.hpp"
-#include "graspkit/config/problem_config.hpp"
-#include "graspkit/pipeline/result_checks.hpp"
 #include "graspkit/host/stage_guard.hpp"
-#include "graspkit/geometry/mesh.hpp"
 #include "graspkit/kinematics/forward.hpp"
 #include "graspkit/kinematics/hand_loader.hpp"
+#include "graspkit/pipeline/contact_ranking.hpp"
+#include "graspkit/pipeline/palm_spatial_plan.hpp"
+#include "graspkit/pipeline/result_checks.hpp"
+#include "graspkit/util/did_you_mean.hpp"
 
 namespace graspkit {
 namespace {
@@ -185,7 +185,7 @@ std::shared_ptr<Interface> make_stage(const Config& config, const PluginLoader& 
   }
   const YAML::Node with = node["with"];
   StageInfo stage{spec.name, name, loader.find(name).library_path,
-                  bind_params(info.params, with, config, path + ".with")};
+                  bind_params(info.params, with, config, path + ".with"), info.outputs};
   std::shared_ptr<Interface> instance;
   try {
     instance = loader.create<Interface>(name, stage.params);
@@ -243,7 +243,11 @@ std::shared_ptr<const RankingStages> make_ranking(const Config& config, const Pl
   ranking->index = make_stage<IndexEvaluator>(config, loader, kIndex, spec.index, stages);
   ranking->index_stage = stages.back();
   ranking->scalar = spec.scalar;
-  ranking->minimize = spec.minimize;
+  // Without an explicit order, the direction the index declares for the scalar, when it is the
+  // declared primary (a smaller-is-better primary then ranks least first without `order: min`).
+  const OutputInfo* primary = primary_output(ranking->index_stage.outputs);
+  ranking->minimize = spec.minimize.value_or(primary && primary->name == spec.scalar &&
+                                             primary->better == Better::kSmaller);
   return ranking;
 }
 
@@ -486,7 +490,9 @@ PlanResult Pipeline::plan() const {
         stage("index"), [&] { return index_->evaluate(problem_, result.contacts, result.forces); });
   }
   if (result.index && result.index->status == StageStatus::kOk) {
-    if (const std::string bad = check_index_report(result.contacts, *result.index); !bad.empty()) {
+    if (const std::string bad =
+            check_index_report(result.contacts, *result.index, stage("index").outputs);
+        !bad.empty()) {
       result.index->status = StageStatus::kFailed;
       result.index->reason = result.reason = plugin_violation(stage("index"), bad);
       return result;

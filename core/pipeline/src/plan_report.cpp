@@ -14,6 +14,15 @@ using nlohmann::json;
 
 json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
+// The index stage's declared outputs (empty without an index or a declaration).
+const std::vector<OutputInfo>& index_outputs(const PlanResult& r) {
+  static const std::vector<OutputInfo> kNone;
+  for (const StageInfo& s : r.stages) {
+    if (s.stage == "index") return s.outputs;
+  }
+  return kNone;
+}
+
 json param_json(const ParamValue& value) {
   return std::visit([](const auto& v) { return json(v); }, value);
 }
@@ -117,6 +126,17 @@ std::string plan_json(const PlanResult& r, const std::string& config_name) {
                   {"primary", r.index->primary}};
     for (const auto& [name, value] : r.index->scalars) index[name] = value;
     for (const auto& [name, values] : r.index->per_contact) index[name] = values;
+    // Added with IndexEvaluator 1.2 (declared outputs): the unit of every scalar and
+    // per-contact value above ("?" when the plugin declares none), and the primary's direction.
+    const std::vector<OutputInfo>& declared = index_outputs(r);
+    json units = json::object();
+    for (const auto& [name, value] : r.index->scalars)
+      units[name] = output_unit(declared, name, OutputKind::kScalar);
+    for (const auto& [name, values] : r.index->per_contact)
+      units[name] = output_unit(declared, name, OutputKind::kPerContact);
+    index["units"] = units;
+    const OutputInfo* primary = primary_output(declared);
+    index["primary_better"] = primary ? json(to_string(primary->better)) : json(nullptr);
     json curves = json::object();
     // Flat, as plotting scripts want it: {theta_rad: [...], dr_m: [[finger 1], ...]}.
     for (const Curve& c : r.index->curves) {
@@ -312,12 +332,17 @@ std::string plan_table(const PlanResult& r) {
       out += "\n";
     }
     if (r.index) {
-      out += "\nindex [m rad]";
-      for (const auto& [name, value] : r.index->scalars)
-        out += fmt::format("  {} = {:.6g}", name, value);
+      // Each value with the unit its plugin declares ("?": it declares none).
+      const std::vector<OutputInfo>& declared = index_outputs(r);
+      out += "\nindex";
+      for (const auto& [name, value] : r.index->scalars) {
+        out += fmt::format("  {} = {:.6g} [{}]", name, value,
+                           output_unit(declared, name, OutputKind::kScalar));
+      }
       out += "\n";
       for (const auto& [name, values] : r.index->per_contact) {
-        out += fmt::format("  {:<10}", name);
+        out += fmt::format(
+            "  {:<10}", name + " [" + output_unit(declared, name, OutputKind::kPerContact) + "]");
         for (double v : values) out += fmt::format(" {:.6g}", v);
         out += "\n";
       }

@@ -81,7 +81,8 @@ std::string check_contact_selection(const GraspProblem& problem, const ContactSe
   return "";
 }
 
-std::string check_index_report(const ContactSet& contacts, const IndexReport& report) {
+std::string check_index_report(const ContactSet& contacts, const IndexReport& report,
+                               const std::vector<OutputInfo>& declared) {
   const std::size_t count = contacts.contacts.size();
   if (report.primary.empty()) return "names no primary scalar (IndexReport::primary is empty)";
   const auto primary = report.scalars.find(report.primary);
@@ -90,6 +91,25 @@ std::string check_index_report(const ContactSet& contacts, const IndexReport& re
   }
   if (!std::isfinite(primary->second)) {
     return fmt::format("primary scalar {} = {} is not finite", report.primary, primary->second);
+  }
+  if (!declared.empty()) {
+    const OutputInfo* primary = primary_output(declared);
+    if (primary && primary->name != report.primary) {
+      return fmt::format("names '{}' as its primary scalar, but declares '{}' as the primary",
+                         report.primary, primary->name);
+    }
+    for (const auto& [name, value] : report.scalars) {
+      if (!find_output(declared, name, OutputKind::kScalar)) {
+        return fmt::format("reports scalar '{}', which its outputs (kOutputs) do not declare",
+                           name);
+      }
+    }
+    for (const auto& [name, values] : report.per_contact) {
+      if (!find_output(declared, name, OutputKind::kPerContact)) {
+        return fmt::format("reports per-contact '{}', which its outputs (kOutputs) do not declare",
+                           name);
+      }
+    }
   }
   for (const auto& [name, values] : report.per_contact) {
     if (values.size() != count) {

@@ -10,6 +10,21 @@ namespace example {
 
 class MinNormalForce final : public graspkit::IndexEvaluator {
  public:
+  // What it reports, with units (IndexEvaluator 1.2): tables and comparisons print them, and a
+  // ranking by min_normal_force takes the declared direction (larger is better) by default.
+  static constexpr graspkit::OutputDecl kOutputs[] = {
+      {.name = "min_normal_force",
+       .unit = "N",
+       .doc = "the smallest normal force of the plan",
+       .primary = true,
+       .better = graspkit::Better::kLarger},
+      {.name = "weakest_finger", .unit = "1", .doc = "the finger with that force (1-based)"},
+      {.name = "normal_force",
+       .kind = graspkit::OutputKind::kPerContact,
+       .unit = "N",
+       .doc = "n_i, the plan's normal forces"},
+  };
+
   explicit MinNormalForce(const graspkit::Params& /*params*/) {}
 
   graspkit::IndexReport evaluate(const graspkit::GraspProblem& /*problem*/,

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "graspkit/planning/planar.hpp"
 #include "graspkit/mechanics/contact_margin.hpp"
+#include "graspkit/planning/planar.hpp"
 #include "graspkit/plugin.hpp"
 
 namespace graspkit::plugins {
@@ -19,6 +19,18 @@ class ContactMargin final : public IndexEvaluator {
        .min = 0,
        .max = 100000,
        .doc = "points of the dr_i(theta) curves over [-phi, phi] (0: no curves; odd includes 0)"},
+  };
+  static constexpr OutputDecl kOutputs[] = {
+      {.name = "psi",
+       .unit = "m rad",
+       .doc = "Psi = min_i Phi(i) (Sec. 5.1): the weakest finger's margin",
+       .primary = true,
+       .better = Better::kLarger},
+      {.name = "psi_finger", .unit = "1", .doc = "the finger whose Phi is Psi (1-based)"},
+      {.name = "phi",
+       .kind = OutputKind::kPerContact,
+       .unit = "m rad",
+       .doc = "Phi(i) (Eq. 11): area under r - d_i(theta) over [-phi, phi]"},
   };
 
   explicit ContactMargin(const Params& params) : samples_(params.get_int("samples")) {

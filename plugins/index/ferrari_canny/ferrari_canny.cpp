@@ -47,6 +47,30 @@ class FerrariCanny final : public IndexEvaluator {
               "unit_normal: edges with a unit normal component, n_hat + mu t_hat (GraspIt!, "
               "Dex-Net)"},
   };
+  // epsilon is a radius in the wrench space (f, tau / rho) of contact forces of unit size
+  // (unit_force) or of unit normal component (unit_normal): a wrench per newton, so
+  // dimensionless.
+  static constexpr OutputDecl kOutputs[] = {
+      {.name = "epsilon_l1",
+       .unit = "1",
+       .doc = "L1 epsilon: radius of the largest origin-centred ball in the hull of the unit "
+              "contact wrenches (f, tau / rho), per N of contact force",
+       .primary = true,
+       .better = Better::kLarger},
+      {.name = "torque_scale_m", .unit = "m", .doc = "rho of tau / rho"},
+      {.name = "hull_facets", .unit = "1", .doc = "facets of the wrench hull"},
+      {.name = "cone_edges", .unit = "1", .doc = "force directions per friction cone"},
+      {.name = "wrenches", .unit = "1", .doc = "contact wrenches in the hull (spatial)"},
+      {.name = "force_closure", .unit = "1", .doc = "1 if the contacts are in force closure"},
+      {.name = "torsion", .unit = "1", .doc = "1 with soft-finger torsion wrenches (spatial)"},
+      {.name = "torsion_lever_from_plan",
+       .unit = "1",
+       .doc = "1 if the torsion levers come from the planned forces, 0 from f_max"},
+      {.name = "torsion_lever_m",
+       .kind = OutputKind::kPerContact,
+       .unit = "m",
+       .doc = "soft-finger torsion lever per contact"},
+  };
 
   explicit FerrariCanny(const Params& params)
       : edges_(static_cast<int>(params.get_int("cone_edges"))),

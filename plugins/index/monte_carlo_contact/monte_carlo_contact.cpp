@@ -7,11 +7,11 @@
 #include <memory>
 #include <string>
 
-#include "graspkit/planning/planar.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/geometry/spatial_pose_error.hpp"
 #include "graspkit/mechanics/fingertip_targets.hpp"
 #include "graspkit/mechanics/pose_error_contact.hpp"
+#include "graspkit/planning/planar.hpp"
 #include "graspkit/plugin.hpp"
 
 namespace graspkit::plugins {
@@ -58,6 +58,21 @@ class MonteCarloContact final : public IndexEvaluator {
        .default_yaml = "1",
        .min = 0,
        .doc = "seed of the sample sequence (same samples for the same seed everywhere)"},
+  };
+  static constexpr OutputDecl kOutputs[] = {
+      {.name = "kept_fraction",
+       .unit = "1",
+       .doc = "fraction of sampled pose errors under which every fingertip keeps contact",
+       .primary = true,
+       .better = Better::kLarger},
+      {.name = "kept_stderr", .unit = "1", .doc = "standard error of kept_fraction"},
+      {.name = "samples", .unit = "1", .doc = "pose errors sampled"},
+      {.name = "phi_rad", .unit = "rad", .doc = "rotation error bound used"},
+      {.name = "surface_triangles", .unit = "1", .doc = "triangles of the solid (spatial)"},
+      {.name = "kept_fraction_finger",
+       .kind = OutputKind::kPerContact,
+       .unit = "1",
+       .doc = "fraction of samples under which finger i keeps contact"},
   };
 
   explicit MonteCarloContact(const Params& params) : phi_(params.get_double("phi")) {

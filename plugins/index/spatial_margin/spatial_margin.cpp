@@ -21,6 +21,18 @@ class SpatialMargin final : public IndexEvaluator {
        .max = 100000,
        .doc = "points of the r - d_i(theta) curves per rotation axis (0: no curves)"},
   };
+  static constexpr OutputDecl kOutputs[] = {
+      {.name = "psi",
+       .unit = "m rad",
+       .doc = "Psi = min_i Phi_i: the weakest finger's margin",
+       .primary = true,
+       .better = Better::kLarger},
+      {.name = "psi_finger", .unit = "1", .doc = "the finger whose Phi_i is Psi (1-based)"},
+      {.name = "phi",
+       .kind = OutputKind::kPerContact,
+       .unit = "m rad",
+       .doc = "Phi_i: area under r - d_i(theta), averaged over grasp.rotation_axes"},
+  };
 
   explicit SpatialMargin(const Params& params) : samples_(params.get_int("samples")) {
     if (samples_ == 1) throw ParamError("samples", "needs 0 (no curves) or at least 2 points");

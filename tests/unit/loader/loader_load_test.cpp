@@ -44,7 +44,8 @@ TEST(LoaderLoad, CreatesUsesAndDestroysAnInstance) {
   TempDir dir;
   test::stage_plugin(dir, "good");
   const PluginLoader loader(only(dir));
-  std::shared_ptr<ForceDistributor> forces = loader.create<ForceDistributor>("echo_forces", echo_params(3.5));
+  std::shared_ptr<ForceDistributor> forces =
+      loader.create<ForceDistributor>("echo_forces", echo_params(3.5));
   ContactSet set;
   set.contacts.resize(3);
   const ForcePlan plan = forces->distribute({}, set);
@@ -84,8 +85,8 @@ TEST(LoaderLoad, FactoryThatThrowsIsReportedWithThePluginName) {
   TempDir dir;
   test::stage_plugin(dir, "good");
   const PluginLoader loader(only(dir));
-  const std::string message =
-      error_of(Kind::kFactoryThrew, [&] { loader.create<ContactSelector>("throwing_factory", {}); });
+  const std::string message = error_of(
+      Kind::kFactoryThrew, [&] { loader.create<ContactSelector>("throwing_factory", {}); });
   EXPECT_THAT(message, HasSubstr("plugin 'throwing_factory'"));
   EXPECT_THAT(message, HasSubstr("constructor threw: boom from the constructor"));
 }
@@ -108,8 +109,9 @@ TEST(LoaderLoad, WrongInterfaceIsRefused) {
   TempDir dir;
   test::stage_plugin(dir, "good");
   const PluginLoader loader(only(dir));
-  const std::string message = error_of(
-      Kind::kInterfaceMismatch, [&] { loader.create<ContactSelector>("echo_forces", echo_params(1)); });
+  const std::string message = error_of(Kind::kInterfaceMismatch, [&] {
+    loader.create<ContactSelector>("echo_forces", echo_params(1));
+  });
   EXPECT_THAT(message, HasSubstr("implements graspkit.ForceDistributor, but this stage needs "
                                  "graspkit.ContactSelector"));
 }
@@ -130,8 +132,9 @@ TEST(LoaderLoad, MissingLibraryFile) {
   TempDir dir;
   test::write_manifest(dir, "gone", "gone_selector", "graspkit.ContactSelector", "sub/gone.so");
   const PluginLoader loader(only(dir));
-  EXPECT_THAT(error_of(Kind::kLoadFailed, [&] { loader.create<ContactSelector>("gone_selector", {}); }),
-              HasSubstr((dir / "sub/gone.so").string() + " does not exist"));
+  EXPECT_THAT(
+      error_of(Kind::kLoadFailed, [&] { loader.create<ContactSelector>("gone_selector", {}); }),
+      HasSubstr((dir / "sub/gone.so").string() + " does not exist"));
 }
 
 TEST(LoaderLoad, NotALibrary) {
@@ -139,8 +142,9 @@ TEST(LoaderLoad, NotALibrary) {
   dir.write("graspkit_fixture_text.so", "this is not an ELF file\n");
   test::write_manifest(dir, "text", "text_selector");
   const PluginLoader loader(only(dir));
-  EXPECT_THAT(error_of(Kind::kLoadFailed, [&] { loader.create<ContactSelector>("text_selector", {}); }),
-              HasSubstr("cannot load"));
+  EXPECT_THAT(
+      error_of(Kind::kLoadFailed, [&] { loader.create<ContactSelector>("text_selector", {}); }),
+      HasSubstr("cannot load"));
 }
 
 TEST(LoaderLoad, UnresolvedSymbolIsNamedDemangled) {
@@ -160,8 +164,9 @@ TEST(LoaderLoad, LibraryWithoutEntryPoint) {
   test::stage_plugin(dir, "no_entry", false);
   test::write_manifest(dir, "no_entry", "no_entry");
   const PluginLoader loader(only(dir));
-  EXPECT_THAT(error_of(Kind::kNoEntryPoint, [&] { loader.create<ContactSelector>("no_entry", {}); }),
-              HasSubstr("does not export 'graspkit_plugin_table'"));
+  EXPECT_THAT(
+      error_of(Kind::kNoEntryPoint, [&] { loader.create<ContactSelector>("no_entry", {}); }),
+      HasSubstr("does not export 'graspkit_plugin_table'"));
 }
 
 TEST(LoaderLoad, AbiMismatch) {
@@ -170,7 +175,7 @@ TEST(LoaderLoad, AbiMismatch) {
   test::write_manifest(dir, "bad_abi", "bad_abi");
   const PluginLoader loader(only(dir));
   EXPECT_THAT(error_of(Kind::kAbiMismatch, [&] { loader.create<ContactSelector>("bad_abi", {}); }),
-              HasSubstr("has plugin ABI 999, this graspkit has ABI 1"));
+              HasSubstr("has plugin ABI 999, this graspkit reads ABI 1 to 2"));
 }
 
 // Right ABI and build tag, `classes = NULL` and a count of 3: was a segfault.
@@ -206,8 +211,8 @@ TEST(LoaderLoad, ManifestThatDisagreesWithTheTableIsRefused) {
   text.replace(at, 14, "default: \"2.0\"");
   dir.write("graspkit_fixture_good.plugin.yaml", text);
   const PluginLoader loader(only(dir));
-  const std::string message =
-      error_of(Kind::kManifestMismatch, [&] { loader.create<ForceDistributor>("echo_forces", {}); });
+  const std::string message = error_of(Kind::kManifestMismatch,
+                                       [&] { loader.create<ForceDistributor>("echo_forces", {}); });
   EXPECT_THAT(message, HasSubstr("class 'echo_forces' differs"));
   EXPECT_THAT(message, HasSubstr("regenerate it"));
 }
@@ -223,8 +228,8 @@ TEST(LoaderLoad, ManifestListingAClassTheLibraryLacksIsRefused) {
   text.replace(at, 17, "name: renamed_cls");
   dir.write("graspkit_fixture_good.plugin.yaml", text);
   const PluginLoader loader(only(dir));
-  const std::string message =
-      error_of(Kind::kManifestMismatch, [&] { loader.create<ForceDistributor>("echo_forces", {}); });
+  const std::string message = error_of(Kind::kManifestMismatch,
+                                       [&] { loader.create<ForceDistributor>("echo_forces", {}); });
   EXPECT_THAT(message, HasSubstr("class 'renamed_cls' is in the manifest but not in the library"));
   EXPECT_THAT(message, HasSubstr("class 'needs_label' is in the library but not in the manifest"));
 }

@@ -324,7 +324,7 @@ TEST(ResultChecksActuator, ReportFieldsNamedOnceAndFinite) {
 }
 
 TEST(ResultChecks, TheViolationNamesStagePluginAndLibrary) {
-  const StageInfo stage{"forces", "bad_forces", "/somewhere/lib/libfixture_x.so", {}};
+  const StageInfo stage{"forces", "bad_forces", "/somewhere/lib/libfixture_x.so", {}, {}};
   EXPECT_EQ(plugin_violation(stage, "contact 2 normal force -0.5 N is negative"),
             "forces plugin 'bad_forces' (libfixture_x.so): contact 2 normal force -0.5 N is "
             "negative");

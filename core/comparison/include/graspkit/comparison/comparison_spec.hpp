@@ -36,6 +36,9 @@ struct ComparisonMeasure {
   Params params;       // bound and checked when the spec is read
   // Each parameter's unit as the plugin declares it ("" dimensionless), for the report.
   std::map<std::string, std::string> units;
+  // What the plugin declares it reports (IndexEvaluator 1.2 kOutputs): units of the measure's
+  // values, "?" when undeclared. Empty when it declares none.
+  std::vector<OutputInfo> outputs;
 };
 
 // monte_carlo_contact at several translation bounds: the contact-kept rate vs pose error.

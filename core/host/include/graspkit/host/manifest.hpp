@@ -27,6 +27,19 @@ struct ParamInfo {
   bool operator==(const ParamInfo&) const = default;
 };
 
+// An IndexEvaluator's declared output (OutputDecl, graspkit/plugin.hpp), owned.
+struct OutputInfo {
+  std::string name;
+  OutputKind kind = OutputKind::kScalar;
+  std::string unit;
+  std::string doc;
+  bool primary = false;
+  Better better = Better::kNone;
+
+  static OutputInfo from_decl(const OutputDecl& decl);
+  bool operator==(const OutputInfo&) const = default;
+};
+
 struct ClassInfo {
   std::string name;
   std::string interface_name;
@@ -34,8 +47,11 @@ struct ClassInfo {
   unsigned version_minor = 0;
   std::string description;
   std::vector<ParamInfo> params;
+  std::vector<OutputInfo> outputs;  // empty: the class declares none
 
+  // A row alone has no outputs; from_table adds them (ABI >= 2 tables).
   static ClassInfo from_row(const ClassRow& row);
+  static ClassInfo from_table(const PluginTable& table, std::size_t row);
   bool operator==(const ClassInfo&) const = default;
 };
 
@@ -62,6 +78,23 @@ std::string manifest_text(const PluginTable& table, const std::string& library_f
 
 // An empty string if they agree, else a description of the first differences.
 std::string manifest_disagreement(const Manifest& manifest, const PluginTable& table);
+
+// The table's outputs of class `row`: null for ABI 1 tables and classes without outputs.
+const ClassOutputs* table_outputs(const PluginTable& table, std::size_t row);
+
+// The declared output `name` of `kind`, or null.
+const OutputInfo* find_output(const std::vector<OutputInfo>& outputs, const std::string& name,
+                              OutputKind kind);
+// The unit of a declared output, "?" when it is not declared (never a guess).
+std::string output_unit(const std::vector<OutputInfo>& outputs, const std::string& name,
+                        OutputKind kind);
+// The declared primary, or null.
+const OutputInfo* primary_output(const std::vector<OutputInfo>& outputs);
+
+const char* to_string(OutputKind kind);  // "scalar", "per_contact"
+const char* to_string(Better better);    // "none", "larger", "smaller"
+std::optional<OutputKind> output_kind_from_string(const std::string& text);
+std::optional<Better> better_from_string(const std::string& text);
 
 // Parses a ParamType name ("bool", "double", ...); nullopt if unknown.
 std::optional<ParamType> param_type_from_string(const std::string& text);

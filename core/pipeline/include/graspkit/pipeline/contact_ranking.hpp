@@ -7,6 +7,7 @@
 // IK solver in the palm frame, exactly as Pipeline::plan() does for the chosen grasp.
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "graspkit/config/config.hpp"
@@ -20,7 +21,9 @@ struct RankingSpec {
   YAML::Node forces;  // {plugin: NAME, with: {...}}
   YAML::Node index;
   std::string scalar = "psi";
-  bool minimize = false;  // order: min (the least scalar ranks first); default order: max
+  // order: min (true, the least scalar ranks first) or max (false); unset: the index's declared
+  // direction when `scalar` is its declared primary (OutputDecl::better), else max.
+  std::optional<bool> minimize;
 };
 
 // Checks the keys of stages.contacts.rank (forces, index, scalar, order; all optional) and fills in

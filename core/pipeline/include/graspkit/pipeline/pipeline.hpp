@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "graspkit/config/config.hpp"
-#include "graspkit/pipeline/palm_placement.hpp"
-#include "graspkit/pipeline/palm_spatial.hpp"
 #include "graspkit/host/plugin_loader.hpp"
 #include "graspkit/interfaces.hpp"
+#include "graspkit/pipeline/palm_placement.hpp"
+#include "graspkit/pipeline/palm_spatial.hpp"
 
 namespace graspkit {
 
@@ -22,7 +22,10 @@ struct StageInfo {
   std::string stage;   // "contacts", "forces", "index"
   std::string plugin;  // class name
   std::filesystem::path library;
-  Params params;       // bound, defaults included
+  Params params;  // bound, defaults included
+  // What the class declares it reports (IndexEvaluators, graspkit/plugin.hpp kOutputs); empty
+  // when it declares nothing.
+  std::vector<OutputInfo> outputs;
 };
 
 struct StageTiming {
@@ -48,7 +51,7 @@ struct PlanResult {
   Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
   Eigen::Vector3d palm_rpy = Eigen::Vector3d::Zero();  // as configured: X_OH's rotation
   std::optional<IkResult> ik;
-  std::optional<PalmSearchResult> palm_search;    // hand.palm_pose: auto
+  std::optional<PalmSearchResult> palm_search;   // hand.palm_pose: auto
   std::optional<HandCollisionReport> collision;  // the hand at the joint targets vs the object
   std::vector<std::size_t> joints_per_finger;
   // Per finger, in O at the joint targets: each joint's origin, then the fingertip centre (for
@@ -58,7 +61,8 @@ struct PlanResult {
 };
 
 // Fingertip centre targets from forces (Eq. 9): p_OF = p_OC - (r - dr) n_hat, dr = sqrt(n/k_e).
-std::vector<Eigen::Vector3d> fingertip_targets(const FingertipModel& tip, const ContactSet& contacts,
+std::vector<Eigen::Vector3d> fingertip_targets(const FingertipModel& tip,
+                                               const ContactSet& contacts,
                                                const std::vector<double>& normal_n,
                                                std::vector<double>* deformation_m = nullptr);
 

@@ -54,8 +54,12 @@ std::string check_force_plan(const GraspProblem& problem, const ContactSet& cont
                              const ForcePlan& plan);
 
 // The primary scalar named, present and finite; per-contact arrays and curve rows one per
-// contact, curve rows as long as x.
-std::string check_index_report(const ContactSet& contacts, const IndexReport& report);
+// contact, curve rows as long as x. When the class declares outputs (`declared` non-empty,
+// IndexEvaluator 1.2): the primary is the declared one, and every scalar and per-contact value
+// reported is declared. A violation fails the plan like every other check: a value without a
+// declaration would be printed with a unit and a direction nobody stated.
+std::string check_index_report(const ContactSet& contacts, const IndexReport& report,
+                               const std::vector<OutputInfo>& declared = {});
 
 // Sizes (q_rad one per joint of the hand, reachable and residual_m one per finger), every finger
 // reachable, q within the joint limits, |FK(q) - target| within reach_tolerance_m +
