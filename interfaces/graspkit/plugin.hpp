@@ -88,7 +88,7 @@ struct PluginTable {
   std::size_t class_count;
   // ABI >= 2 only (read only when abi >= 2): class_count entries, parallel to classes; may be
   // null (no class declares outputs).
-  const ClassOutputs* class_outputs;
+  const ClassOutputs* class_outputs = nullptr;
 };
 
 // What GRASPKIT_CLASS writes: the row, and the outputs that go into PluginTable::class_outputs.

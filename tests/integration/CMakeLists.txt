@@ -15,6 +15,9 @@ graspkit_cli_test(plan_without_config 1 "CONFIG is required" plan)
 graspkit_cli_test(plugins_list 0 "fixed +graspkit.ContactSelector +2.1 +Contacts given in the config" plugins list)
 graspkit_cli_test(plugins_list_json 0 "\"interface\": \"graspkit.ContactSelector\"" plugins list --json)
 graspkit_cli_test(plugins_show 0 "points +matrix +\\(required\\) +m" plugins show fixed)
+# An IndexEvaluator's declared outputs (IndexEvaluator 1.2), with the primary's direction.
+graspkit_cli_test(plugins_show_outputs 0 "epsilon_l1 +scalar +1 +primary, larger +L1 epsilon"
+                  plugins show ferrari_canny)
 graspkit_cli_test(plugins_show_unknown 2 "no plugin named 'fixd' \\(did you mean 'fixed'\\?\\)" plugins show fixd)
 graspkit_cli_test(plan_missing_file 1 "config error: /nonexistent.yaml: cannot open config file" plan /nonexistent.yaml)
 graspkit_cli_test(plan_unknown_plugin 2 "unknown_key.yaml:7:13: stages.forces.plugin: no plugin named 'uniform_forces_missing'" plan ${cfg}/unknown_key.yaml)

@@ -40,10 +40,17 @@ plan_checks() {  # $1: folder the example libraries are loaded from
   grep -F "\"library\": \"$1/uniform_forces.so\"" <<<"$json"
   grep -F "\"library\": \"$1/min_normal_force.so\"" <<<"$json"
   grep -E '"min_normal_force": 3(\.0)?,?$' <<<"$json"
+  # Its declared outputs (kOutputs) give the units in the plan's JSON.
+  grep -F '"primary_better": "larger"' <<<"$json"
+  python3 -c 'import json,sys; u = json.load(sys.stdin)["index"]["units"]; \
+assert u == {"min_normal_force": "N", "weakest_finger": "1", "normal_force": "N"}, u' <<<"$json"
 }
 export GRASPKIT_PLUGIN_PATH="$work/build/plugins"
 "$graspkit" plugins list | grep -E '^uniform_forces +graspkit.ForceDistributor +2.0 +Same normal force'
-"$graspkit" plugins list | grep -E '^min_normal_force +graspkit.IndexEvaluator +1.1 '
+"$graspkit" plugins list | grep -E '^min_normal_force +graspkit.IndexEvaluator +1.2 '
+"$graspkit" plugins show min_normal_force | grep -E '^  min_normal_force +scalar +N +primary, larger'
+grep -F 'abi: 2' "$work/build/plugins/min_normal_force.plugin.yaml"     # declares outputs
+grep -F 'abi: 1' "$work/build/plugins/uniform_forces.plugin.yaml"       # declares none
 "$graspkit" plugins list | grep -E '^fixed +graspkit.ContactSelector'   # from the install prefix
 "$graspkit" plugins show fixed | grep -F "$work/prefix/lib"
 plan_checks "$work/build/plugins"
@@ -77,6 +84,8 @@ assert all(s["stats"][v]["planned"] == 2 for v in ("uniform", "min_force")), s["
 assert weakest["uniform"]["median"] == 3.0, weakest
 assert abs(weakest["min_force"]["median"] - 0.01) < 1e-6, weakest
 assert eps["uniform"]["median"] > 0 and eps["uniform"]["median"] == eps["min_force"]["median"], eps
+assert m["weakest"]["primary_unit"] == "N", m["weakest"]
+assert m["epsilon"]["primary_unit"] == "1", m["epsilon"]
 print("compare statistics: ok")
 PY
 

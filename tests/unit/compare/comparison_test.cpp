@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "../../support/temp_dir.hpp"
@@ -271,6 +272,24 @@ TEST_F(TinyComparison, TableHasVariantsAsColumns) {
   EXPECT_THAT(table, ::testing::ContainsRegex("planned +4/4 +4/4 +4/4"));
   EXPECT_THAT(table, HasSubstr("kept @ 8 mm"));
   EXPECT_THAT(table, HasSubstr("psi vs kept: Pearson"));
+  // Measure rows carry the unit each plugin declares for its primary (kOutputs).
+  EXPECT_THAT(table, HasSubstr("psi.psi [m rad]  median"));
+  EXPECT_THAT(table, HasSubstr("epsilon.epsilon_l1 [1]  median"));
+  EXPECT_THAT(table, HasSubstr("kept.kept_fraction [1]  median"));
+}
+
+TEST_F(TinyComparison, SummaryJsonHasTheDeclaredUnits) {
+  test::TempDir dir;
+  write_comparison(*one_, dir.path());
+  const auto summary = nlohmann::json::parse(read(dir.path() / "summary.json"));
+  const auto& psi = summary["measures"][0];
+  ASSERT_EQ(psi["name"], "psi");
+  EXPECT_EQ(psi["primary_unit"], "m rad");
+  EXPECT_EQ(psi["primary_better"], "larger");
+  EXPECT_EQ(psi["output_units"]["phi"], "m rad");
+  EXPECT_EQ(psi["units"], nlohmann::json({{"samples", ""}}));  // the parameters', as before
+  EXPECT_EQ(summary["measures"][2]["primary_unit"], "1");
+  EXPECT_EQ(summary["measures"][2]["output_units"]["phi_rad"], "rad");
 }
 
 TEST(ComparisonRun, BadVariantIsReportedBeforeAnyWork) {

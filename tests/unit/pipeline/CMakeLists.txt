@@ -5,4 +5,5 @@ graspkit_add_gtest(contract_plugins_test SOURCES contract_plugins_test.cpp LIBS 
 target_compile_definitions(contract_plugins_test PRIVATE
   GRASPKIT_FIXTURE_CONTRACT_DIR="${GRASPKIT_FIXTURE_CONTRACT_DIR}")
 add_dependencies(contract_plugins_test graspkit_fixture_plugins graspkit_fixed graspkit_pinv_polygon
-                 graspkit_contact_margin graspkit_ik_analytic graspkit_actuator_sim)
+                 graspkit_contact_margin graspkit_ik_analytic graspkit_actuator_sim
+                 graspkit_force_closure)

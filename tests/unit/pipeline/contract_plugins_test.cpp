@@ -5,11 +5,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "graspkit/execution/execution.hpp"
 #include "graspkit/pipeline/pipeline.hpp"
+#include "graspkit/pipeline/plan_report.hpp"
 
 namespace graspkit {
 namespace {
@@ -41,6 +44,13 @@ constexpr BrokenStage kBrokenStages[] = {
     {"index", "contract_index", "inf", "primary scalar score = inf is not finite"},
     {"index", "contract_index", "no_primary", "names no primary scalar"},
     {"index", "contract_index", "short_per_contact", "per-contact 'share' has 2 values for 3"},
+    // Against its declaration (kOutputs, IndexEvaluator 1.2):
+    {"index", "contract_index", "undeclared_scalar",
+     "reports scalar 'bonus', which its outputs (kOutputs) do not declare"},
+    {"index", "contract_index", "undeclared_per_contact",
+     "reports per-contact 'extra', which its outputs (kOutputs) do not declare"},
+    {"index", "contract_index", "other_primary",
+     "names 'spare' as its primary scalar, but declares 'score' as the primary"},
     {"ik", "contract_ik", "fk", "finger 1: forward kinematics of the returned angles"},
     {"ik", "contract_ik", "limits", "finger 1 joint 'f1_flexion1' angle"},
     {"ik", "contract_ik", "size", "returned 8 joint angles for a hand with 9 joints"},
@@ -94,6 +104,69 @@ TEST(ContractPlugins, KeepingTheContractPlansAsBefore) {
     const PlanResult plan = Pipeline(config, fixture_loader()).plan();
     EXPECT_TRUE(plan.feasible) << plan.reason;
   }
+}
+
+// contract_index declares its outputs: the plan carries them (the stage's StageInfo), the table
+// and the JSON print each value with its unit, and the JSON's index.units/primary_better say
+// what was declared. contact_margin's psi, also declared, is "m rad".
+TEST(ContractPlugins, DeclaredOutputsGiveTheUnitsOfTheReport) {
+  const Config config = paper_with("index", "contract_index", "none",
+                                   {"hand=null", "stages.ik=null", "stages.actuator=null"});
+  const PlanResult plan = Pipeline(config, fixture_loader()).plan();
+  ASSERT_TRUE(plan.feasible) << plan.reason;
+  const auto index = std::find_if(plan.stages.begin(), plan.stages.end(),
+                                  [](const StageInfo& s) { return s.stage == "index"; });
+  ASSERT_NE(index, plan.stages.end());
+  ASSERT_EQ(index->outputs.size(), 3u);
+  EXPECT_EQ(index->outputs[0].name, "score");
+  EXPECT_TRUE(index->outputs[0].primary);
+  EXPECT_EQ(index->outputs[0].better, Better::kSmaller);
+  const std::string table = plan_table(plan);
+  EXPECT_THAT(table, HasSubstr("index  score = 1 [N]\n"));
+  EXPECT_THAT(table, HasSubstr("  share [1]  1 1 1\n"));
+  const auto json = nlohmann::json::parse(plan_json(plan, "test"));
+  EXPECT_EQ(json["index"]["units"], nlohmann::json({{"score", "N"}, {"share", "1"}}));
+  EXPECT_EQ(json["index"]["primary_better"], "smaller");
+
+  const PlanResult psi =
+      Pipeline(Config::load_file(GRASPKIT_SOURCE_DIR "/configs/paper_pentagon.yaml",
+                                 {"hand=null", "stages.ik=null", "stages.actuator=null"}),
+               fixture_loader())
+          .plan();
+  ASSERT_TRUE(psi.feasible) << psi.reason;
+  EXPECT_THAT(plan_table(psi), HasSubstr("index  psi = 0.00184069 [m rad]  psi_finger = 2 [1]"));
+}
+
+// A ranking by the declared primary takes its direction when `order:` is not given: score is
+// smaller-is-better, so the selector ranks by -score, as with `order: min`; `order: max` still
+// overrides it. The constant score 1 N gives candidate scores of exactly -1 and +1.
+TEST(ContractPlugins, RankOrderDefaultsToTheDeclaredDirection) {
+  const auto ranked = [](std::vector<std::string> overrides) {
+    overrides.insert(overrides.end(), {"hand=null", "stages.ik=null", "stages.actuator=null",
+                                       "stages.contacts.rank.index={plugin: contract_index}",
+                                       "stages.contacts.rank.scalar=score"});
+    return Pipeline(
+               Config::load_file(GRASPKIT_SOURCE_DIR "/configs/pentagon_auto.yaml", overrides),
+               fixture_loader())
+        .plan();
+  };
+  const PlanResult by_default = ranked({});
+  ASSERT_TRUE(by_default.feasible) << by_default.reason;
+  EXPECT_EQ(by_default.selection.score_name,
+            "-score (order: min; pinv_polygon + contract_index)");
+  EXPECT_EQ(by_default.selection.candidates.front().score, -1.0);
+  const PlanResult max = ranked({"stages.contacts.rank.order=max"});
+  ASSERT_TRUE(max.feasible) << max.reason;
+  EXPECT_EQ(max.selection.score_name, "score (pinv_polygon + contract_index)");
+  EXPECT_EQ(max.selection.candidates.front().score, 1.0);
+  // contact_margin declares psi larger-is-better: the default ranking is unchanged.
+  const PlanResult psi = Pipeline(Config::load_file(GRASPKIT_SOURCE_DIR "/configs/pentagon_auto.yaml",
+                                                    {"hand=null", "stages.ik=null",
+                                                     "stages.actuator=null"}),
+                                  fixture_loader())
+                             .plan();
+  ASSERT_TRUE(psi.feasible) << psi.reason;
+  EXPECT_EQ(psi.selection.score_name, "psi (pinv_polygon + contact_margin)");
 }
 
 TEST(ContractPlugins, AnActuatorReportThatBreaksTheContractFailsTheExecution) {

@@ -242,6 +242,41 @@ TEST(ResultChecksIndex, FinitePrimaryAndOneEntryPerContact) {
   EXPECT_EQ(check_index_report(c, bad), "curve 'dr' row 2 has 3 values for 2 x values");
 }
 
+// With declared outputs (IndexEvaluator 1.2) the report must match them: the declared primary,
+// and nothing reported that is not declared (a declared value may be absent). Without a
+// declaration the same reports pass.
+TEST(ResultChecksIndex, ReportsMatchTheDeclaredOutputs) {
+  const ContactSet c = paper_contacts();
+  IndexReport r;
+  r.primary = "psi";
+  r.scalars = {{"psi", 0.0018}, {"psi_finger", 2}};
+  r.per_contact["phi"] = {1.0, 2.0, 3.0};
+  std::vector<OutputInfo> declared(4);
+  declared[0] = {"psi", OutputKind::kScalar, "m rad", "", true, Better::kLarger};
+  declared[1] = {"psi_finger", OutputKind::kScalar, "1", "", false, Better::kNone};
+  declared[2] = {"phi", OutputKind::kPerContact, "m rad", "", false, Better::kNone};
+  declared[3] = {"spare", OutputKind::kScalar, "N", "", false, Better::kNone};  // not reported
+  EXPECT_EQ(check_index_report(c, r, declared), "");
+
+  IndexReport bad = r;
+  bad.scalars["extra"] = 1.0;
+  EXPECT_EQ(check_index_report(c, bad, declared),
+            "reports scalar 'extra', which its outputs (kOutputs) do not declare");
+  EXPECT_EQ(check_index_report(c, bad), "");  // undeclared: no such rule
+  bad = r;
+  bad.per_contact["psi"] = {1.0, 2.0, 3.0};  // declared as a scalar, not per contact
+  EXPECT_EQ(check_index_report(c, bad, declared),
+            "reports per-contact 'psi', which its outputs (kOutputs) do not declare");
+  bad = r;
+  bad.scalars["spare"] = 1.0;
+  bad.primary = "spare";
+  EXPECT_EQ(check_index_report(c, bad, declared),
+            "names 'spare' as its primary scalar, but declares 'psi' as the primary");
+  EXPECT_EQ(output_unit(declared, "phi", OutputKind::kPerContact), "m rad");
+  EXPECT_EQ(output_unit(declared, "phi", OutputKind::kScalar), "?");
+  EXPECT_EQ(output_unit({}, "psi", OutputKind::kScalar), "?");
+}
+
 // The reference hand (configs/hands) at mid-range joints; the targets are its own fingertips,
 // so the answer is exact.
 struct IkCase {

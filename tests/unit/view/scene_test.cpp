@@ -9,6 +9,7 @@
 #include "graspkit/kinematics/forward.hpp"
 #include "hand_geometry.hpp"
 #include "page.hpp"
+#include "plan_panel.hpp"
 #include "plan_scene.hpp"
 #include "run_scene.hpp"
 #include "view_error.hpp"
@@ -123,6 +124,32 @@ TEST(PlanScene, PassesTheSpatialKeysThrough) {
   EXPECT_DOUBLE_EQ(scene["contacts"][1]["torsion"].get<double>(), -0.002);
   EXPECT_EQ(scene["contacts"][0]["tangents"].size(), 2u);
   EXPECT_EQ(scene["contacts"][1]["ft"], json::parse("[0.3, 0.4]"));
+}
+
+// The index panel labels values with the units the plan's index.units declares and titles the
+// panel with the primary's; a plan written before index.units shows no unit rather than a guess.
+TEST(PlanPanel, IndexSectionUsesTheDeclaredUnits) {
+  const auto index_section = [](const json& panel) {
+    for (const json& section : panel) {
+      if (section["title"].get<std::string>().rfind("Index", 0) == 0) return section;
+    }
+    return json();
+  };
+  json plan = minimal_plan();
+  plan["index"] = json::parse(R"({"status": "ok", "reason": "", "primary": "kept_fraction",
+      "kept_fraction": 0.5, "phi_rad": 0.25, "curves": {},
+      "units": {"kept_fraction": "1", "phi_rad": "rad"}, "primary_better": "larger"})");
+  json section = index_section(plan_panel(plan));
+  ASSERT_FALSE(section.is_null());
+  EXPECT_EQ(section["title"], "Index (kept_fraction in 1)");
+  EXPECT_EQ(section["rows"][1][0], "kept_fraction [1]");
+  EXPECT_EQ(section["rows"][2][0], "phi_rad [rad]");
+  EXPECT_EQ(section["rows"].size(), 3u);  // units and primary_better are not rows
+  plan["index"].erase("units");
+  plan["index"].erase("primary_better");
+  section = index_section(plan_panel(plan));
+  EXPECT_EQ(section["title"], "Index");
+  EXPECT_EQ(section["rows"][1][0], "kept_fraction");
 }
 
 TEST(PlanScene, RefusesADocumentThatIsNotAPlan) {

@@ -38,7 +38,7 @@ struct ComparisonMeasure {
   std::map<std::string, std::string> units;
   // What the plugin declares it reports (IndexEvaluator 1.2 kOutputs): units of the measure's
   // values, "?" when undeclared. Empty when it declares none.
-  std::vector<OutputInfo> outputs;
+  std::vector<OutputInfo> outputs = {};
 };
 
 // monte_carlo_contact at several translation bounds: the contact-kept rate vs pose error.

@@ -25,7 +25,7 @@ struct StageInfo {
   Params params;  // bound, defaults included
   // What the class declares it reports (IndexEvaluators, graspkit/plugin.hpp kOutputs); empty
   // when it declares nothing.
-  std::vector<OutputInfo> outputs;
+  std::vector<OutputInfo> outputs = {};
 };
 
 struct StageTiming {
