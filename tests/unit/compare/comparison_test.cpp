@@ -12,9 +12,9 @@
 #include "graspkit/comparison/comparison_report.hpp"
 #include "graspkit/comparison/comparison_run.hpp"
 #include "graspkit/comparison/comparison_spec.hpp"
-#include "graspkit/pipeline/pipeline.hpp"
-#include "graspkit/host/plugin_error.hpp"
 #include "graspkit/config/problem_config.hpp"
+#include "graspkit/host/plugin_error.hpp"
+#include "graspkit/pipeline/pipeline.hpp"
 
 namespace graspkit {
 namespace {

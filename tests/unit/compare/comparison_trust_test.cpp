@@ -205,6 +205,7 @@ ComparisonResult two_variants_three_problems(const std::string& statistics) {
   r.spec.name = "synthetic";
   r.spec.variants = {{"a", {}}, {"b", {}}};
   for (const char* name : {"p1", "p2", "p3"}) r.spec.problems.push_back({name, "config", {}, {}});
+  // A measure built by hand declares no outputs: its row says "[?]", never a guessed unit.
   r.spec.measures.push_back({"psi", "contact_margin", Params{}, {{"samples", ""}}});
   r.spec.statistics = statistics;
   const double psi[3][2] = {{1, 3}, {2, 4}, {100, std::nan("")}};
@@ -230,7 +231,8 @@ ComparisonResult two_variants_three_problems(const std::string& statistics) {
 TEST(CommonSubset, MediansAreOverTheProblemsEveryVariantPlanned) {
   const ComparisonResult r = two_variants_three_problems("common");
   const std::string table = comparison_table(r);
-  EXPECT_THAT(table, ::testing::ContainsRegex("psi.psi  median \\(2 common\\) +1.5 +3.5"));
+  EXPECT_THAT(table,
+              ::testing::ContainsRegex("psi.psi \\[\\?\\]  median \\(2 common\\) +1.5 +3.5"));
   EXPECT_THAT(table, ::testing::ContainsRegex("planned +3/3 +2/3"));
   EXPECT_THAT(table, HasSubstr("over the problems every variant has a value for"));
   const nlohmann::json doc = nlohmann::json::parse(comparison_json(r));
@@ -250,7 +252,8 @@ TEST(CommonSubset, MediansAreOverTheProblemsEveryVariantPlanned) {
 TEST(CommonSubset, PerVariantKeepsEachVariantsOwnProblems) {
   const ComparisonResult r = two_variants_three_problems("per_variant");
   const std::string table = comparison_table(r);
-  EXPECT_THAT(table, ::testing::ContainsRegex("psi.psi  median \\(each variant's own\\) +2 +3.5"));
+  EXPECT_THAT(table, ::testing::ContainsRegex(
+                         "psi.psi \\[\\?\\]  median \\(each variant's own\\) +2 +3.5"));
   const nlohmann::json doc = nlohmann::json::parse(comparison_json(r));
   EXPECT_EQ(doc["measures"][0]["summary"]["a"]["median"], 2.0);
   EXPECT_EQ(doc["statistics"]["set"], "per_variant");

@@ -145,26 +145,24 @@ TEST(ContractPlugins, RankOrderDefaultsToTheDeclaredDirection) {
     overrides.insert(overrides.end(), {"hand=null", "stages.ik=null", "stages.actuator=null",
                                        "stages.contacts.rank.index={plugin: contract_index}",
                                        "stages.contacts.rank.scalar=score"});
-    return Pipeline(
-               Config::load_file(GRASPKIT_SOURCE_DIR "/configs/pentagon_auto.yaml", overrides),
-               fixture_loader())
+    return Pipeline(Config::load_file(GRASPKIT_SOURCE_DIR "/configs/pentagon_auto.yaml", overrides),
+                    fixture_loader())
         .plan();
   };
   const PlanResult by_default = ranked({});
   ASSERT_TRUE(by_default.feasible) << by_default.reason;
-  EXPECT_EQ(by_default.selection.score_name,
-            "-score (order: min; pinv_polygon + contract_index)");
+  EXPECT_EQ(by_default.selection.score_name, "-score (order: min; pinv_polygon + contract_index)");
   EXPECT_EQ(by_default.selection.candidates.front().score, -1.0);
   const PlanResult max = ranked({"stages.contacts.rank.order=max"});
   ASSERT_TRUE(max.feasible) << max.reason;
   EXPECT_EQ(max.selection.score_name, "score (pinv_polygon + contract_index)");
   EXPECT_EQ(max.selection.candidates.front().score, 1.0);
   // contact_margin declares psi larger-is-better: the default ranking is unchanged.
-  const PlanResult psi = Pipeline(Config::load_file(GRASPKIT_SOURCE_DIR "/configs/pentagon_auto.yaml",
-                                                    {"hand=null", "stages.ik=null",
-                                                     "stages.actuator=null"}),
-                                  fixture_loader())
-                             .plan();
+  const PlanResult psi =
+      Pipeline(Config::load_file(GRASPKIT_SOURCE_DIR "/configs/pentagon_auto.yaml",
+                                 {"hand=null", "stages.ik=null", "stages.actuator=null"}),
+               fixture_loader())
+          .plan();
   ASSERT_TRUE(psi.feasible) << psi.reason;
   EXPECT_EQ(psi.selection.score_name, "psi (pinv_polygon + contact_margin)");
 }
