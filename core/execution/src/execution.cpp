@@ -168,7 +168,7 @@ ExecutionResult execute_plan(const PlanResult& plan, Actuator& actuator, const s
   // The report against the Actuator contract (result_checks.hpp), naming the plugin's library
   // when the plan built it (compare's `simulate:` actuators are not among the plan's stages).
   if (const std::string bad = check_execution_report(result.report); !bad.empty()) {
-    StageInfo stage{"actuator", plugin, {}, {}, {}};
+    StageInfo stage{"actuator", plugin, {}, {}};
     for (const StageInfo& s : plan.stages) {
       if (s.stage == "actuator" && s.plugin == plugin) stage.library = s.library;
     }
