@@ -21,14 +21,6 @@ struct SpatialPoseCandidate {
   IkResult ik;
 };
 
-// A pose's collision failure: with the object (any link inside it, a fingertip beyond its
-// planned deformation, another link nearer than the clearance) or else with the support plane.
-bool spatial_hits_object(const HandCollisionReport& report, double clearance_m) {
-  return std::any_of(report.shapes.begin(), report.shapes.end(), [&](const ShapeClearance& s) {
-    return s.object_m < (s.fingertip ? 0.0 : clearance_m);
-  });
-}
-
 // The state of one search: the inputs, the counts, and the best pose so far.
 class SpatialPalmSearch {
  public:
@@ -54,8 +46,17 @@ class SpatialPalmSearch {
     centroid_ = Eigen::Vector3d::Zero();
     for (const Eigen::Vector3d& p : t) centroid_ += p;
     centroid_ /= static_cast<double>(t.size());
-    request_.hand = hand;
-    request_.stop_at_unreachable = true;
+    for (std::size_t f = 0; f < hand->fingers.size(); ++f) {
+      auto one = std::make_shared<HandModel>();
+      one->name = hand->name;
+      one->fingers = {hand->fingers[f]};
+      if (f < hand->q_preferred_rad.size()) one->q_preferred_rad = {hand->q_preferred_rad[f]};
+      IkRequest request;
+      request.hand = std::move(one);
+      request.stop_at_unreachable = true;
+      finger_requests_.push_back(std::move(request));
+    }
+    finger_ik_.resize(hand->fingers.size() * t.size());
   }
 
   [[nodiscard]] const Eigen::Vector3d& centroid() const { return centroid_; }
@@ -64,9 +65,10 @@ class SpatialPalmSearch {
   // Reach, IK and margin for every finger assignment at this palm pose (or only `only`).
   void evaluate(const Eigen::Isometry3d& X_OH, std::vector<SpatialPoseCandidate>& out,
                 std::size_t only = std::numeric_limits<std::size_t>::max()) {
-    // The palm origin (a point of the palm's face) under the table: every assignment collides
-    // with the support, known without IK or FCL.
-    if (collision_.options().support_plane && X_OH.translation().z() < 0.0) {
+    // The palm's own shapes (the disc) reaching under the table: every assignment collides with
+    // the support, known without IK or FCL. On the short scans (the mug) most side approaches
+    // to low contacts end here rather than in IK and the collision test.
+    if (collision_.options().support_plane && collision_.palm_table_m(X_OH) < 0.0) {
       const std::size_t n =
           only == std::numeric_limits<std::size_t>::max() ? permutations_.size() : 1;
       evaluated_ += n;
@@ -76,6 +78,7 @@ class SpatialPalmSearch {
     const Eigen::Isometry3d X_HO = X_OH.inverse();
     p_H_.clear();
     for (const Eigen::Vector3d& p : targets_) p_H_.push_back(X_HO * p);
+    for (FingerIk& m : finger_ik_) m.state = 0;
     for (std::size_t k = 0; k < permutations_.size(); ++k) {
       if (only != std::numeric_limits<std::size_t>::max() && k != only) continue;
       ++evaluated_;
@@ -93,13 +96,24 @@ class SpatialPalmSearch {
         ++result_.out_of_reach;
         continue;
       }
-      request_.p_HF_targets.clear();
-      for (std::size_t f = 0; f < reach_.size(); ++f)
-        request_.p_HF_targets.push_back(p_H_[static_cast<std::size_t>(perm[f])]);
-      IkResult solved = ik_.solve(request_);
-      if (solved.status != StageStatus::kOk) {
+      // IK finger by finger, each (finger, target) pair solved once per pose and shared by the
+      // assignments (6 assignments of 3 targets need at most 9 one-finger solves, not 18): the
+      // IK stage solves each finger for its own target alone, so the joint values are those of
+      // the whole-hand request.
+      bool solved_all = true;
+      for (std::size_t f = 0; f < reach_.size() && solved_all; ++f) {
+        solved_all = finger_ik(f, static_cast<std::size_t>(perm[f])).ok;
+      }
+      if (!solved_all) {
         ++result_.ik_failed;
         continue;
+      }
+      IkResult solved;
+      for (std::size_t f = 0; f < reach_.size(); ++f) {
+        const FingerIk& m = finger_ik(f, static_cast<std::size_t>(perm[f]));
+        solved.q_rad.insert(solved.q_rad.end(), m.q_rad.begin(), m.q_rad.end());
+        solved.reachable.push_back(true);
+        solved.residual_m.push_back(m.residual_m);
       }
       const double margin = joint_limit_margin(*hand_, solved.q_rad);
       if (margin < options_.joint_margin_min_rad) {
@@ -131,14 +145,24 @@ class SpatialPalmSearch {
         const auto j = static_cast<std::size_t>(contact);
         dr_finger.push_back(j < dr_.size() ? dr_[j] : 0.0);
       }
-      HandCollisionReport report = collision_.check(c.X_OH, c.ik.q_rad, dr_finger);
+      // The boolean test with early exit for every pose; the full report (every shape's exact
+      // clearance) only for the pose chosen.
+      std::string why;
+      const HandHit hit = collision_.first_hit(c.X_OH, c.ik.q_rad, dr_finger,
+                                               first_collision_.empty() ? &why : nullptr);
       ++result_.collision_checked;
-      if (!report.collision_free) {
-        if (spatial_hits_object(report, collision_.options().clearance_m)) {
+      if (hit != HandHit::kNone) {
+        if (hit == HandHit::kObject) {
           ++result_.collision_object;
         } else {
           ++result_.collision_support;
         }
+        if (first_collision_.empty()) first_collision_ = why;
+        continue;
+      }
+      HandCollisionReport report = collision_.check(c.X_OH, c.ik.q_rad, dr_finger);
+      if (!report.collision_free) {  // both are exact; kept so a disagreement cannot pass a hit
+        ++result_.collision_object;
         if (first_collision_.empty()) first_collision_ = report.reason;
         continue;
       }
@@ -162,6 +186,26 @@ class SpatialPalmSearch {
   [[nodiscard]] const std::string& first_collision() const { return first_collision_; }
 
  private:
+  // One finger's IK for one target at the current pose (state 0: not solved yet).
+  struct FingerIk {
+    int state = 0;  // 0 not solved, 1 reached, -1 not
+    bool ok = false;
+    std::vector<double> q_rad;
+    double residual_m = 0.0;
+  };
+  const FingerIk& finger_ik(std::size_t finger, std::size_t target) {
+    FingerIk& m = finger_ik_[finger * targets_.size() + target];
+    if (m.state != 0) return m;
+    IkRequest& request = finger_requests_[finger];
+    request.p_HF_targets.assign(1, p_H_[target]);
+    IkResult r = ik_.solve(request);
+    m.ok = r.status == StageStatus::kOk && r.reachable.size() == 1 && r.reachable.front();
+    m.state = m.ok ? 1 : -1;
+    m.q_rad = std::move(r.q_rad);
+    m.residual_m = r.residual_m.empty() ? 0.0 : r.residual_m.front();
+    return m;
+  }
+
   std::shared_ptr<const HandModel> hand_;
   IkSolver& ik_;
   const HandCollisionChecker& collision_;
@@ -173,7 +217,8 @@ class SpatialPalmSearch {
   std::vector<FingerReach> reach_;
   std::vector<std::vector<int>> permutations_;
   Eigen::Vector3d centroid_;
-  IkRequest request_;
+  std::vector<IkRequest> finger_requests_;  // per finger: a one-finger hand
+  std::vector<FingerIk> finger_ik_;         // fingers x targets, for the current pose
   std::vector<Eigen::Vector3d> p_H_;
   std::size_t evaluated_ = 0;
   bool out_of_time_ = false;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 #include <numbers>
+#include <random>
 
 #include "../../support/plugin_defaults.hpp"
 #include "graspkit/geometry/mesh.hpp"
@@ -168,6 +169,65 @@ TEST(SpatialPalm, APoseThroughTheTableIsDroppedWithThatReason) {
   EXPECT_EQ(r.collision_object, 0u);
   EXPECT_THAT(r.reason, HasSubstr("1 collide with the support plane"));
   EXPECT_THAT(r.reason, HasSubstr("below the support plane z = 0"));
+}
+
+// The search's boolean test (first_hit: support first, then the shapes most often hit, each by
+// its enclosing capsule before the exact cylinder query) against the full report (check: every
+// shape's exact clearance, in the hand file's order) at seeded random poses around a column on
+// the table: the same verdict at every pose, a support hit exactly when some shape's lowest
+// point is below z = 0, and all three outcomes among the poses (so the test can fail each way).
+TEST(SpatialPalm, FirstHitGivesTheFullChecksVerdict) {
+  const kinematics::HandLoadResult& loaded = spatial_palm_hand();
+  const HandCollisionChecker checker(loaded, spatial_palm_box(0.02, 0.10));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::size_t free = 0, object = 0, support = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Eigen::Vector3d approach =
+        Eigen::Vector3d(unit(rng), unit(rng), unit(rng) - 0.5).normalized();
+    const Eigen::Vector3d centre(0.03 * unit(rng), 0.03 * unit(rng), 0.05 + 0.05 * unit(rng));
+    const double standoff = 0.09 + 0.06 * unit(rng);
+    const Eigen::Isometry3d X_OH =
+        approach_pose(approach, std::numbers::pi * unit(rng), centre - standoff * approach);
+    std::vector<double> q;
+    for (const FingerModel& f : loaded.hand.fingers) {
+      for (const JointModel& j : f.joints)
+        q.push_back(j.lower_rad + (j.upper_rad - j.lower_rad) * (0.5 + 0.5 * unit(rng)));
+    }
+    const std::vector<double> dr = {0.002, 0.002, 0.002};
+    std::string why;
+    const HandHit hit = checker.first_hit(X_OH, q, dr, &why);
+    const HandCollisionReport full = checker.check(X_OH, q, dr);
+    ASSERT_EQ(hit == HandHit::kNone, full.collision_free) << "pose " << i << ": " << why;
+    const bool below = full.min_table_clearance_m < 0.0;
+    if (hit == HandHit::kNone) ++free;
+    if (hit == HandHit::kObject) {
+      ++object;
+      EXPECT_FALSE(below) << "pose " << i;
+      EXPECT_THAT(why, HasSubstr("the object"));
+    }
+    if (hit == HandHit::kSupport) {
+      ++support;
+      EXPECT_TRUE(below) << "pose " << i;
+      EXPECT_THAT(why, HasSubstr("below the support plane"));
+    }
+  }
+  EXPECT_GT(free, 0u);
+  EXPECT_GT(object, 0u);
+  EXPECT_GT(support, 0u);
+}
+
+// The palm's lowest point before IK: the reference palm is a disc of radius 60 mm, 20 mm thick
+// behind H's origin (reference_hand.urdf). Tilted by theta about x at height h its lowest point
+// is h - 0.02 cos(theta) - 0.06 |sin(theta)| (the back face's rim).
+TEST(SpatialPalm, PalmTableClearanceIsTheDiscsLowestPoint) {
+  const HandCollisionChecker checker(spatial_palm_hand(), spatial_palm_box(0.02, 0.10));
+  const double h = 0.05, theta = 0.3;
+  Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
+  X_OH.translation() = Eigen::Vector3d(0.1, 0.0, h);
+  X_OH.linear() = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  EXPECT_NEAR(checker.palm_table_m(X_OH),
+              h - 0.02 * std::cos(theta) - 0.06 * std::abs(std::sin(theta)), 1e-12);
 }
 
 TEST(SpatialPalm, TheSearchIsDeterministic) {

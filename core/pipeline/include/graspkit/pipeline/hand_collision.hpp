@@ -56,6 +56,9 @@ struct HandCollisionReport {
   std::vector<ShapeClearance> shapes;
 };
 
+// What first_hit found: nothing, a shape in (or too near) the object, or one below the support.
+enum class HandHit { kNone, kObject, kSupport };
+
 class HandCollisionChecker {
  public:
   // `object_O` is the object's surface in its frame O (for a prism: geometry::prism_mesh).
@@ -66,6 +69,22 @@ class HandCollisionChecker {
   // Checks every shape (no early exit) so the report says how close each one is.
   [[nodiscard]] HandCollisionReport check(const Eigen::Isometry3d& X_OH, std::span<const double> q,
                                           std::span<const double> tip_deformation_m) const;
+
+  // The search's test (docs/spatial.md, "Reaching"): is the pose collision-free, with the same
+  // answer as check(...).collision_free, stopping at the first hit. Cheapest first: every
+  // shape's lowest point against the support plane (no FCL), then the shapes most often hit
+  // first (distal links, fingertips, proximal links, knuckles, palm), each by the broad phase,
+  // then its enclosing capsule (one FCL segment query, exact: an axis that crosses the surface
+  // is a hit, a capsule clear by the clearance proves the shape clear), and the exact cylinder
+  // query only when the capsule cannot decide. A support hit is reported before an object hit.
+  // `reason`, when given, gets check()'s sentence for the shape that fails.
+  [[nodiscard]] HandHit first_hit(const Eigen::Isometry3d& X_OH, std::span<const double> q,
+                                  std::span<const double> tip_deformation_m,
+                                  std::string* reason = nullptr) const;
+
+  // The lowest point of the palm's own shapes (those fixed in H, known before any IK) above the
+  // support plane z = 0 at palm pose X_OH: below 0, every joint value collides with the support.
+  [[nodiscard]] double palm_table_m(const Eigen::Isometry3d& X_OH) const;
 
   [[nodiscard]] const HandCollisionOptions& options() const noexcept { return options_; }
   [[nodiscard]] std::size_t shape_count() const noexcept { return shapes_.size(); }
@@ -80,8 +99,22 @@ class HandCollisionChecker {
     Eigen::Vector3d a_J, b_J;  // capsule (or sphere when equal) in the moving frame
     double radius_m = 0.0;
   };
+  // A shape placed at a pose: its end points in O, radius (a fingertip's shrunk by dr) and the
+  // height of its lowest point.
+  struct Placed {
+    Eigen::Vector3d a, b;
+    double radius_m = 0.0;
+    double table_m = 0.0;
+    bool point = false;
+  };
+  [[nodiscard]] std::vector<Eigen::Isometry3d> joint_frames(const Eigen::Isometry3d& X_OH,
+                                                            std::span<const double> q) const;
+  [[nodiscard]] Placed place(const Shape& s, const std::vector<Eigen::Isometry3d>& X_OJ,
+                             std::span<const double> tip_deformation_m) const;
   HandModel hand_;
   std::vector<Shape> shapes_;
+  std::vector<std::size_t> hit_order_;     // shapes_ indices, most often hit first
+  std::vector<std::size_t> frame_offset_;  // per finger: its first joint frame in joint_frames
   geometry::CollisionObject object_;
   Eigen::AlignedBox3d object_box_;
   HandCollisionOptions options_;
