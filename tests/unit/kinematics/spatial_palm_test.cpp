@@ -292,29 +292,38 @@ TEST(SpatialPalm, SpatialAutoConfigPlansEndToEnd) {
   }
 }
 
-// The YCB scans with their masses (issue 19): each either reached without collision or
-// infeasible with a reason; printed for docs/spatial.md.
+// The YCB scans with their masses (issue 19): reached without collision (the mug, the banana),
+// or infeasible with the limit named: no scored tuple reachable (the cracker box, the mustard
+// bottle), the weight (the drill). The 10 s palm budget (the config's) is far above what any scan
+// needs (each search ends by itself), so the outcome does not depend on the machine; printed for
+// docs/spatial.md.
 TEST(SpatialPalm, YcbScans) {
   const std::filesystem::path dir = kSpatialPalmRepo.parent_path() / "shared" / "objects";
   if (!std::filesystem::is_directory(dir))
     GTEST_SKIP() << "no YCB scans at " << dir << " (../shared/objects)";
-  const std::vector<std::pair<std::string, double>> objects = {{"cracker_box.obj", 0.411},
-                                                               {"mustard_bottle.stl", 0.603},
-                                                               {"mug.obj", 0.118},
-                                                               {"banana.ply", 0.066},
-                                                               {"power_drill.stl", 0.895}};
-  for (const auto& [file, mass] : objects) {
+  struct Scan {
+    std::string file;
+    double mass;
+    const char* limit;  // nullptr: reached
+  };
+  const std::vector<Scan> objects = {
+      {"cracker_box.obj", 0.411, "unreachable: palm: no palm pose reaches every contact"},
+      {"mustard_bottle.stl", 0.603, "unreachable: palm: no palm pose reaches every contact"},
+      {"mug.obj", 0.118, nullptr},
+      {"banana.ply", 0.066, nullptr},
+      {"power_drill.stl", 0.895, "exceeds the largest load"}};
+  for (const auto& [file, mass, limit] : objects) {
     const auto start = std::chrono::steady_clock::now();
-    // A 1.5 s palm budget keeps the test to seconds (each scan: the selection, the selector's
-    // palm checks within the budget, the final search within another).
     const PlanResult r =
         spatial_auto_plan({"object.mesh.file=" + (dir / file).string(),
-                           "object.mass=" + std::to_string(mass), "hand.search_time_limit=1.5"});
+                           "object.mass=" + std::to_string(mass), "hand.search_time_limit=10"});
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (r.feasible) {
+    if (!limit) {
+      ASSERT_TRUE(r.feasible) << file << ": " << r.reason;
       ASSERT_TRUE(r.collision && r.collision->collision_free) << file;
       const PalmSearchResult& p = *r.palm_search;
+      EXPECT_FALSE(p.time_limited) << file;
       std::printf(
           "%s: reached in %.2f s, approach (%.2f, %.2f, %.2f), object %.2f mm, table "
           "%.2f mm, joint margin %.3f rad\n",
@@ -322,7 +331,9 @@ TEST(SpatialPalm, YcbScans) {
           r.collision->min_object_clearance_m * 1e3, r.collision->min_table_clearance_m * 1e3,
           p.joint_margin_rad);
     } else {
-      EXPECT_FALSE(r.reason.empty()) << file;
+      EXPECT_FALSE(r.feasible) << file;
+      EXPECT_THAT(r.reason, HasSubstr(limit)) << file;
+      EXPECT_THAT(r.reason, ::testing::Not(HasSubstr("time limit"))) << file;
       std::printf("%s: infeasible in %.2f s: %s\n", file.c_str(), s, r.reason.c_str());
     }
   }

@@ -85,21 +85,37 @@ TEST(SpatialExecution, RoundedBoxIsHeldThroughTheLift) {
               r.exec.report.reason.c_str());
 }
 
+// What each scan gives today with configs/spatial_auto.yaml (docs/spatial.md, "Execution").
+enum class SpatialYcbOutcome {
+  kHeld,         // planned, reached without collision, held through the lift
+  kLost,         // planned and reached without collision, but lost in the simulation
+  kUnreachable,  // no scored tuple has a collision-free palm pose (the selector's limit)
+  kTooHeavy,     // the weight exceeds what the friction cones allow at f_max
+};
 struct SpatialYcb {
   const char* file;
   double mass_kg;  // the YCB object list
+  SpatialYcbOutcome expected;
 };
-const SpatialYcb kSpatialYcb[] = {{"cracker_box.obj", 0.411},
-                                  {"mustard_bottle.stl", 0.603},
-                                  {"mug.obj", 0.118},
-                                  {"banana.ply", 0.066},
-                                  {"power_drill.stl", 0.895}};
+// The mug's best tuple pinches its handle (one fingertip inside the loop); the fingers close
+// from the open posture along a path that is not collision-checked, and only one touches at
+// the end of the hold. The cracker box's and the mustard bottle's 200 scored tuples all have a
+// distal link in the object or below the table at every pose that passes IK (or, for the
+// cracker box's wide tuples, no pose passing IK at all).
+const SpatialYcb kSpatialYcb[] = {{"cracker_box.obj", 0.411, SpatialYcbOutcome::kUnreachable},
+                                  {"mustard_bottle.stl", 0.603, SpatialYcbOutcome::kUnreachable},
+                                  {"mug.obj", 0.118, SpatialYcbOutcome::kLost},
+                                  {"banana.ply", 0.066, SpatialYcbOutcome::kHeld},
+                                  {"power_drill.stl", 0.895, SpatialYcbOutcome::kTooHeavy}};
 void PrintTo(const SpatialYcb& y, std::ostream* os) { *os << y.file << ", " << y.mass_kg << " kg"; }
 
 class SpatialYcbExecution : public ::testing::TestWithParam<SpatialYcb> {};
 
 // Each scan is either planned, reached and held through the lift, or infeasible with the limit
-// named (the weight against what the friction cones allow at f_max, or no reachable pose).
+// named (the weight against what the friction cones allow at f_max, or no reachable pose); the
+// mug is reached and lost (above). The palm budget (10 s, the config's) is far above what any scan
+// needs (the searches end by themselves within ~2.5 s on one loaded core), so the outcome does not
+// depend on the machine's speed.
 TEST_P(SpatialYcbExecution, HeldThroughTheLiftOrTheLimitNamed) {
   const std::filesystem::path dir = GRASPKIT_OBJECTS_DIR;
   if (!std::filesystem::is_directory(dir))
@@ -113,19 +129,35 @@ TEST_P(SpatialYcbExecution, HeldThroughTheLiftOrTheLimitNamed) {
   const SpatialYcb& o = GetParam();
   const SpatialRun r =
       run_spatial_auto({"object.mesh.file=" + (dir / o.file).string(),
-                        "object.mass=" + std::to_string(o.mass_kg), "hand.search_time_limit=2"});
+                        "object.mass=" + std::to_string(o.mass_kg), "hand.search_time_limit=10"});
   std::printf("[ ycb exec ] %-18s %.3f kg: %s; plan %.2f s, sim %.2f s%s%s\n", o.file, o.mass_kg,
               !r.plan.feasible                                              ? "infeasible"
               : r.exec.executed && spatial_exec_flag(r.exec.report, "held") ? "held"
                                                                             : "not held",
               r.plan_s, r.exec_s, r.plan.feasible ? "" : ": ", r.plan.reason.c_str());
-  if (!r.plan.feasible) {
-    EXPECT_THAT(r.plan.reason,
-                ::testing::AnyOf(::testing::HasSubstr("exceeds"), ::testing::HasSubstr("reach"),
-                                 ::testing::HasSubstr("collision")));
-    return;
+  switch (o.expected) {
+    case SpatialYcbOutcome::kTooHeavy:
+      ASSERT_FALSE(r.plan.feasible);
+      EXPECT_THAT(r.plan.reason, ::testing::HasSubstr("exceeds"));
+      return;
+    case SpatialYcbOutcome::kUnreachable:
+      ASSERT_FALSE(r.plan.feasible);
+      EXPECT_THAT(r.plan.reason,
+                  ::testing::HasSubstr("unreachable: palm: no palm pose reaches every contact"));
+      EXPECT_THAT(r.plan.reason, ::testing::Not(::testing::HasSubstr("time limit")));
+      return;
+    case SpatialYcbOutcome::kLost:
+      ASSERT_TRUE(r.plan.feasible) << r.plan.reason;
+      ASSERT_TRUE(r.plan.collision && r.plan.collision->collision_free);
+      ASSERT_TRUE(r.exec.executed) << r.exec.reason;
+      EXPECT_TRUE(spatial_exec_flag(r.exec.report, "lost")) << r.exec.report.reason;
+      return;
+    case SpatialYcbOutcome::kHeld:
+      ASSERT_TRUE(r.plan.feasible) << r.plan.reason;
+      ASSERT_TRUE(r.plan.collision && r.plan.collision->collision_free);
+      expect_held_through_the_lift(r);
+      return;
   }
-  expect_held_through_the_lift(r);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scans, SpatialYcbExecution, ::testing::ValuesIn(kSpatialYcb),
