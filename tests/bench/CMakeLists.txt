@@ -77,8 +77,9 @@ add_test(NAME bench.surface_selection_smoke COMMAND bench_surface_selection --be
          --benchmark_filter=-BM_SelectOnSurface|BM_TupleTests)
 
 # The spatial palm search (docs/spatial.md, "Reaching"): the whole plan of
-# configs/spatial_auto.yaml on the box and the mustard bottle, and the palm search alone against
-# palm-down only. The smoke run takes the search alone on the box (~1 s).
+# configs/spatial_auto.yaml on the box, the mug and the mustard bottle, the palm search alone against
+# palm-down only, and the hand collision test (full report against first_hit). The smoke run takes
+# the search alone on the box (~1 s).
 add_executable(bench_spatial_palm bench_spatial_palm.cpp)
 target_compile_definitions(bench_spatial_palm PRIVATE
   GRASPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,12 +1,17 @@
 // The spatial palm search (issue 19: selection + palm search + plan <= 2 s on a 16k-triangle YCB
-// scan): the whole `graspkit plan` of configs/spatial_auto.yaml on the shipped rounded box and on
-// the mustard bottle (stage times as counters: contacts includes the selector's palm checks, ik
-// the final palm search), and the final palm search alone on the plan's targets, against the
-// baseline run in the same process: the same search with palm-down only (one direction).
+// scan): the whole `graspkit plan` of configs/spatial_auto.yaml on the shipped rounded box, the
+// mug and the mustard bottle (stage times as counters: contacts includes the selector's palm
+// checks, ik the final palm search; the bottle ends infeasible, no scored tuple reachable); the
+// final palm search alone on the box plan's targets, against the baseline run in the same
+// process: the same search with palm-down only (one direction); and the hand's collision test on
+// the mug: the full report (check, every shape exact: the baseline) against the search's boolean
+// test with early exit (first_hit), on the same seeded poses.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 #include <limits>
+#include <numbers>
+#include <random>
 #include <string>
 
 #include "../support/plugin_defaults.hpp"
@@ -18,54 +23,130 @@ namespace {
 namespace gk = graspkit;
 
 const std::string kSpatialPalmBenchRepo = GRASPKIT_SOURCE_DIR;
-const std::filesystem::path kBottle =
-    std::filesystem::path(GRASPKIT_OBJECTS_DIR) / "mustard_bottle.stl";
+// 0: the shipped box; 1, 2: YCB scans with their masses.
+struct SpatialPalmBenchObject {
+  const char* label;
+  const char* file;  // in GRASPKIT_OBJECTS_DIR; nullptr: the config's own mesh
+  const char* mass;
+};
+constexpr SpatialPalmBenchObject kSpatialPalmBenchObjects[] = {
+    {"rounded_box", nullptr, nullptr},
+    {"mug", "mug.obj", "0.118"},
+    {"mustard_bottle", "mustard_bottle.stl", "0.603"}};
 
-std::vector<std::string> spatial_palm_bench_overrides(bool bottle) {
-  if (!bottle) return {};
-  return {"object.mesh.file=" + kBottle.string(), "object.mass=0.603"};
+std::filesystem::path spatial_palm_bench_scan(int object) {
+  return std::filesystem::path(GRASPKIT_OBJECTS_DIR) / kSpatialPalmBenchObjects[object].file;
+}
+
+std::vector<std::string> spatial_palm_bench_overrides(int object) {
+  if (!kSpatialPalmBenchObjects[object].file) return {};
+  return {"object.mesh.file=" + spatial_palm_bench_scan(object).string(),
+          std::string("object.mass=") + kSpatialPalmBenchObjects[object].mass};
 }
 
 struct SpatialPalmBenchSetup {
   gk::Config config;
   gk::PluginLoader loader;
   gk::Pipeline pipeline;
-  explicit SpatialPalmBenchSetup(bool bottle)
+  explicit SpatialPalmBenchSetup(int object)
       : config(gk::Config::load_file(kSpatialPalmBenchRepo + "/configs/spatial_auto.yaml",
-                                     spatial_palm_bench_overrides(bottle))),
+                                     spatial_palm_bench_overrides(object))),
         loader(gk::loader_options(config)),
         pipeline(config, loader) {}
 };
 
-SpatialPalmBenchSetup& spatial_palm_setup(bool bottle) {
-  static SpatialPalmBenchSetup box(false);
-  if (!bottle) return box;
-  static SpatialPalmBenchSetup bottle_setup(true);
-  return bottle_setup;
+SpatialPalmBenchSetup& spatial_palm_setup(int object) {
+  static SpatialPalmBenchSetup box(0);
+  if (object == 0) return box;
+  if (object == 1) {
+    static SpatialPalmBenchSetup mug(1);
+    return mug;
+  }
+  static SpatialPalmBenchSetup bottle(2);
+  return bottle;
+}
+
+bool spatial_palm_bench_has(int object, benchmark::State& state) {
+  if (!kSpatialPalmBenchObjects[object].file ||
+      std::filesystem::exists(spatial_palm_bench_scan(object)))
+    return true;
+  state.SkipWithError(("no YCB scan at " + spatial_palm_bench_scan(object).string()).c_str());
+  return false;
 }
 
 void BM_SpatialPlan(benchmark::State& state) {
-  const bool bottle = state.range(0) == 1;
-  if (bottle && !std::filesystem::exists(kBottle)) {
-    state.SkipWithError(("no YCB scan at " + kBottle.string()).c_str());
-    return;
-  }
-  const gk::Pipeline& pipeline = spatial_palm_setup(bottle).pipeline;
+  const int object = static_cast<int>(state.range(0));
+  if (!spatial_palm_bench_has(object, state)) return;
+  const gk::Pipeline& pipeline = spatial_palm_setup(object).pipeline;
   gk::PlanResult r;
   for (auto _ : state) {
     r = pipeline.plan();
     benchmark::DoNotOptimize(r.feasible);
   }
-  state.SetLabel(bottle ? "mustard_bottle" : "rounded_box");
-  if (!r.feasible) state.SkipWithError(r.reason.c_str());
+  state.SetLabel(std::string(kSpatialPalmBenchObjects[object].label) +
+                 (r.feasible ? "" : " (infeasible)"));
   for (const gk::StageTiming& t : r.timing) state.counters[t.stage + "_s"] = t.seconds;
 }
-BENCHMARK(BM_SpatialPlan)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_SpatialPlan)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The hand against the mug: 256 seeded palm poses around it (approach over the lower
+// hemisphere, stand-off 30..150 mm from a point inside it) with joint values drawn within the
+// limits; 0: check (every shape's exact clearance, the baseline), 1: first_hit. The counter
+// `colliding` is the share of poses in collision (the same for both).
+void BM_HandCollision(benchmark::State& state) {
+  if (!spatial_palm_bench_has(1, state)) return;
+  const gk::PlanResult& plan = []() -> const gk::PlanResult& {
+    static const gk::PlanResult r = spatial_palm_setup(1).pipeline.plan();
+    return r;
+  }();
+  const gk::kinematics::HandLoadResult loaded =
+      gk::kinematics::load_hand(kSpatialPalmBenchRepo + "/configs/hands/reference_hand.yaml");
+  const gk::geometry::TriangleMesh mesh{plan.problem.mesh.vertices_O_m,
+                                        plan.problem.mesh.triangles};
+  const gk::HandCollisionChecker checker(loaded, mesh);
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& v : mesh.vertices_m) centre += v;
+  centre /= static_cast<double>(mesh.vertices_m.size());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<std::vector<double>> qs;
+  for (int i = 0; i < 256; ++i) {
+    const Eigen::Vector3d a = Eigen::Vector3d(unit(rng), unit(rng), -std::abs(unit(rng)));
+    const double s = 0.09 + 0.06 * unit(rng);
+    poses.push_back(gk::approach_pose(a.normalized(), std::numbers::pi * unit(rng),
+                                      centre - s * a.normalized()));
+    std::vector<double> q;
+    for (const gk::FingerModel& f : loaded.hand.fingers) {
+      for (const gk::JointModel& j : f.joints)
+        q.push_back(j.lower_rad + (j.upper_rad - j.lower_rad) * (0.5 + 0.5 * unit(rng)));
+    }
+    qs.push_back(std::move(q));
+  }
+  const std::vector<double> dr = {0.002, 0.002, 0.002};
+  std::size_t colliding = 0;
+  for (auto _ : state) {
+    colliding = 0;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      const bool hit = state.range(0) == 0
+                           ? !checker.check(poses[i], qs[i], dr).collision_free
+                           : checker.first_hit(poses[i], qs[i], dr) != gk::HandHit::kNone;
+      colliding += hit ? 1 : 0;
+    }
+    benchmark::DoNotOptimize(colliding);
+  }
+  state.SetLabel(state.range(0) == 0 ? "baseline: check (full report)" : "first_hit");
+  state.counters["colliding"] = static_cast<double>(colliding) / static_cast<double>(poses.size());
+  state.counters["per_pose_us"] = benchmark::Counter(
+      static_cast<double>(poses.size()) * 1e-6,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_HandCollision)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The final palm search alone, on the box plan's targets: every direction (0) or palm-down only
 // (1, the baseline).
 void BM_SpatialPalmSearch(benchmark::State& state) {
-  SpatialPalmBenchSetup& setup = spatial_palm_setup(false);
+  SpatialPalmBenchSetup& setup = spatial_palm_setup(0);
   static const gk::PlanResult plan = setup.pipeline.plan();
   if (!plan.feasible) {
     state.SkipWithError(plan.reason.c_str());

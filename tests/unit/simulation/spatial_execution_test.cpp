@@ -97,11 +97,11 @@ struct SpatialYcb {
   double mass_kg;  // the YCB object list
   SpatialYcbOutcome expected;
 };
-// The mug's best tuple pinches its handle (one fingertip inside the loop); the fingers close
-// from the open posture along a path that is not collision-checked, and only one touches at
-// the end of the hold. The cracker box's and the mustard bottle's 200 scored tuples all have a
-// distal link in the object or below the table at every pose that passes IK (or, for the
-// cracker box's wide tuples, no pose passing IK at all).
+// The mug's best tuple pinches its handle: finger 2 (5 N, the contact between handle and body)
+// touches first and pushes the mug ~35 mm along the table while closing; fingers 1 and 3 never
+// touch. The cracker box's and the mustard bottle's 200 scored tuples all have a distal link in
+// the object or a link below the table at every pose that passes IK (or, for the cracker box's
+// wide tuples, no pose passing IK at all).
 const SpatialYcb kSpatialYcb[] = {{"cracker_box.obj", 0.411, SpatialYcbOutcome::kUnreachable},
                                   {"mustard_bottle.stl", 0.603, SpatialYcbOutcome::kUnreachable},
                                   {"mug.obj", 0.118, SpatialYcbOutcome::kLost},

@@ -7,11 +7,12 @@
 // are identical, so all 3! = 6 are tried).
 //
 // Per pose, cheapest test first, each pose counted under the first test it fails:
-//   support       the palm origin below the support plane (no IK, no FCL);
+//   support       the palm's own shapes (the disc) below the support plane (no IK, no FCL);
 //   out of reach  a target farther from its finger's base than the finger reaches (no IK);
 //   IK failed     the IK stage finds no joint values for some finger;
 //   joint margin  some joint closer than `joint_margin_min_rad` to a limit;
-//   collision     (FCL, HandCollisionChecker) a link in the object, or below the support plane.
+//   collision     (HandCollisionChecker::first_hit, stopping at the first hit) a link below the
+//                 support plane, or in the object; the full report only for the chosen pose.
 // Poses passing IK and the margin are checked for collision in order of decreasing margin; the
 // first collision-free one is the coarse answer, the rest are counted as not chosen. The fine
 // passes search around it (half the angular and stand-off steps, twice) and keep a pose only
@@ -45,9 +46,9 @@ struct SpatialPalmOptions {
   // assignment, as a baseline.
   bool all_assignments = true;
   // FCL checks per batch (the coarse pass, or one direction with stop_at_first; each fine pass):
-  // the poses with the most joint margin are checked, the rest count as not chosen. FCL on a
-  // 16k-triangle scan costs ~1 ms a pose, and a tuple whose best-margin poses all collide is
-  // rarely saved by its worst ones.
+  // the poses with the most joint margin are checked, the rest count as not chosen. A test
+  // costs ~50 us a pose on a 16k-triangle scan (first_hit), and a tuple whose best-margin poses
+  // all collide is rarely saved by its worst ones.
   std::size_t max_collision_checks = 64;
 };
 
