@@ -97,10 +97,10 @@ struct SpatialYcb {
   double mass_kg;  // the YCB object list
   SpatialYcbOutcome expected;
 };
-// The mug's best tuple pinches its handle: finger 2 (5 N, the contact between handle and body)
-// touches first and pushes the mug ~35 mm along the table while closing; fingers 1 and 3 never
-// touch. The cracker box's and the mustard bottle's 200 scored tuples all have a distal link in
-// the object or a link below the table at every pose that passes IK (or, for the cracker box's
+// The mug's best tuple pinches the cup's wall near its base, finger 2 inside the cup: after 1 s
+// of closing only finger 2 touches and the mug has slid ~35 mm on the table; fingers 1 and 3
+// never touch. The cracker box's and the mustard bottle's 200 scored tuples all have a distal link
+// in the object or a link below the table at every pose that passes IK (or, for the cracker box's
 // wide tuples, no pose passing IK at all).
 const SpatialYcb kSpatialYcb[] = {{"cracker_box.obj", 0.411, SpatialYcbOutcome::kUnreachable},
                                   {"mustard_bottle.stl", 0.603, SpatialYcbOutcome::kUnreachable},
