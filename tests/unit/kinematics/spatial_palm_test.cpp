@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 #include <numbers>
+#include <random>
 
 #include "../../support/plugin_defaults.hpp"
 #include "graspkit/geometry/mesh.hpp"
@@ -170,6 +171,65 @@ TEST(SpatialPalm, APoseThroughTheTableIsDroppedWithThatReason) {
   EXPECT_THAT(r.reason, HasSubstr("below the support plane z = 0"));
 }
 
+// The search's boolean test (first_hit: support first, then the shapes most often hit, each by
+// its enclosing capsule before the exact cylinder query) against the full report (check: every
+// shape's exact clearance, in the hand file's order) at seeded random poses around a column on
+// the table: the same verdict at every pose, a support hit exactly when some shape's lowest
+// point is below z = 0, and all three outcomes among the poses (so the test can fail each way).
+TEST(SpatialPalm, FirstHitGivesTheFullChecksVerdict) {
+  const kinematics::HandLoadResult& loaded = spatial_palm_hand();
+  const HandCollisionChecker checker(loaded, spatial_palm_box(0.02, 0.10));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::size_t free = 0, object = 0, support = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Eigen::Vector3d approach =
+        Eigen::Vector3d(unit(rng), unit(rng), unit(rng) - 0.5).normalized();
+    const Eigen::Vector3d centre(0.03 * unit(rng), 0.03 * unit(rng), 0.05 + 0.05 * unit(rng));
+    const double standoff = 0.09 + 0.06 * unit(rng);
+    const Eigen::Isometry3d X_OH =
+        approach_pose(approach, std::numbers::pi * unit(rng), centre - standoff * approach);
+    std::vector<double> q;
+    for (const FingerModel& f : loaded.hand.fingers) {
+      for (const JointModel& j : f.joints)
+        q.push_back(j.lower_rad + (j.upper_rad - j.lower_rad) * (0.5 + 0.5 * unit(rng)));
+    }
+    const std::vector<double> dr = {0.002, 0.002, 0.002};
+    std::string why;
+    const HandHit hit = checker.first_hit(X_OH, q, dr, &why);
+    const HandCollisionReport full = checker.check(X_OH, q, dr);
+    ASSERT_EQ(hit == HandHit::kNone, full.collision_free) << "pose " << i << ": " << why;
+    const bool below = full.min_table_clearance_m < 0.0;
+    if (hit == HandHit::kNone) ++free;
+    if (hit == HandHit::kObject) {
+      ++object;
+      EXPECT_FALSE(below) << "pose " << i;
+      EXPECT_THAT(why, HasSubstr("the object"));
+    }
+    if (hit == HandHit::kSupport) {
+      ++support;
+      EXPECT_TRUE(below) << "pose " << i;
+      EXPECT_THAT(why, HasSubstr("below the support plane"));
+    }
+  }
+  EXPECT_GT(free, 0u);
+  EXPECT_GT(object, 0u);
+  EXPECT_GT(support, 0u);
+}
+
+// The palm's lowest point before IK: the reference palm is a disc of radius 60 mm, 20 mm thick
+// behind H's origin (reference_hand.urdf). Tilted by theta about x at height h its lowest point
+// is h - 0.02 cos(theta) - 0.06 |sin(theta)| (the back face's rim).
+TEST(SpatialPalm, PalmTableClearanceIsTheDiscsLowestPoint) {
+  const HandCollisionChecker checker(spatial_palm_hand(), spatial_palm_box(0.02, 0.10));
+  const double h = 0.05, theta = 0.3;
+  Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
+  X_OH.translation() = Eigen::Vector3d(0.1, 0.0, h);
+  X_OH.linear() = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  EXPECT_NEAR(checker.palm_table_m(X_OH),
+              h - 0.02 * std::cos(theta) - 0.06 * std::abs(std::sin(theta)), 1e-12);
+}
+
 TEST(SpatialPalm, TheSearchIsDeterministic) {
   const auto hand = std::make_shared<const HandModel>(spatial_palm_hand().hand);
   // The column of the side test: a search with every stage (reach, IK, margin, both
@@ -232,29 +292,38 @@ TEST(SpatialPalm, SpatialAutoConfigPlansEndToEnd) {
   }
 }
 
-// The YCB scans with their masses (issue 19): each either reached without collision or
-// infeasible with a reason; printed for docs/spatial.md.
+// The YCB scans with their masses (issue 19): reached without collision (the mug, the banana),
+// or infeasible with the limit named: no scored tuple reachable (the cracker box, the mustard
+// bottle), the weight (the drill). The 10 s palm budget (the config's) is far above what any scan
+// needs (each search ends by itself), so the outcome does not depend on the machine; printed for
+// docs/spatial.md.
 TEST(SpatialPalm, YcbScans) {
   const std::filesystem::path dir = kSpatialPalmRepo.parent_path() / "shared" / "objects";
   if (!std::filesystem::is_directory(dir))
     GTEST_SKIP() << "no YCB scans at " << dir << " (../shared/objects)";
-  const std::vector<std::pair<std::string, double>> objects = {{"cracker_box.obj", 0.411},
-                                                               {"mustard_bottle.stl", 0.603},
-                                                               {"mug.obj", 0.118},
-                                                               {"banana.ply", 0.066},
-                                                               {"power_drill.stl", 0.895}};
-  for (const auto& [file, mass] : objects) {
+  struct Scan {
+    std::string file;
+    double mass;
+    const char* limit;  // nullptr: reached
+  };
+  const std::vector<Scan> objects = {
+      {"cracker_box.obj", 0.411, "unreachable: palm: no palm pose reaches every contact"},
+      {"mustard_bottle.stl", 0.603, "unreachable: palm: no palm pose reaches every contact"},
+      {"mug.obj", 0.118, nullptr},
+      {"banana.ply", 0.066, nullptr},
+      {"power_drill.stl", 0.895, "exceeds the largest load"}};
+  for (const auto& [file, mass, limit] : objects) {
     const auto start = std::chrono::steady_clock::now();
-    // A 1.5 s palm budget keeps the test to seconds (each scan: the selection, the selector's
-    // palm checks within the budget, the final search within another).
     const PlanResult r =
         spatial_auto_plan({"object.mesh.file=" + (dir / file).string(),
-                           "object.mass=" + std::to_string(mass), "hand.search_time_limit=1.5"});
+                           "object.mass=" + std::to_string(mass), "hand.search_time_limit=10"});
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (r.feasible) {
+    if (!limit) {
+      ASSERT_TRUE(r.feasible) << file << ": " << r.reason;
       ASSERT_TRUE(r.collision && r.collision->collision_free) << file;
       const PalmSearchResult& p = *r.palm_search;
+      EXPECT_FALSE(p.time_limited) << file;
       std::printf(
           "%s: reached in %.2f s, approach (%.2f, %.2f, %.2f), object %.2f mm, table "
           "%.2f mm, joint margin %.3f rad\n",
@@ -262,7 +331,9 @@ TEST(SpatialPalm, YcbScans) {
           r.collision->min_object_clearance_m * 1e3, r.collision->min_table_clearance_m * 1e3,
           p.joint_margin_rad);
     } else {
-      EXPECT_FALSE(r.reason.empty()) << file;
+      EXPECT_FALSE(r.feasible) << file;
+      EXPECT_THAT(r.reason, HasSubstr(limit)) << file;
+      EXPECT_THAT(r.reason, ::testing::Not(HasSubstr("time limit"))) << file;
       std::printf("%s: infeasible in %.2f s: %s\n", file.c_str(), s, r.reason.c_str());
     }
   }
