@@ -80,6 +80,14 @@ std::string outputs_problem(const ClassRow& row, const ClassOutputs& outputs) {
       return which + " ('" + o.name + "') has an unknown direction (" +
              std::to_string(int(o.better)) + ")";
     }
+    // The plan JSON's index object holds the values beside these keys of its own.
+    for (const char* reserved :
+         {"status", "reason", "primary", "units", "primary_better", "curves"}) {
+      if (std::string_view(o.name) == reserved) {
+        return which + " is named '" + reserved +
+               "', a key the plan JSON's index object uses itself";
+      }
+    }
     if (!names.insert({o.name, int(o.kind)}).second) {
       return "declares output '" + std::string(o.name) + "' twice";
     }

@@ -108,6 +108,10 @@ TEST(PluginTableCheck, DeclaredOutputs) {
       {.name = "a", .kind = OutputKind::kPerContact, .primary = true, .better = Better::kLarger}};
   outputs = {per_contact_primary, 1};
   EXPECT_THAT(check(index), HasSubstr("output 'a' is primary but not a scalar"));
+  const OutputDecl reserved[] = {{.name = "units", .primary = true, .better = Better::kLarger}};
+  outputs = {reserved, 1};
+  EXPECT_THAT(check(index), HasSubstr("output 0 is named 'units', a key the plan JSON's index "
+                                      "object uses itself"));
   const OutputDecl twice[] = {{.name = "a", .primary = true, .better = Better::kLarger},
                               {.name = "a"}};
   outputs = {twice, 2};
