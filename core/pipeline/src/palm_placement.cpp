@@ -43,6 +43,23 @@ std::vector<FingerReach> finger_reach_spheres(const HandModel& hand, double slac
   return reach;
 }
 
+HandSpan hand_span_bounds(const HandModel& hand, double slack_m) {
+  const std::vector<FingerReach> reach = finger_reach_spheres(hand, slack_m);
+  HandSpan span;
+  if (reach.empty()) return span;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const FingerReach& r : reach) centroid += r.base_H;
+  centroid /= static_cast<double>(reach.size());
+  for (std::size_t i = 0; i < reach.size(); ++i) {
+    span.reach_m = std::max(span.reach_m, (reach[i].base_H - centroid).norm() + reach[i].max_m);
+    for (std::size_t j = i + 1; j < reach.size(); ++j) {
+      span.span_m = std::max(span.span_m, (reach[i].base_H - reach[j].base_H).norm() +
+                                              reach[i].max_m + reach[j].max_m);
+    }
+  }
+  return span;
+}
+
 PalmSearchResult search_palm_pose(const std::shared_ptr<const HandModel>& hand, IkSolver& ik,
                                   const HandCollisionChecker& collision,
                                   const std::vector<Eigen::Vector3d>& targets_O,

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <optional>
 #include <variant>
 
 #include "graspkit/config/problem_config.hpp"
@@ -145,7 +147,8 @@ Eigen::Vector3d three(const Params& params, const char* key, const Config& confi
 template <class Interface>
 std::shared_ptr<Interface> make_stage(const Config& config, const PluginLoader& loader,
                                       const StageSpec& spec, const YAML::Node& node,
-                                      std::vector<StageInfo>& stages) {
+                                      std::vector<StageInfo>& stages,
+                                      const std::map<std::string, double>& host_values = {}) {
   const std::string path = std::string("stages.") + spec.name;
   if (!node.IsMap()) config.fail(node, path, "expected {plugin: NAME, with: {...}}");
   for (auto it = node.begin(); it != node.end(); ++it) {
@@ -186,6 +189,15 @@ std::shared_ptr<Interface> make_stage(const Config& config, const PluginLoader& 
   const YAML::Node with = node["with"];
   StageInfo stage{spec.name, name, loader.find(name).library_path,
                   bind_params(info.params, with, config, path + ".with"), info.outputs};
+  // Values only the host knows (the hand's span for the surface selector): set where the plugin
+  // declares the parameter and it is left at its "from the host" value, -1.
+  for (const auto& [key, value] : host_values) {
+    const auto it = stage.params.values().find(key);
+    if (it == stage.params.values().end()) continue;
+    if (const double* v = std::get_if<double>(&it->second); v && *v < 0.0) {
+      stage.params.set(key, value);
+    }
+  }
   std::shared_ptr<Interface> instance;
   try {
     instance = loader.create<Interface>(name, stage.params);
@@ -310,6 +322,37 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
                       "; known: contacts, forces, index, ik, actuator");
     }
   }
+  // The hand is loaded before the stages: the contacts stage may take its span (below).
+  const YAML::Node hand = config.root()["hand"];
+  const bool has_hand = hand.IsDefined() && !hand.IsNull();
+  std::optional<Params> hand_params;
+  std::optional<kinematics::HandLoadResult> loaded;
+  std::map<std::string, double> hand_values;
+  if (has_hand) {
+    hand_params = bind_params(param_infos(kHandKeys), hand, config, "hand");
+    hand_file_ = config.resolve_path(hand_params->get_string("model"));
+    try {
+      loaded = kinematics::load_hand(hand_file_);
+    } catch (const kinematics::HandLoadError& e) {
+      config.fail(hand["model"], "hand.model", e.what());
+    }
+    // Reach spheres with the palm search's default slack, at least the IK stage's
+    // reach_tolerance when it is given (the span test must not drop what IK would accept).
+    double slack = PalmSearchOptions{}.reach_slack_m;
+    // yaml-cpp: a missing key is an invalid node that only IsDefined() may be asked about.
+    const YAML::Node ik = stages["ik"];
+    if (ik.IsDefined() && ik.IsMap() && ik["with"].IsDefined() && ik["with"].IsMap()) {
+      const YAML::Node t = ik["with"][kinematics::kReachToleranceParam.name];
+      if (t.IsDefined() && t.IsScalar()) {
+        try {
+          slack = std::max(slack, t.as<double>());
+        } catch (const YAML::Exception&) {  // the IK stage's own binding reports it
+        }
+      }
+    }
+    const HandSpan span = hand_span_bounds(loaded->hand, slack);
+    hand_values = {{"hand_span", span.span_m}, {"hand_reach", span.reach_m}};
+  }
   for (const StageSpec& spec : kStages) {
     const YAML::Node node = stages[spec.name];
     if (!node.IsDefined() || node.IsNull()) {
@@ -321,7 +364,7 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
     }
     const std::string name = spec.name;
     if (name == "contacts") {
-      contacts_ = make_stage<ContactSelector>(config, loader, spec, node, stages_);
+      contacts_ = make_stage<ContactSelector>(config, loader, spec, node, stages_, hand_values);
       ranking_ = make_ranking(config, loader, node, stages_, problem_.model);
     }
     if (name == "forces")
@@ -330,20 +373,11 @@ Pipeline::Pipeline(const Config& config, const PluginLoader& loader)
     if (name == "ik") ik_ = make_stage<IkSolver>(config, loader, spec, node, stages_);
     if (name == "actuator") actuator_ = make_stage<Actuator>(config, loader, spec, node, stages_);
   }
-  const YAML::Node hand = config.root()["hand"];
-  const bool has_hand = hand.IsDefined() && !hand.IsNull();
   if (ik_ && !has_hand) {
     config.fail(stages["ik"], "stages.ik", "needs a hand: add hand: {model: ..., palm_xyz: ...}");
   }
   if (has_hand) {
-    const Params params = bind_params(param_infos(kHandKeys), hand, config, "hand");
-    std::optional<kinematics::HandLoadResult> loaded;
-    hand_file_ = config.resolve_path(params.get_string("model"));
-    try {
-      loaded = kinematics::load_hand(hand_file_);
-    } catch (const kinematics::HandLoadError& e) {
-      config.fail(hand["model"], "hand.model", e.what());
-    }
+    const Params& params = *hand_params;
     hand_ = std::make_shared<const HandModel>(loaded->hand);
     palm_auto_ = params.get_string("palm_pose") == "auto";
     if (palm_auto_) {

@@ -68,6 +68,19 @@ struct ScoredTuple {
   double epsilon;
 };
 
+// The radius of the smallest ball holding k = 2 or 3 points: half the longest side when the
+// triangle has an angle of 90 deg or more (that side's midpoint is the centre), else the
+// circumradius abc / (4 area).
+double enclosing_radius(const std::array<Eigen::Vector3d, 3>& q, int k) {
+  if (k == 2) return 0.5 * (q[0] - q[1]).norm();
+  const double a2 = (q[1] - q[2]).squaredNorm(), b2 = (q[0] - q[2]).squaredNorm(),
+               c2 = (q[0] - q[1]).squaredNorm();
+  const double longest2 = std::max({a2, b2, c2});
+  if (2.0 * longest2 >= a2 + b2 + c2) return 0.5 * std::sqrt(longest2);
+  const double area2 = (q[1] - q[0]).cross(q[2] - q[0]).squaredNorm() / 4.0;
+  return std::sqrt(a2 * b2 * c2 / (16.0 * area2));
+}
+
 std::string counts_text(const std::map<std::string, std::size_t>& dropped) {
   std::string out;
   for (const auto& [reason, n] : dropped)
@@ -96,6 +109,8 @@ SurfaceSelectionSettings surface_selection_settings(const Params& params) {
   s.top_k = static_cast<std::size_t>(params.get_int("top_k"));
   s.min_separation_m = params.get_double("min_separation");
   s.time_limit_s = params.get_double("time_limit");
+  s.hand_span_m = params.get_double("hand_span");
+  s.hand_reach_m = params.get_double("hand_reach");
   return s;
 }
 
@@ -161,6 +176,21 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
   std::array<std::size_t, 5> by_verdict{};
   static_assert(static_cast<std::size_t>(mechanics::TupleVerdict::kNotAntipodal) + 1 == 5);
   std::size_t cannot_lift = 0;
+  // The span test. The fingertip centre of contact i is t_i = p_i - (r - dr_i) n_i with the
+  // deformation 0 <= dr_i <= dr_max unknown before the forces, so within dr_max of
+  // q_i = p_i - r n_i: |t_i - t_j| >= |q_i - q_j| - 2 dr_max, and the smallest ball holding the
+  // t_i is at most dr_max smaller than the one holding the q_i. A tuple is dropped only when
+  // even those lower bounds exceed what the hand can span: no finger assignment, palm pose or
+  // deformation could reach it.
+  const double r_tip = problem.fingertip.radius_m;
+  const double dr_tip =
+      std::min(r_tip, std::sqrt(problem.f_max_n / problem.fingertip.stiffness_n_per_m2));
+  std::vector<Eigen::Vector3d> q_tip(static_cast<std::size_t>(m));
+  for (int i = 0; i < m; ++i) q_tip[i] = c[i].p_OC - r_tip * c[i].n_hat;
+  const bool span_test = settings.hand_span_m > 0.0;
+  const bool reach_test = settings.hand_reach_m > 0.0;
+  const double span2 = span_test ? std::pow(settings.hand_span_m + 2.0 * dr_tip, 2) : 0.0;
+  std::size_t out_of_span = 0, out_of_reach = 0;
   auto consider = [&](const std::array<int, kMaxFingers>& idx) {
     ++tuples;
     std::array<Eigen::Vector3d, kMaxFingers> p, n;
@@ -181,6 +211,24 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
       ++cannot_lift;
       return;
     }
+    if (span_test || reach_test) {
+      std::array<Eigen::Vector3d, kMaxFingers> q;
+      for (int f = 0; f < k; ++f) q[f] = q_tip[idx[f]];
+      if (span_test) {
+        for (int a = 0; a < k; ++a) {
+          for (int b = a + 1; b < k; ++b) {
+            if ((q[a] - q[b]).squaredNorm() > span2) {
+              ++out_of_span;
+              return;
+            }
+          }
+        }
+      }
+      if (reach_test && enclosing_radius(q, k) - dr_tip > settings.hand_reach_m) {
+        ++out_of_reach;
+        return;
+      }
+    }
     survivors.push_back({idx, t.cone_margin_rad, l});
   };
   if (k == 2) {
@@ -198,9 +246,17 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
     }
   }
   if (cannot_lift > 0) sel.dropped["cones cannot lift the weight at f_max"] = cannot_lift;
+  if (out_of_span > 0) {
+    sel.dropped[fmt::format("span: fingertips farther apart than the hand spans ({:.3f} m)",
+                            settings.hand_span_m)] = out_of_span;
+  }
+  if (out_of_reach > 0) {
+    sel.dropped[fmt::format("span: fingertips outside any ball the hand reaches (radius {:.3f} m)",
+                            settings.hand_reach_m)] = out_of_reach;
+  }
   if (survivors.empty()) {
     std::string reason;
-    if (weight > 0.0 && best_lift > 0.0) {
+    if (weight > 0.0 && best_lift > 0.0 && best_lift < weight) {
       reason = fmt::format(
           "weight {:.2f} N exceeds the largest vertical force the friction cones allow at f_max: "
           "{:.2f} N (the best force-closure tuple of {} samples; mu = {:g}, f_max = {:g} N)",

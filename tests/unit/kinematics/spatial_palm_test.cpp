@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -319,6 +320,17 @@ TEST(SpatialPalm, YcbScans) {
                            "object.mass=" + std::to_string(mass), "hand.search_time_limit=10"});
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // The selector's span test took the hand's reach-sphere bounds from the pipeline (0.340 m
+    // between two tips, 0.176 m ball: 45 sqrt(3) + 2 x 131 mm and 45 + 131 mm) and, loose as
+    // they are, dropped no tuple of any scan (docs/spatial.md, "Contact selection on surfaces").
+    const auto contacts = std::find_if(r.stages.begin(), r.stages.end(),
+                                       [](const StageInfo& st) { return st.stage == "contacts"; });
+    ASSERT_NE(contacts, r.stages.end());
+    EXPECT_NEAR(contacts->params.get_double("hand_span"), 0.045 * std::sqrt(3.0) + 0.262, 1e-9);
+    EXPECT_NEAR(contacts->params.get_double("hand_reach"), 0.045 + 0.131, 1e-9);
+    for (const auto& [reason, n] : r.selection.dropped) {
+      EXPECT_NE(reason.rfind("span: ", 0), 0u) << file << ": " << reason << ": " << n;
+    }
     if (!limit) {
       ASSERT_TRUE(r.feasible) << file << ": " << r.reason;
       ASSERT_TRUE(r.collision && r.collision->collision_free) << file;

@@ -10,11 +10,13 @@
 #include <string>
 
 #include "../../support/sanitizer.hpp"
+#include "graspkit/kinematics/hand_loader.hpp"
+#include "graspkit/mechanics/epsilon_spatial.hpp"
+#include "graspkit/mechanics/spatial_contacts.hpp"
+#include "graspkit/pipeline/palm_placement.hpp"
 #include "graspkit/planning/load_capacity.hpp"
 #include "graspkit/planning/spatial_plan.hpp"
 #include "graspkit/planning/surface_selection.hpp"
-#include "graspkit/mechanics/epsilon_spatial.hpp"
-#include "graspkit/mechanics/spatial_contacts.hpp"
 
 namespace graspkit {
 namespace {
@@ -240,6 +242,124 @@ TEST(SurfaceSelection, TwoFingersNeedTorsionToClose) {
   const ContactSelection point = select_on_surface(problem, {}, small_settings());
   EXPECT_EQ(point.status, StageStatus::kInfeasible);
   EXPECT_GT(point.dropped.at("not force closure (6-D epsilon 0)"), 0u);
+}
+
+// The span bounds of the reference hand (configs/hands/reference_hand.urdf) by hand: each
+// finger's base lies 45 mm from the palm centre, 120 deg apart, and its fingertip centre at most
+// 15 + 65 + 50 mm (the joint offsets after the first, and the tip mount) plus the 1 mm slack
+// from that base; so two tips are at most 45 sqrt(3) + 2 x 131 mm apart, and every tip lies
+// within 45 + 131 mm of the palm centre (the bases' centroid).
+TEST(SurfaceSelection, TheHandSpanIsWhatTheReachSpheresAllow) {
+  const kinematics::HandLoadResult loaded = kinematics::load_hand(
+      std::string(GRASPKIT_SOURCE_DIR) + "/configs/hands/reference_hand.yaml");
+  const HandSpan span = hand_span_bounds(loaded.hand, 1e-3);
+  const double reach = 0.015 + 0.065 + 0.050 + 1e-3;
+  EXPECT_NEAR(span.span_m, 0.045 * std::sqrt(3.0) + 2.0 * reach, 1e-9);
+  EXPECT_NEAR(span.reach_m, 0.045 + reach, 1e-9);
+}
+
+// The span test drops exactly the tuples whose fingertip-centre lower bounds exceed the span:
+// with a span too small for the box's across-the-box tuples, every kept tuple fits, the drops
+// are counted, and each dropped tuple (the same selection without the test) had a pair too far
+// apart; with the reference hand's span (0.340 m, more than the box's 98 mm diagonal plus two
+// tips) nothing is dropped and the selection is unchanged.
+TEST(SurfaceSelection, TheSpanTestDropsOnlyTuplesBeyondTheHandsSpan) {
+  const GraspProblem problem = box_problem(0.05);
+  SurfaceSelectionSettings s = small_settings();
+  s.samples = 40;
+  s.max_scored = 1000000;  // every survivor scored: the kept sets can be compared
+  s.top_k = 100000;
+  s.min_separation_m = 0.0;
+  const ContactSelection off = select_on_surface(problem, {}, s);
+  ASSERT_EQ(off.status, StageStatus::kOk) << off.reason;
+  const double r = problem.fingertip.radius_m;
+  const double dr = std::sqrt(problem.f_max_n / problem.fingertip.stiffness_n_per_m2);
+  auto widest = [&](const ContactSet& set) {  // the largest |q_i - q_j|, q = p - r n
+    double d = 0.0;
+    for (std::size_t i = 0; i < set.contacts.size(); ++i) {
+      for (std::size_t j = i + 1; j < set.contacts.size(); ++j) {
+        const V3 qi = set.contacts[i].p_OC - r * set.contacts[i].n_hat_O;
+        const V3 qj = set.contacts[j].p_OC - r * set.contacts[j].n_hat_O;
+        d = std::max(d, (qi - qj).norm());
+      }
+    }
+    return d;
+  };
+  // The box's tuples are 30-40 mm plus two tips across; 60 mm drops the widest ones.
+  s.hand_span_m = 0.060 - 2.0 * dr;
+  const ContactSelection on = select_on_surface(problem, {}, s);
+  ASSERT_EQ(on.status, StageStatus::kOk) << on.reason;
+  std::size_t dropped = 0;
+  for (const auto& [reason, n] : on.dropped) {
+    if (reason.rfind("span: fingertips farther apart", 0) == 0) dropped += n;
+  }
+  std::size_t too_wide = 0;  // among the kept tuples without the test
+  for (const ContactSet& set : off.candidates) too_wide += widest(set) > 0.060 ? 1 : 0;
+  EXPECT_GT(too_wide, 0u);
+  EXPECT_EQ(off.candidates.size() - on.candidates.size(), too_wide);
+  // Tuples that failed the 6-D epsilon or the score are among the dropped too.
+  EXPECT_GE(dropped, too_wide);
+  EXPECT_EQ(on.considered, off.considered);
+  for (const ContactSet& set : on.candidates) EXPECT_LE(widest(set), 0.060 + 1e-12);
+
+  s.hand_span_m = 0.045 * std::sqrt(3.0) + 2.0 * 0.131;
+  s.hand_reach_m = 0.045 + 0.131;
+  const ContactSelection hand = select_on_surface(problem, {}, s);
+  ASSERT_EQ(hand.candidates.size(), off.candidates.size());
+  EXPECT_EQ(hand.dropped, off.dropped);
+  for (std::size_t k = 0; k < hand.candidates.size(); ++k) {
+    EXPECT_EQ(hand.candidates[k].contacts[0].p_OC, off.candidates[k].contacts[0].p_OC);
+  }
+}
+
+// The enclosing-ball half of the test: three fingertips at the corners of an equilateral
+// triangle of side d fit a ball of radius d / sqrt(3), so a reach just below that drops the
+// tuple and one just above keeps it (the pairwise test alone, at span d, keeps both).
+TEST(SurfaceSelection, TheReachTestUsesTheSmallestEnclosingBall) {
+  const GraspProblem problem = box_problem(0.05);
+  SurfaceSelectionSettings s = small_settings();
+  const ContactSelection off = select_on_surface(problem, {}, s);
+  ASSERT_EQ(off.status, StageStatus::kOk) << off.reason;
+  const double r = problem.fingertip.radius_m;
+  const double dr = std::sqrt(problem.f_max_n / problem.fingertip.stiffness_n_per_m2);
+  // The best candidate's q_i = p_i - r n_i and their smallest enclosing ball, computed here
+  // from the circumcentre (or the longest side's midpoint when the triangle is not acute).
+  const ContactSet& best = off.candidates.front();
+  std::array<V3, 3> q;
+  for (int i = 0; i < 3; ++i) q[i] = best.contacts[i].p_OC - r * best.contacts[i].n_hat_O;
+  const V3 a = q[1] - q[0], b = q[2] - q[0];
+  const V3 axb = a.cross(b);
+  const V3 centre = q[0] + (b.squaredNorm() * axb.cross(a) + a.squaredNorm() * b.cross(axb)) /
+                               (2.0 * axb.squaredNorm());
+  double radius = (centre - q[0]).norm();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i + 1; j < 3; ++j) {
+      const V3 mid = 0.5 * (q[i] + q[j]);
+      const double half = 0.5 * (q[i] - q[j]).norm();
+      const int o = 3 - i - j;
+      if ((q[o] - mid).norm() <= half + 1e-12) radius = std::min(radius, half);
+    }
+  }
+  s.hand_reach_m = radius - dr + 1e-6;
+  SurfaceSelectionSettings tight = s;
+  tight.hand_reach_m = radius - dr - 1e-6;
+  const ContactSelection keep = select_on_surface(problem, {}, s);
+  const ContactSelection drop = select_on_surface(problem, {}, tight);
+  auto has_best = [&](const ContactSelection& sel) {
+    return std::any_of(sel.candidates.begin(), sel.candidates.end(), [&](const ContactSet& c) {
+      for (int i = 0; i < 3; ++i) {
+        if (c.contacts[i].p_OC != best.contacts[i].p_OC) return false;
+      }
+      return true;
+    });
+  };
+  EXPECT_TRUE(has_best(keep));
+  EXPECT_FALSE(has_best(drop));
+  std::size_t dropped = 0;
+  for (const auto& [reason, n] : drop.dropped) {
+    if (reason.rfind("span: fingertips outside any ball", 0) == 0) dropped += n;
+  }
+  EXPECT_GT(dropped, 0u);
 }
 
 }  // namespace

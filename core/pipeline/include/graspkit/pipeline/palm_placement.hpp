@@ -75,6 +75,17 @@ struct FingerReach {
 };
 [[nodiscard]] std::vector<FingerReach> finger_reach_spheres(const HandModel& hand, double slack_m);
 
+// What the hand can span, from the reach spheres (for the surface selector's span test): every
+// fingertip centre lies in its finger's sphere, so two of them are at most
+// span_m = max over finger pairs of |b_i - b_j| + R_i + R_j apart, and all of them lie in the
+// ball of radius reach_m = max_i |b_i - c| + R_i about the bases' centroid c. Loose (the spheres
+// ignore joint limits and the palm) and never below the truth: no reachable tuple fails them.
+struct HandSpan {
+  double span_m = 0.0;
+  double reach_m = 0.0;
+};
+[[nodiscard]] HandSpan hand_span_bounds(const HandModel& hand, double slack_m);
+
 [[nodiscard]] Eigen::Isometry3d palm_down_pose(const Eigen::Vector3d& xyz, double yaw_rad);
 
 [[nodiscard]] PalmSearchResult search_palm_pose(const std::shared_ptr<const HandModel>& hand,

@@ -9,9 +9,12 @@
 //  2. every tuple of finger_count (2 or 3) samples through the cheap point-contact tests of
 //     mechanics/spatial_closure.hpp (collinear, cone/plane, planar closure or antipodal) and the
 //     weight bound (the most the cones can lift at f_max, when gravity is on);
-//  3. the survivors, most promising first (cone margin and lift surplus), through the 6-D epsilon (> 0: force closure, with
+//  3. the survivors, most promising first (cone margin and lift surplus), through the 6-D epsilon
+//  (> 0: force closure, with
 //     the soft fingertip's torsion when grasp.torsion is soft) and the host's score
 //     (SelectionContext::score: stages.contacts.rank), at most max_scored of them;
+//     Between 2 and 3, the span test: the tuple's fingertip centres must fit the hand (every
+//     pairwise distance within hand_span, their smallest enclosing ball within hand_reach);
 //  4. best score first, near duplicates dropped, reachability (when the host gives it), top_k.
 // Each test counts what it drops (ContactSelection::dropped). Deterministic for a seed unless
 // time_limit stops the scoring early.
@@ -91,6 +94,26 @@ inline constexpr auto kSurfaceSelectionParams = std::to_array<ParamDecl>({
      .min = 0.0,
      .max = 1.0,
      .doc = "drop a candidate whose every contact is this close to a better kept one (0: off)"},
+    {.name = "hand_span",
+     .type = ParamType::kDouble,
+     .default_yaml = "-1",
+     .unit = "m",
+     .min = -1.0,
+     .max = 10.0,
+     .doc = "span test: the farthest two fingertip centres of the hand can be apart; a tuple "
+            "whose fingertip targets lie farther apart is dropped before scoring. -1: the host's "
+            "hand (the pipeline sets it from the fingers' reach spheres, max over finger pairs of "
+            "|b_i - b_j| + R_i + R_j: 0.340 m for the reference hand); 0: no span test"},
+    {.name = "hand_reach",
+     .type = ParamType::kDouble,
+     .default_yaml = "-1",
+     .unit = "m",
+     .min = -1.0,
+     .max = 10.0,
+     .doc = "span test: the radius of a ball about the fingers' base centroid c that holds every "
+            "fingertip centre, max_i |b_i - c| + R_i; a tuple whose targets' smallest enclosing "
+            "ball is larger is dropped. -1: the host's hand (0.176 m for the reference hand); 0: "
+            "off"},
     {.name = "time_limit",
      .type = ParamType::kDouble,
      .default_yaml = "0",
@@ -111,6 +134,9 @@ struct SurfaceSelectionSettings {
   std::size_t top_k = 10;
   double min_separation_m = 0.005;
   double time_limit_s = 0.0;
+  // The span test (<= 0: off); the pipeline fills both from the hand (hand_span_bounds).
+  double hand_span_m = -1.0;
+  double hand_reach_m = -1.0;
 };
 SurfaceSelectionSettings surface_selection_settings(const Params& params);
 
