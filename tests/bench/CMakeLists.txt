@@ -57,6 +57,7 @@ add_test(NAME bench.compare_smoke COMMAND bench_compare --benchmark_min_time=0.0
 # Spatial force planners (docs/spatial.md).
 add_executable(bench_spatial_forces bench_spatial_forces.cpp)
 target_link_libraries(bench_spatial_forces PRIVATE graspkit::core benchmark::benchmark graspkit_warnings)
+add_dependencies(bench_spatial_forces graspkit_ipopt_max_psi)  # BM_IpoptMaxPsi loads it
 add_test(NAME bench.spatial_forces_smoke COMMAND bench_spatial_forces --benchmark_min_time=0.001)
 
 # The spatial indices (issue 18): 6-D epsilon, spatial monte_carlo_contact on the YCB scans.

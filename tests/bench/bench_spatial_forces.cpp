@@ -2,8 +2,13 @@
 // holdable prisms with gravity and soft torsion, and on the paper's contacts in the planar limit.
 // scripts/bench reports medians and ratios to BM_Baseline_GraspMap (building one grasp map),
 // measured in the same process; exact_max_psi (planar) runs beside them for scale.
+// BM_IpoptMaxPsi: the ipopt_max_psi plugin (Ipopt as the inner solver of the same torsion loop)
+// through the plugin loader, on the same prisms as GraspProblems (the defaults match the
+// problems above: mu 0.5, f_max 5 N, phi 0.25, axes x, y, z, n_min 0.01 N).
 #include <benchmark/benchmark.h>
 
+#include "graspkit/host/param_binding.hpp"
+#include "graspkit/host/plugin_loader.hpp"
 #include "graspkit/mechanics/max_psi_exact.hpp"
 #include "graspkit/mechanics/random_spatial_grasp.hpp"
 #include "graspkit/mechanics/spatial_forces.hpp"
@@ -81,6 +86,56 @@ void BM_MinForce(benchmark::State& state) {
   state.counters["newton_steps"] = benchmark::Counter(steps, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_MinForce)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
+
+struct PlannerCase {
+  graspkit::GraspProblem problem;
+  graspkit::ContactSet contacts;
+};
+
+const std::vector<PlannerCase>& planner_cases(bool torsion) {
+  static const auto make = [](bool soft) {
+    std::vector<PlannerCase> out;
+    for (const gm::RandomSpatialGrasp& g :
+         gm::random_holdable_spatial_grasps(64, 20261217, {}, {0, 0, -9.81}, soft)) {
+      PlannerCase c;
+      c.problem.model = graspkit::GraspModel::kSpatial;
+      c.problem.torsion = soft ? graspkit::TorsionModel::kSoft : graspkit::TorsionModel::kNone;
+      c.problem.prism.polygon_O_m = g.polygon_O_m;
+      c.problem.prism.height_m = g.height_m;
+      c.problem.object_mass_kg = g.mass_kg;
+      c.problem.p_OBcm_m = g.p_OBcm_m;
+      for (std::size_t i = 0; i < g.p_OC.size(); ++i)
+        c.contacts.contacts.push_back({g.p_OC[i], g.n_hat[i]});
+      out.push_back(std::move(c));
+    }
+    return out;
+  };
+  static const std::vector<PlannerCase> soft = make(true), point = make(false);
+  return torsion ? soft : point;
+}
+
+// arg 0: torsion (1 soft, 0 none); arg 1: tie_break least_force (1) or central (0).
+void BM_IpoptMaxPsi(benchmark::State& state) {
+  static const graspkit::PluginLoader loader{graspkit::LoaderOptions{}};
+  graspkit::Params params;
+  for (const graspkit::ParamInfo& p : loader.load_class("ipopt_max_psi").params)
+    params.set(p.name, graspkit::parse_default(p));
+  if (state.range(1) != 0) params.set("tie_break", std::string("least_force"));
+  const auto planner = loader.create<graspkit::ForceDistributor>("ipopt_max_psi", params);
+  const auto& set = planner_cases(state.range(0) != 0);
+  std::size_t k = 0;
+  double iterations = 0.0;
+  for (auto _ : state) {
+    const PlannerCase& c = set[k++ % set.size()];
+    const graspkit::ForcePlan plan = planner->distribute(c.problem, c.contacts);
+    if (plan.status != graspkit::StageStatus::kOk) state.SkipWithError(plan.reason.c_str());
+    iterations += plan.iterations;
+    benchmark::DoNotOptimize(plan);
+  }
+  state.counters["ipopt_iterations"] =
+      benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_IpoptMaxPsi)->Args({1, 1})->Args({1, 0})->Args({0, 0})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -250,17 +250,58 @@ class IpoptMaxPsi final : public ForceDistributor {
   mechanics::SpatialSolveResult solve_spatial(const mechanics::SpatialForceProblem& p,
                                               mechanics::SpatialObjective objective,
                                               const mechanics::SpatialForces* start) {
+    // The torsion loop passes the last answer as the start of the next round: then (same
+    // objective, same rows) Ipopt starts from that solve's multipliers too. The start is
+    // feasible for the round, so its optimum is at least the start's Psi: a warm solve that
+    // fails or ends below it (it happened on 3 of 100 test grasps: the loop would stop there,
+    // up to 11 % short) is done again cold, as before the warm start. 1e-9 of the start's Psi
+    // is below what the torsion loop distinguishes (it stops on rises under 1e-6).
+    const bool warm = start && last_.valid && last_.objective == objective &&
+                      last_.forces.size() == start->size() && last_.forces == *start;
+    int warm_iterations = 0;
+    if (warm) {
+      Ipopt::SmartPtr<SpatialTnlp> nlp = new SpatialTnlp(p, objective, start, &last_);
+      const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, true);
+      const double psi_start = mechanics::spatial_psi(p, *start);
+      if (solved(status) &&
+          mechanics::spatial_psi(p, nlp->forces()) >= psi_start - 1e-9 * std::abs(psi_start)) {
+        return spatial_result(p, status, *nlp, 0);
+      }
+      warm_iterations = nlp->iterations();
+    }
     Ipopt::SmartPtr<SpatialTnlp> nlp = new SpatialTnlp(p, objective, start);
-    app_->Options()->SetStringValue("jac_d_constant", "no");
-    app_->Options()->SetStringValue("hessian_constant", "no");
-    app_->Options()->SetStringValue("mu_strategy", "monotone");
-    app_->Options()->SetStringValue("mu_oracle", "quality-function");
-    const Ipopt::ApplicationReturnStatus status = optimize(nlp);
+    const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, false);
+    return spatial_result(p, status, *nlp, warm_iterations);
+  }
+
+  Ipopt::ApplicationReturnStatus optimize_spatial(const Ipopt::SmartPtr<SpatialTnlp>& nlp,
+                                                  bool warm) {
+    Ipopt::OptionsList& o = *app_->Options();
+    o.SetStringValue("jac_d_constant", "no");
+    o.SetStringValue("hessian_constant", "no");
+    o.SetStringValue("mu_strategy", "monotone");
+    o.SetStringValue("mu_oracle", "quality-function");
+    o.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+    o.SetNumericValue("mu_init", warm ? kWarmMuInit : 0.1);
+    o.SetNumericValue("warm_start_bound_push", kWarmPush);
+    o.SetNumericValue("warm_start_bound_frac", kWarmPush);
+    o.SetNumericValue("warm_start_slack_bound_push", kWarmPush);
+    o.SetNumericValue("warm_start_slack_bound_frac", kWarmPush);
+    o.SetNumericValue("warm_start_mult_bound_push", kWarmPush);
+    const Ipopt::ApplicationReturnStatus status =
+        optimize(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
+    last_ = nlp->duals();  // the next round starts from this answer's forces, if at all
+    return status;
+  }
+
+  mechanics::SpatialSolveResult spatial_result(const mechanics::SpatialForceProblem& p,
+                                               Ipopt::ApplicationReturnStatus status,
+                                               const SpatialTnlp& nlp, int extra_iterations) const {
     mechanics::SpatialSolveResult out;
-    out.newton_steps = nlp->iterations();
+    out.newton_steps = nlp.iterations() + extra_iterations;
     if (solved(status)) {
       out.feasible = out.converged = true;
-      out.x = nlp->forces();
+      out.x = nlp.forces();
       out.psi_m_rad = mechanics::spatial_psi(p, out.x);
     } else if (status == Ipopt::Infeasible_Problem_Detected) {
       out.reason = format(
@@ -300,6 +341,8 @@ class IpoptMaxPsi final : public ForceDistributor {
     // instead of ~20.
     app_->Options()->SetStringValue("mu_strategy", lp ? "adaptive" : "monotone");
     app_->Options()->SetStringValue("mu_oracle", lp ? "probing" : "quality-function");
+    app_->Options()->SetStringValue("warm_start_init_point", "no");  // a spatial round's option
+    app_->Options()->SetNumericValue("mu_init", 0.1);
     Solve result;
     result.status = optimize(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
     result.f = nlp->x().head<6>();
@@ -332,6 +375,15 @@ class IpoptMaxPsi final : public ForceDistributor {
   double tolerance_;
   int max_iter_;
   bool warm_start_pinv_;
+  // Warm start of a torsion round from the last round's primal-dual point (measured on
+  // bench_spatial_forces' 64 prisms with soft torsion: 77 -> 43 Ipopt iterations a plan). The
+  // round only raises n_lo to 1 - 1e-6 of the last n_i and lengthens the levers, so that point
+  // stays feasible and nearly optimal: start at a barrier parameter near the last solve's final
+  // one (~1e-11; 1e-8 took 47 iterations, 1e-6 54) and push it off its bounds by no more than
+  // 1e-10 (Ipopt's default 1e-3 would undo the 1e-6 step and the round's progress).
+  static constexpr double kWarmMuInit = 1e-10;
+  static constexpr double kWarmPush = 1e-10;
+  SpatialTnlp::Duals last_;  // the last spatial solve's point, for the next torsion round
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   Ipopt::ApplicationReturnStatus init_status_ = Ipopt::Internal_Error;
 };

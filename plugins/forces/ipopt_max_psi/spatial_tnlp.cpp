@@ -17,8 +17,9 @@ constexpr Number kInf = 2e19;
 }  // namespace
 
 SpatialTnlp::SpatialTnlp(const mechanics::SpatialForceProblem& problem,
-                         mechanics::SpatialObjective objective, const SpatialForces* start)
-    : problem_(problem), objective_(objective) {
+                         mechanics::SpatialObjective objective, const SpatialForces* start,
+                         const Duals* warm)
+    : problem_(problem), objective_(objective), warm_(warm) {
   const mechanics::SpatialGrasp& g = problem_.grasp;
   const double f_max = problem_.limits.f_max;
   const double k = problem_.limits.stiffness_N_per_m2;
@@ -94,9 +95,15 @@ bool SpatialTnlp::get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Nu
   return true;
 }
 
-bool SpatialTnlp::get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*,
-                                     Index, bool init_lambda, Number*) {
-  if (!init_x || init_z || init_lambda) return false;  // only a primal start is provided
+bool SpatialTnlp::get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L,
+                                     Number* z_U, Index m, bool init_lambda, Number* lambda) {
+  if (init_z || init_lambda) {
+    if (!warm_ || warm_->x.size() != n || warm_->lambda.size() != m) return false;
+    std::copy(warm_->z_L.begin(), warm_->z_L.end(), z_L);
+    std::copy(warm_->z_U.begin(), warm_->z_U.end(), z_U);
+    std::copy(warm_->lambda.begin(), warm_->lambda.end(), lambda);
+  }
+  if (!init_x) return true;
   for (int j = 0; j < var_count(); ++j) x[j] = start_(j) / scale_(j);
   if (epigraph()) x[n - 1] = mechanics::spatial_psi(problem_, start_) / psi_ref_;
   return true;
@@ -251,9 +258,10 @@ bool SpatialTnlp::eval_h(Index, const Number* x, bool, Number, Index, const Numb
   return true;
 }
 
-void SpatialTnlp::finalize_solution(Ipopt::SolverReturn, Index, const Number* x, const Number*,
-                                    const Number*, Index, const Number*, const Number*, Number,
-                                    const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
+void SpatialTnlp::finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x,
+                                    const Number* z_L, const Number* z_U, Index m, const Number*,
+                                    const Number* lambda, Number, const Ipopt::IpoptData*,
+                                    Ipopt::IpoptCalculatedQuantities*) {
   const Eigen::Map<const Eigen::VectorXd> xv(x, var_count());
   const SpatialForces raw = scale_.cwiseProduct(SpatialForces(xv));
   // Exact equilibrium: move along the row space only (what Ipopt's tolerance left).
@@ -261,6 +269,13 @@ void SpatialTnlp::finalize_solution(Ipopt::SolverReturn, Index, const Number* x,
                 ? SpatialForces(problem_.x_p +
                                 problem_.Z * (problem_.Z.transpose() * (raw - problem_.x_p)))
                 : problem_.x_p;
+  duals_.valid = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
+  duals_.objective = objective_;
+  duals_.forces = forces_;
+  duals_.x = Eigen::Map<const Eigen::VectorXd>(x, n);
+  duals_.z_L = Eigen::Map<const Eigen::VectorXd>(z_L, n);
+  duals_.z_U = Eigen::Map<const Eigen::VectorXd>(z_U, n);
+  duals_.lambda = Eigen::Map<const Eigen::VectorXd>(lambda, m);
 }
 
 bool SpatialTnlp::intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number,

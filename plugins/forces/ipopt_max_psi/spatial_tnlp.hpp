@@ -37,9 +37,19 @@ class SpatialTnlp final : public Ipopt::TNLP {
  public:
   static constexpr double kConeMargin = 1e-9;
 
+  // A finished solve's primal-dual point in Ipopt's variables, to warm-start the next torsion
+  // round (same objective, so the same variables and rows; only bounds and levers moved).
+  struct Duals {
+    Eigen::VectorXd x, z_L, z_U, lambda;
+    mechanics::SpatialForces forces;  // what forces() returned with them
+    mechanics::SpatialObjective objective = mechanics::SpatialObjective::kMaxPsi;
+    bool valid = false;
+  };
+
   // start: forces to begin from (any point; Ipopt moves it inside the bounds), or null.
+  // warm: duals of the solve that returned *start (then Ipopt starts from them), or null.
   SpatialTnlp(const mechanics::SpatialForceProblem& problem, mechanics::SpatialObjective objective,
-              const mechanics::SpatialForces* start);
+              const mechanics::SpatialForces* start, const Duals* warm = nullptr);
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
@@ -75,6 +85,7 @@ class SpatialTnlp final : public Ipopt::TNLP {
   // After the solve: the last point (forces projected onto exact equilibrium) and the count.
   [[nodiscard]] const mechanics::SpatialForces& forces() const { return forces_; }
   [[nodiscard]] int iterations() const { return iterations_; }
+  [[nodiscard]] const Duals& duals() const { return duals_; }
 
  private:
   [[nodiscard]] bool epigraph() const { return objective_ == mechanics::SpatialObjective::kMaxPsi; }
@@ -96,6 +107,8 @@ class SpatialTnlp final : public Ipopt::TNLP {
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, mechanics::kMaxSpatialForceVars, 1> Bx_p_;
   mechanics::SpatialForces scale_;  // x = scale_ * (Ipopt's variables): e_i for m_i, else 1
   mechanics::SpatialForces forces_;
+  const Duals* warm_ = nullptr;
+  Duals duals_;
   int iterations_ = 0;
 };
 
