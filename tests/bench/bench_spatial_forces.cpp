@@ -114,13 +114,15 @@ const std::vector<PlannerCase>& planner_cases(bool torsion) {
   return torsion ? soft : point;
 }
 
-// arg 0: torsion (1 soft, 0 none); arg 1: tie_break least_force (1) or central (0).
+// arg 0: torsion (1 soft, 0 none); arg 1: tie_break least_force (1) or central (0); arg 2:
+// warm_start barrier (1) or none (0).
 void BM_IpoptMaxPsi(benchmark::State& state) {
   static const graspkit::PluginLoader loader{graspkit::LoaderOptions{}};
   graspkit::Params params;
   for (const graspkit::ParamInfo& p : loader.load_class("ipopt_max_psi").params)
     params.set(p.name, graspkit::parse_default(p));
   if (state.range(1) != 0) params.set("tie_break", std::string("least_force"));
+  if (state.range(2) != 0) params.set("warm_start", std::string("barrier"));
   const auto planner = loader.create<graspkit::ForceDistributor>("ipopt_max_psi", params);
   const auto& set = planner_cases(state.range(0) != 0);
   std::size_t k = 0;
@@ -135,7 +137,13 @@ void BM_IpoptMaxPsi(benchmark::State& state) {
   state.counters["ipopt_iterations"] =
       benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
 }
-BENCHMARK(BM_IpoptMaxPsi)->Args({1, 1})->Args({1, 0})->Args({0, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IpoptMaxPsi)
+    ->Args({1, 1, 0})
+    ->Args({1, 0, 0})
+    ->Args({0, 0, 0})
+    ->Args({1, 0, 1})
+    ->Args({0, 0, 1})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

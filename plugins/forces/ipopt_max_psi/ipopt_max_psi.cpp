@@ -15,6 +15,8 @@
 // Spatial problems (grasp.model: spatial): the same torsion-lever loop as spatial_max_psi
 // (solve_spatial_forces) with Ipopt as its convex inner solver (spatial_tnlp.hpp); tie_break
 // least_force adds the same least-total-force solve. Both planners therefore maximise one Psi.
+// Each torsion round after the first starts from the last round's primal-dual point;
+// warm_start: barrier starts the other solves from the barrier's own answer (solve_spatial).
 #include <IpIpoptApplication.hpp>
 #include <algorithm>
 #include <cmath>
@@ -133,10 +135,12 @@ class IpoptMaxPsi final : public ForceDistributor {
       {.name = "warm_start",
        .type = ParamType::kString,
        .default_yaml = "none",
-       .choices = "none|pinv_polygon",
+       .choices = "none|pinv_polygon|barrier",
        .doc = "starting point: none = n_i = (n_min + f_max)/2, t_i = 0 projected onto "
-              "equilibrium; pinv_polygon = the paper planner's forces (Eqs. 4-8) when they "
-              "satisfy every constraint"},
+              "equilibrium; pinv_polygon (planar) = the paper planner's forces (Eqs. 4-8) when "
+              "they satisfy every constraint; barrier (spatial) = spatial_max_psi's barrier "
+              "answer to each convex solve, which Ipopt then verifies and polishes (about 2x "
+              "faster, but no longer an independent check of the barrier)"},
   };
 
   explicit IpoptMaxPsi(const Params& params)
@@ -145,6 +149,7 @@ class IpoptMaxPsi final : public ForceDistributor {
         tolerance_(params.get_double("tolerance")),
         max_iter_(static_cast<int>(params.get_int("max_iter"))),
         warm_start_pinv_(params.get_string("warm_start") == "pinv_polygon"),
+        warm_start_barrier_(params.get_string("warm_start") == "barrier"),
         app_(new Ipopt::IpoptApplication()) {
     // One application per instance: constructing it registers every option (expensive).
     Ipopt::OptionsList& o = *app_->Options();
@@ -261,33 +266,62 @@ class IpoptMaxPsi final : public ForceDistributor {
     int warm_iterations = 0;
     if (warm) {
       Ipopt::SmartPtr<SpatialTnlp> nlp = new SpatialTnlp(p, objective, start, &last_);
-      const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, true);
+      const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, Start::kDuals);
       const double psi_start = mechanics::spatial_psi(p, *start);
       if (solved(status) &&
           mechanics::spatial_psi(p, nlp->forces()) >= psi_start - 1e-9 * std::abs(psi_start)) {
         return spatial_result(p, status, *nlp, 0);
       }
       warm_iterations = nlp->iterations();
+    } else if (warm_start_barrier_) {
+      // warm_start: barrier. The barrier's answer is strictly feasible and within its 1e-9 gap
+      // of the optimum, so Ipopt starts at a barrier parameter near its own end. When the
+      // barrier finds no feasible point, or Ipopt does not converge from its answer, the cold
+      // solve below decides (Ipopt's own infeasibility verdict).
+      const mechanics::SpatialSolveResult b = mechanics::solve_spatial_barrier(p, objective, start);
+      if (b.feasible) {
+        Ipopt::SmartPtr<SpatialTnlp> nlp = new SpatialTnlp(p, objective, &b.x);
+        const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, Start::kPrimal);
+        if (solved(status)) return spatial_result(p, status, *nlp, 0);
+        warm_iterations = nlp->iterations();
+      }
     }
     Ipopt::SmartPtr<SpatialTnlp> nlp = new SpatialTnlp(p, objective, start);
-    const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, false);
+    const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, Start::kCold);
     return spatial_result(p, status, *nlp, warm_iterations);
   }
 
-  Ipopt::ApplicationReturnStatus optimize_spatial(const Ipopt::SmartPtr<SpatialTnlp>& nlp,
-                                                  bool warm) {
+  // How a solve starts: kCold = Ipopt's defaults (mu 0.1, bounds pushed 1e-2 inside);
+  // kDuals = the last torsion round's primal-dual point; kPrimal = a near-optimal strictly
+  // feasible point without multipliers (bound multipliers mu / slack, consistent with the small
+  // mu; constraint multipliers by Ipopt's least-squares estimate).
+  enum class Start { kCold, kDuals, kPrimal };
+
+  void set_start_options(Start start) {
     Ipopt::OptionsList& o = *app_->Options();
-    o.SetStringValue("jac_d_constant", "no");
-    o.SetStringValue("hessian_constant", "no");
-    o.SetStringValue("mu_strategy", "monotone");
-    o.SetStringValue("mu_oracle", "quality-function");
-    o.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
-    o.SetNumericValue("mu_init", warm ? kWarmMuInit : 0.1);
+    o.SetStringValue("warm_start_init_point", start == Start::kDuals ? "yes" : "no");
+    o.SetNumericValue("mu_init", start == Start::kCold ? 0.1 : kWarmMuInit);
+    o.SetStringValue("bound_mult_init_method", start == Start::kPrimal ? "mu-based" : "constant");
+    const double push = start == Start::kPrimal ? kWarmPush : 1e-2;
+    o.SetNumericValue("bound_push", push);
+    o.SetNumericValue("bound_frac", push);
+    o.SetNumericValue("slack_bound_push", push);
+    o.SetNumericValue("slack_bound_frac", push);
     o.SetNumericValue("warm_start_bound_push", kWarmPush);
     o.SetNumericValue("warm_start_bound_frac", kWarmPush);
     o.SetNumericValue("warm_start_slack_bound_push", kWarmPush);
     o.SetNumericValue("warm_start_slack_bound_frac", kWarmPush);
     o.SetNumericValue("warm_start_mult_bound_push", kWarmPush);
+  }
+
+  Ipopt::ApplicationReturnStatus optimize_spatial(const Ipopt::SmartPtr<SpatialTnlp>& nlp,
+                                                  Start start) {
+    Ipopt::OptionsList& o = *app_->Options();
+    o.SetStringValue("jac_d_constant", "no");
+    o.SetStringValue("hessian_constant", "no");
+    o.SetStringValue("mu_strategy", "monotone");
+    o.SetStringValue("mu_oracle", "quality-function");
+    set_start_options(start);
     const Ipopt::ApplicationReturnStatus status =
         optimize(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
     last_ = nlp->duals();  // the next round starts from this answer's forces, if at all
@@ -341,8 +375,7 @@ class IpoptMaxPsi final : public ForceDistributor {
     // instead of ~20.
     app_->Options()->SetStringValue("mu_strategy", lp ? "adaptive" : "monotone");
     app_->Options()->SetStringValue("mu_oracle", lp ? "probing" : "quality-function");
-    app_->Options()->SetStringValue("warm_start_init_point", "no");  // a spatial round's option
-    app_->Options()->SetNumericValue("mu_init", 0.1);
+    set_start_options(Start::kCold);  // the spatial path changes them on this application
     Solve result;
     result.status = optimize(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
     result.f = nlp->x().head<6>();
@@ -375,12 +408,15 @@ class IpoptMaxPsi final : public ForceDistributor {
   double tolerance_;
   int max_iter_;
   bool warm_start_pinv_;
+  bool warm_start_barrier_;
   // Warm start of a torsion round from the last round's primal-dual point (measured on
   // bench_spatial_forces' 64 prisms with soft torsion: 77 -> 43 Ipopt iterations a plan). The
   // round only raises n_lo to 1 - 1e-6 of the last n_i and lengthens the levers, so that point
   // stays feasible and nearly optimal: start at a barrier parameter near the last solve's final
   // one (~1e-11; 1e-8 took 47 iterations, 1e-6 54) and push it off its bounds by no more than
-  // 1e-10 (Ipopt's default 1e-3 would undo the 1e-6 step and the round's progress).
+  // 1e-10 (Ipopt's default 1e-3 would undo the 1e-6 step and the round's progress). The same
+  // for a start at the barrier's answer (warm_start: barrier; mu 1e-6 there took 2x the
+  // iterations of 1e-9).
   static constexpr double kWarmMuInit = 1e-10;
   static constexpr double kWarmPush = 1e-10;
   SpatialTnlp::Duals last_;  // the last spatial solve's point, for the next torsion round

@@ -39,9 +39,11 @@ PluginLoader& loader() {
   return instance;
 }
 
-std::shared_ptr<ForceDistributor> make(const std::string& name) {
+std::shared_ptr<ForceDistributor> make(const std::string& name,
+                                       const std::string& warm_start = "") {
   Params params;
   for (const ParamInfo& p : loader().load_class(name).params) params.set(p.name, parse_default(p));
+  if (!warm_start.empty()) params.set("warm_start", warm_start);
   return loader().create<ForceDistributor>(name, params);
 }
 
@@ -70,8 +72,9 @@ double total(const ForcePlan& plan) {
   return sum;
 }
 
-void planners_agree(TorsionModel torsion, double psi_rel, int count) {
-  const auto ipopt = make("ipopt_max_psi");
+void planners_agree(TorsionModel torsion, double psi_rel, int count,
+                    const std::string& ipopt_warm_start = "") {
+  const auto ipopt = make("ipopt_max_psi", ipopt_warm_start);
   const auto barrier = make("spatial_max_psi");
   const auto least = make("min_force");
   mechanics::SpatialForceLimits limits;  // the GraspProblem defaults: mu 0.5, f_max 5 N
@@ -113,6 +116,13 @@ TEST(SpatialPlanners, WithoutTorsionIpoptAndTheBarrierAgreeTo1e6) {
 
 TEST(SpatialPlanners, WithSoftTorsionTheyAgreeTo1e5AndMinForcePressesLeast) {
   planners_agree(TorsionModel::kSoft, 1e-5, 100);
+}
+
+// warm_start: barrier (Ipopt starts each convex solve at the barrier's answer): the same bounds
+// as the independent cold start, on fewer grasps (it is no independent check of the barrier).
+TEST(SpatialPlanners, IpoptFromTheBarrierAnswerKeepsTheBounds) {
+  planners_agree(TorsionModel::kNone, 1e-6, 50, "barrier");
+  planners_agree(TorsionModel::kSoft, 1e-5, 50, "barrier");
 }
 
 TEST(SpatialPlanners, IpoptPlanarLimitIsEquation16) {
