@@ -298,6 +298,9 @@ class IpoptMaxPsi final : public ForceDistributor {
   enum class Start { kCold, kDuals, kPrimal };
 
   void set_start_options(Start start) {
+    // Only on a change: the application starts with Ipopt's defaults, which are kCold's.
+    if (start == start_options_) return;
+    start_options_ = start;
     Ipopt::OptionsList& o = *app_->Options();
     o.SetStringValue("warm_start_init_point", start == Start::kDuals ? "yes" : "no");
     o.SetNumericValue("mu_init", start == Start::kCold ? 0.1 : kWarmMuInit);
@@ -409,17 +412,18 @@ class IpoptMaxPsi final : public ForceDistributor {
   int max_iter_;
   bool warm_start_pinv_;
   bool warm_start_barrier_;
-  // Warm start of a torsion round from the last round's primal-dual point (measured on
-  // bench_spatial_forces' 64 prisms with soft torsion: 77 -> 43 Ipopt iterations a plan). The
-  // round only raises n_lo to 1 - 1e-6 of the last n_i and lengthens the levers, so that point
-  // stays feasible and nearly optimal: start at a barrier parameter near the last solve's final
-  // one (~1e-11; 1e-8 took 47 iterations, 1e-6 54) and push it off its bounds by no more than
-  // 1e-10 (Ipopt's default 1e-3 would undo the 1e-6 step and the round's progress). The same
-  // for a start at the barrier's answer (warm_start: barrier; mu 1e-6 there took 2x the
-  // iterations of 1e-9).
+  // Warm start of a torsion round from the last round's primal-dual point (bench_spatial_forces'
+  // 64 prisms with soft torsion: 71 -> 43 Ipopt iterations a plan). The round only raises n_lo
+  // to 1 - 1e-6 of the last n_i and lengthens the levers, so that point stays feasible and
+  // nearly optimal: start at a barrier parameter near the last solve's final one (~1e-11; over
+  // the benchmark's first ~25 plans 1e-8 took 47 iterations a plan and 1e-6 54, against 43) and
+  // push it off its bounds by no more than 1e-10 (Ipopt's default 1e-3 would undo the 1e-6 step
+  // and the round's progress). The same for a start at the barrier's answer (warm_start:
+  // barrier; mu 1e-6 or 1e-4 there took 2-3x the iterations of 1e-9).
   static constexpr double kWarmMuInit = 1e-10;
   static constexpr double kWarmPush = 1e-10;
   SpatialTnlp::Duals last_;  // the last spatial solve's point, for the next torsion round
+  Start start_options_ = Start::kCold;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   Ipopt::ApplicationReturnStatus init_status_ = Ipopt::Internal_Error;
 };
