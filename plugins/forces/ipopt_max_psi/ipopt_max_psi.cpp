@@ -139,7 +139,7 @@ class IpoptMaxPsi final : public ForceDistributor {
        .doc = "starting point: none = n_i = (n_min + f_max)/2, t_i = 0 projected onto "
               "equilibrium; pinv_polygon (planar) = the paper planner's forces (Eqs. 4-8) when "
               "they satisfy every constraint; barrier (spatial) = spatial_max_psi's barrier "
-              "answer to each convex solve, which Ipopt then verifies and polishes (about 2x "
+              "answer to each convex solve, which Ipopt then verifies and polishes (2-3x "
               "faster, but no longer an independent check of the barrier)"},
   };
 
@@ -413,7 +413,7 @@ class IpoptMaxPsi final : public ForceDistributor {
   bool warm_start_pinv_;
   bool warm_start_barrier_;
   // Warm start of a torsion round from the last round's primal-dual point (bench_spatial_forces'
-  // 64 prisms with soft torsion: 71 -> 43 Ipopt iterations a plan). The round only raises n_lo
+  // 64 prisms with soft torsion: ~76 -> ~44 Ipopt iterations a plan). The round only raises n_lo
   // to 1 - 1e-6 of the last n_i and lengthens the levers, so that point stays feasible and
   // nearly optimal: start at a barrier parameter near the last solve's final one (~1e-11; over
   // the benchmark's first ~25 plans 1e-8 took 47 iterations a plan and 1e-6 54, against 43) and
