@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <set>
 #include <thread>
@@ -200,11 +201,11 @@ bool cell_palm_found(const PlanResult& plan) {
 
 CellResult run_cell(const ComparisonSpec& spec, const PluginLoader& loader, WorkerJudges& judges,
                     ProblemStagesCache& stages, std::size_t problem, std::size_t variant,
-                    const std::atomic<bool>* stop) {
+                    const std::atomic<bool>* stop, const Config* loaded) {
   const ComparisonProblem& p = spec.problems[problem];
   const ComparisonVariant& v = spec.variants[variant];
   CellResult cell;
-  const Config config = cell_config(p, v, stages.get(p, problem, v));
+  const Config config = loaded ? *loaded : cell_config(p, v, stages.get(p, problem, v));
   const std::unique_ptr<Pipeline> pipeline = cell_pipeline(config, loader, p, v);
   std::vector<std::vector<StageTiming>> timings;
   PlanResult plan;
@@ -349,6 +350,25 @@ ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& 
   std::exception_ptr failure;
   std::atomic<bool> abort{false};  // a worker failed: the others stop too
   ProblemStagesCache stages(spec.problems.size());
+  // Every cell's config is read here, on the calling thread, before any worker starts: reading
+  // a mesh forks a child for assimp (geometry/child_process), and a fork while other threads
+  // run can leave the child waiting for a lock another thread held (under ASan, whose
+  // allocator GCC 12 does not lock across fork, the child hung until its 120 s timeout).
+  std::vector<std::optional<Config>> configs(threads > 1 ? total : 0);
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    if (options.stop && options.stop->load()) break;
+    const std::size_t problem = i / spec.variants.size(), variant = i % spec.variants.size();
+    const ComparisonProblem& p = spec.problems[problem];
+    const ComparisonVariant& v = spec.variants[variant];
+    try {
+      configs[i].emplace(cell_config(p, v, stages.get(p, problem, v)));
+    } catch (const ConfigError&) {
+      throw;
+    } catch (const std::exception&) {
+      // Left empty: the worker reads it again and records the error in the cell, as without
+      // the read-ahead.
+    }
+  }
   auto worker = [&] {
     try {
       WorkerJudges judges = make_judges(spec, loader);
@@ -359,7 +379,8 @@ ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& 
         const std::size_t problem = i / spec.variants.size(), variant = i % spec.variants.size();
         CellResult cell;
         try {
-          cell = run_cell(spec, loader, judges, stages, problem, variant, options.stop);
+          cell = run_cell(spec, loader, judges, stages, problem, variant, options.stop,
+                          i < configs.size() && configs[i] ? &*configs[i] : nullptr);
         } catch (const ConfigError&) {
           throw;
         } catch (const std::exception& e) {
