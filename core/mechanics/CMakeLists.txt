@@ -32,8 +32,6 @@ add_library(graspkit_mechanics OBJECT
 # objects are compiled, so a hidden preset at the top level must not apply here.
 set_target_properties(graspkit_mechanics PROPERTIES
   POSITION_INDEPENDENT_CODE ON
-  UNITY_BUILD ${GRASPKIT_UNITY_BUILD}
-  UNITY_BUILD_BATCH_SIZE ${GRASPKIT_UNITY_BATCH_SIZE}
   CXX_VISIBILITY_PRESET default
   VISIBILITY_INLINES_HIDDEN OFF)
 target_compile_features(graspkit_mechanics PUBLIC cxx_std_20)
