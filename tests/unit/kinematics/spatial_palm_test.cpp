@@ -13,6 +13,7 @@
 #include <random>
 
 #include "../../support/plugin_defaults.hpp"
+#include "../../support/sanitizer.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/kinematics/forward.hpp"
 #include "graspkit/pipeline/palm_spatial.hpp"
@@ -302,6 +303,14 @@ TEST(SpatialPalm, YcbScans) {
   const std::filesystem::path dir = kSpatialPalmRepo.parent_path() / "shared" / "objects";
   if (!std::filesystem::is_directory(dir))
     GTEST_SKIP() << "no YCB scans at " << dir << " (../shared/objects)";
+  if (test::kSanitized) {
+    // The outcomes need the searches to end by themselves inside the 10 s budget, which takes
+    // up to ~4 s a scan at -O2 but can exceed the budget under ASan on a loaded machine (seen
+    // in a full asan run: the mustard bottle cut off by the clock).
+    GTEST_SKIP() << "the five scans' palm searches can outrun the 10 s budget under ASan; the "
+                    "search code runs under ASan in SpatialPalm.SpatialAutoConfigPlansEndToEnd "
+                    "and SpatialPalm.FirstHitGivesTheFullChecksVerdict";
+  }
   struct Scan {
     std::string file;
     double mass;
