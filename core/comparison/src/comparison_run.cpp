@@ -351,9 +351,9 @@ ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& 
   std::atomic<bool> abort{false};  // a worker failed: the others stop too
   ProblemStagesCache stages(spec.problems.size());
   // Every cell's config is read here, on the calling thread, before any worker starts: reading
-  // a mesh forks a child for assimp (geometry/child_process), and a fork while other threads
-  // run can leave the child waiting for a lock another thread held (under ASan, whose
-  // allocator GCC 12 does not lock across fork, the child hung until its 120 s timeout).
+  // a mesh forks a child for assimp (geometry/child_process) without an exec, which POSIX
+  // allows only in a single-threaded process. (A full asan run once had that child hang until
+  // its 120 s timeout even during this read-ahead: that hang has another cause, not yet found.)
   std::vector<std::optional<Config>> configs(threads > 1 ? total : 0);
   for (std::size_t i = 0; i < configs.size(); ++i) {
     if (options.stop && options.stop->load()) break;
