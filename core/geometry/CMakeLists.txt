@@ -6,6 +6,7 @@ add_library(graspkit_geometry OBJECT
   src/mesh_io.cpp
   src/assimp_read.cpp
   src/assimp_read_child.cpp
+  src/assimp_read_cache.cpp
   src/child_process.cpp
   src/ply_list_check.cpp
   src/mesh_check.cpp

@@ -150,12 +150,6 @@ add_test(NAME scripts.plot_success
          COMMAND "${expect}" 0 "wrote .*success_per_problem.png: planned max_psi 2/2; .*reachable \\(palm found\\) max_psi 1/1;"
                  -- "${PROJECT_SOURCE_DIR}/scripts/plot" success ${CMAKE_CURRENT_BINARY_DIR}/compare_mesh_problems)
 set_tests_properties(scripts.plot_success PROPERTIES FIXTURES_REQUIRED compare_mesh_results)
-# Disabled under ASan (ctest lists both as "Disabled"): in 3 of 6 full asan runs of session 8
-# the assimp child that reads the box hung until its 120 s timeout, cause not yet found
-# (core/comparison/src/comparison_run.cpp, the read-ahead). The default preset runs both.
-if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
-  set_tests_properties(cli.compare_mesh_problems scripts.plot_success PROPERTIES DISABLED TRUE)
-endif()
 graspkit_cli_test(compare_mesh_problem_without_mass 1 "--set problems=.*: problems\\[0\\]\\.mass: missing: the object's mass in kg"
                   compare ${PROJECT_SOURCE_DIR}/configs/compare_ycb.yaml --quiet
                   --set "problems=[{name: box, mesh: objects/rounded_box.stl}]"

@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "graspkit/config/problem_config.hpp"
 #include "graspkit/execution/execution.hpp"
 #include "graspkit/host/param_binding.hpp"
 #include "graspkit/host/plugin_error.hpp"
@@ -350,10 +351,11 @@ ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& 
   std::exception_ptr failure;
   std::atomic<bool> abort{false};  // a worker failed: the others stop too
   ProblemStagesCache stages(spec.problems.size());
-  // Every cell's config is read here, on the calling thread, before any worker starts: reading
-  // a mesh forks a child for assimp (geometry/child_process) without an exec, which POSIX
-  // allows only in a single-threaded process. (A full asan run once had that child hang until
-  // its 120 s timeout even during this read-ahead: that hang has another cause, not yet found.)
+  // Every cell's config and problem are read here, on the calling thread, before any worker
+  // starts: reading a mesh forks a child for assimp (geometry/child_process) without an exec,
+  // and a child forked while another thread holds a lock (ASan's allocator) waits for it for
+  // ever. The mesh reader keeps what it read, so the workers' pipelines get these reads back
+  // without a child (geometry/mesh.hpp, MeshReader).
   std::vector<std::optional<Config>> configs(threads > 1 ? total : 0);
   for (std::size_t i = 0; i < configs.size(); ++i) {
     if (options.stop && options.stop->load()) break;
@@ -362,6 +364,7 @@ ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& 
     const ComparisonVariant& v = spec.variants[variant];
     try {
       configs[i].emplace(cell_config(p, v, stages.get(p, problem, v)));
+      (void)problem_from_config(*configs[i]);
     } catch (const ConfigError&) {
       throw;
     } catch (const std::exception&) {

@@ -31,4 +31,9 @@ struct AssimpRead {
 [[nodiscard]] AssimpRead read_with_assimp_in_child(const std::filesystem::path& path,
                                                    double timeout_s);
 
+// read_with_assimp_in_child, or a copy of an earlier successful read of the same unchanged file
+// (canonical path, size and modification time), without a child (mesh.hpp, MeshReader).
+[[nodiscard]] AssimpRead read_with_assimp_cached(const std::filesystem::path& path,
+                                                 double timeout_s);
+
 }  // namespace graspkit::geometry

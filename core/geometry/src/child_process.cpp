@@ -1,10 +1,12 @@
 #include "child_process.hpp"
 
+#include <dirent.h>
 #include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -19,6 +21,21 @@ namespace {
 // The child's first byte says which of the two the rest is.
 constexpr char kChildOk = 'R';
 constexpr char kChildThrew = 'E';
+
+std::atomic<std::size_t> children_started{0};
+std::atomic<std::size_t> children_while_multithreaded{0};
+
+// The threads of this process (the entries of /proc/self/task); 0 where that cannot be read.
+std::size_t thread_count() {
+  DIR* dir = ::opendir("/proc/self/task");
+  if (dir == nullptr) return 0;
+  std::size_t n = 0;
+  while (const dirent* e = ::readdir(dir)) {
+    if (e->d_name[0] != '.') ++n;
+  }
+  ::closedir(dir);
+  return n;
+}
 
 bool write_all(int fd, const char* data, std::size_t size) {
   while (size > 0) {
@@ -63,6 +80,7 @@ ChildResult run_in_child(const std::function<std::string()>& work, double timeou
     r.problem = std::string("cannot create a pipe: ") + std::strerror(errno);
     return r;
   }
+  const bool multithreaded = thread_count() > 1;
   const pid_t pid = ::fork();
   if (pid < 0) {
     r.problem = std::string("cannot fork: ") + std::strerror(errno);
@@ -75,6 +93,8 @@ ChildResult run_in_child(const std::function<std::string()>& work, double timeou
     child_main(fds[1], work);
   }
   ::close(fds[1]);
+  children_started.fetch_add(1);
+  if (multithreaded) children_while_multithreaded.fetch_add(1);
 
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   std::string received;
@@ -131,6 +151,10 @@ ChildResult run_in_child(const std::function<std::string()>& work, double timeou
   if (!r.ok) r.problem = "sent a result that is not one";
   r.bytes = received.substr(1);
   return r;
+}
+
+ChildCounts child_counts() {
+  return {children_started.load(), children_while_multithreaded.load()};
 }
 
 }  // namespace graspkit::geometry

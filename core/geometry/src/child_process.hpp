@@ -2,6 +2,7 @@
 // Runs a piece of work in a forked child and takes back the bytes it returns, so that a library
 // that corrupts its heap, crashes or hangs on hostile input (libassimp, tests/fuzz/unfixed/) can
 // do no worse than fail this call.
+#include <cstddef>
 #include <functional>
 #include <string>
 
@@ -20,5 +21,14 @@ struct ChildResult {
 // `work` comes back as a problem with its what(). Never throws; a failed fork or pipe is a
 // problem too.
 [[nodiscard]] ChildResult run_in_child(const std::function<std::string()>& work, double timeout_s);
+
+// Children run_in_child has started in this process, and how many of them while the process had
+// other threads: a fork there can leave the child waiting for ever on a lock another thread held
+// (mesh.hpp, MeshReader).
+struct ChildCounts {
+  std::size_t started = 0;
+  std::size_t while_multithreaded = 0;
+};
+[[nodiscard]] ChildCounts child_counts();
 
 }  // namespace graspkit::geometry

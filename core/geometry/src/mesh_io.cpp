@@ -226,7 +226,7 @@ MeshLoadResult load_mesh(const std::filesystem::path& path, double scale,
 
   AssimpRead info = reader == MeshReader::in_process
                         ? read_with_assimp(path)
-                        : read_with_assimp_in_child(path, kReaderTimeoutS);
+                        : read_with_assimp_cached(path, kReaderTimeoutS);
   if (!info.ok) return fail(path, info.problem);
   TriangleMesh& raw = info.raw;
   if (info.bad_face >= 0) {

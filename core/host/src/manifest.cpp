@@ -156,6 +156,35 @@ T scalar(const fs::path& path, const YAML::Node& node, const std::string& what) 
   }
 }
 
+// An optional scalar text key of a list entry, e.g. a parameter's unit.
+void read_text(const fs::path& path, const YAML::Node& entry, const char* key,
+               const std::string& where, std::string& out) {
+  if (entry[key].IsDefined()) out = scalar<std::string>(path, entry[key], where + "." + key);
+}
+
+// The entry's required enumerated key (a parameter's type, an output's kind), parsed by `parse`.
+template <class Parse>
+auto read_choice(const fs::path& path, const YAML::Node& entry, const char* key,
+                 const std::string& where, Parse parse, const std::string& expected) {
+  const auto text =
+      scalar<std::string>(path, require_key(path, entry, key, where), where + "." + key);
+  const auto value = parse(text);
+  if (!value) bad(path, entry[key], where + "." + key + " '" + text + "' is not " + expected);
+  return *value;
+}
+
+// Calls read(entry, where) for each entry of the optional list `key` of a class (parameters,
+// outputs); an absent or null key is an empty list.
+template <class Read>
+void for_each_entry(const fs::path& path, const YAML::Node& c, const char* key,
+                    const std::string& where, Read read) {
+  const YAML::Node list = c[key];
+  if (!list.IsDefined() || list.IsNull()) return;
+  if (!list.IsSequence()) bad(path, list, where + "." + key + " is not a list");
+  for (std::size_t j = 0; j < list.size(); ++j)
+    read(list[j], where + "." + key + "[" + std::to_string(j) + "]");
+}
+
 double limit(const fs::path& path, const YAML::Node& node, double fallback,
              const std::string& what) {
   if (!node.IsDefined()) return fallback;
@@ -244,60 +273,38 @@ Manifest parse_manifest(const std::string& text, const fs::path& path) {
     if (c["description"].IsDefined()) {
       info.description = scalar<std::string>(path, c["description"], where + ".description");
     }
-    const YAML::Node params = c["parameters"];
-    if (params.IsDefined() && !params.IsNull()) {
-      if (!params.IsSequence()) bad(path, params, where + ".parameters is not a list");
-      for (std::size_t j = 0; j < params.size(); ++j) {
-        const YAML::Node p = params[j];
-        const std::string pw = where + ".parameters[" + std::to_string(j) + "]";
-        ParamInfo param;
-        param.name = scalar<std::string>(path, require_key(path, p, "name", pw), pw + ".name");
-        const auto type_text =
-            scalar<std::string>(path, require_key(path, p, "type", pw), pw + ".type");
-        const auto type = param_type_from_string(type_text);
-        if (!type) bad(path, p["type"], pw + ".type '" + type_text + "' is not a parameter type");
-        param.type = *type;
-        if (p["default"].IsDefined() && !p["default"].IsNull()) {
-          param.default_yaml = scalar<std::string>(path, p["default"], pw + ".default");
-        }
-        if (p["unit"].IsDefined()) param.unit = scalar<std::string>(path, p["unit"], pw + ".unit");
-        param.min = limit(path, p["min"], -kNoLimit, pw + ".min");
-        param.max = limit(path, p["max"], kNoLimit, pw + ".max");
-        if (p["choices"].IsDefined()) {
-          param.choices = scalar<std::string>(path, p["choices"], pw + ".choices");
-        }
-        if (p["doc"].IsDefined()) param.doc = scalar<std::string>(path, p["doc"], pw + ".doc");
-        info.params.push_back(std::move(param));
+    for_each_entry(path, c, "parameters", where, [&](const YAML::Node& p, const std::string& pw) {
+      ParamInfo param;
+      param.name = scalar<std::string>(path, require_key(path, p, "name", pw), pw + ".name");
+      param.type = read_choice(path, p, "type", pw, param_type_from_string, "a parameter type");
+      if (p["default"].IsDefined() && !p["default"].IsNull()) {
+        param.default_yaml = scalar<std::string>(path, p["default"], pw + ".default");
       }
-    }
+      read_text(path, p, "unit", pw, param.unit);
+      param.min = limit(path, p["min"], -kNoLimit, pw + ".min");
+      param.max = limit(path, p["max"], kNoLimit, pw + ".max");
+      read_text(path, p, "choices", pw, param.choices);
+      read_text(path, p, "doc", pw, param.doc);
+      info.params.push_back(std::move(param));
+    });
     // Optional (IndexEvaluator 1.2): manifests of classes without outputs have no key.
-    const YAML::Node outputs = c["outputs"];
-    if (outputs.IsDefined() && !outputs.IsNull()) {
-      if (!outputs.IsSequence()) bad(path, outputs, where + ".outputs is not a list");
-      for (std::size_t j = 0; j < outputs.size(); ++j) {
-        const YAML::Node o = outputs[j];
-        const std::string ow = where + ".outputs[" + std::to_string(j) + "]";
-        OutputInfo output;
-        output.name = scalar<std::string>(path, require_key(path, o, "name", ow), ow + ".name");
-        const auto kind_text =
-            scalar<std::string>(path, require_key(path, o, "kind", ow), ow + ".kind");
-        const auto kind = output_kind_from_string(kind_text);
-        if (!kind) bad(path, o["kind"], ow + ".kind '" + kind_text + "' is not scalar|per_contact");
-        output.kind = *kind;
-        if (o["unit"].IsDefined()) output.unit = scalar<std::string>(path, o["unit"], ow + ".unit");
-        if (o["doc"].IsDefined()) output.doc = scalar<std::string>(path, o["doc"], ow + ".doc");
-        if (o["primary"].IsDefined())
-          output.primary = scalar<bool>(path, o["primary"], ow + ".primary");
-        if (o["better"].IsDefined()) {
-          const auto text = scalar<std::string>(path, o["better"], ow + ".better");
-          const auto better = better_from_string(text);
-          if (!better)
-            bad(path, o["better"], ow + ".better '" + text + "' is not none|larger|smaller");
-          output.better = *better;
-        }
-        info.outputs.push_back(std::move(output));
+    for_each_entry(path, c, "outputs", where, [&](const YAML::Node& o, const std::string& ow) {
+      OutputInfo output;
+      output.name = scalar<std::string>(path, require_key(path, o, "name", ow), ow + ".name");
+      output.kind = read_choice(path, o, "kind", ow, output_kind_from_string, "scalar|per_contact");
+      read_text(path, o, "unit", ow, output.unit);
+      read_text(path, o, "doc", ow, output.doc);
+      if (o["primary"].IsDefined())
+        output.primary = scalar<bool>(path, o["primary"], ow + ".primary");
+      if (o["better"].IsDefined()) {
+        const auto text = scalar<std::string>(path, o["better"], ow + ".better");
+        const auto better = better_from_string(text);
+        if (!better)
+          bad(path, o["better"], ow + ".better '" + text + "' is not none|larger|smaller");
+        output.better = *better;
       }
-    }
+      info.outputs.push_back(std::move(output));
+    });
     manifest.classes.push_back(std::move(info));
   }
   return manifest;

@@ -16,6 +16,7 @@
 #include "graspkit/comparison/comparison_run.hpp"
 #include "graspkit/comparison/comparison_spec.hpp"
 #include "graspkit/config/problem_config.hpp"
+#include "graspkit/geometry/mesh.hpp"
 
 namespace graspkit {
 namespace {
@@ -181,6 +182,41 @@ TEST(SuccessCounts, TheHeldRowSaysWhichTrialsHadNoLift) {
   r.cells[1].sim_lifted = 2;
   EXPECT_THAT(comparison_table(r),
               ::testing::ContainsRegex(R"(sim held \(all trials\) +3/4 \(75 %\))"));
+}
+
+// A comparison's workers must not fork to read a mesh: a child forked by one thread while another
+// held a lock (ASan's allocator) waits for it for ever, which hung full asan runs of
+// cli.compare_mesh_problems until the reader's 120 s timeout (caught with gdb in the child's first
+// malloc). Every mesh is read on the calling thread first, and the workers get that read back
+// from the reader's cache. The box is copied to a fresh path, so no earlier test's read of it can
+// answer for this one.
+TEST(MeshProblems, WorkersReadNoMeshInAChildProcess) {
+  const test::TempDir dir;
+  const std::filesystem::path box = dir / "box.stl";
+  std::filesystem::copy_file(std::filesystem::path(kConfigs) / "objects/rounded_box.stl", box);
+  const std::string cheap =
+      "{stages.contacts.with: {samples: 40, seed: 1, max_scored: 20, top_k: 1}, hand: null, "
+      "stages.ik: null, stages.actuator: null}";
+  const ComparisonSpec spec = load_mesh_spec(
+      "base: spatial_auto.yaml\nvariants: [{name: a, set: {}}, {name: b, set: "
+      "{stages.forces.plugin: min_force}}]\nmeasures: [{name: psi, plugin: spatial_margin}]\n"
+      "problems:\n  - {name: one, mesh: " +
+      box.string() + ", mass: 0.05, set: " + cheap + "}\n  - {name: two, mesh: " + box.string() +
+      ", mass: 0.2, rpy: [0, 0, 1.5708], set: " + cheap + "}\n");
+  const geometry::MeshReaderStats before = geometry::mesh_reader_stats();
+  const PluginLoader loader{LoaderOptions{}};
+  ComparisonOptions options;
+  options.threads = 2;
+  const ComparisonResult result = run_comparison(spec, loader, options);
+  const geometry::MeshReaderStats after = geometry::mesh_reader_stats();
+  ASSERT_EQ(result.threads, 2u);
+  ASSERT_EQ(result.cells.size(), 4u);
+  for (const CellResult& cell : result.cells) EXPECT_TRUE(cell.error.empty()) << cell.error;
+  EXPECT_EQ(after.children_while_multithreaded - before.children_while_multithreaded, 0u);
+  // One child, for the read-ahead's first cell; the other reads (the read-ahead's other three
+  // cells, then each of the 4 cells' pipelines) come from the cache.
+  EXPECT_EQ(after.children - before.children, 1u);
+  EXPECT_GE(after.cache_hits - before.cache_hits, 4u);
 }
 
 // configs/compare_ycb.yaml names the five scans of ../shared/objects with their YCB masses.

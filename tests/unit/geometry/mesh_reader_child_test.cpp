@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "child_process.hpp"
 #include "graspkit/geometry/mesh.hpp"
@@ -88,6 +89,38 @@ TEST(MeshReaderChild, AssimpsOwnRefusalStillNamesTheFile) {
   std::filesystem::remove(bad);
   EXPECT_FALSE(r.ok);
   EXPECT_THAT(r.message, HasSubstr(bad.string()));
+}
+
+// The child's reads are kept (mesh.hpp, MeshReader): the same unchanged file again is the same
+// mesh without a child; a rewritten file is read again, so the cache never answers for a file
+// that is no longer what it read.
+TEST(MeshReaderChild, AnUnchangedFileIsReadOnceAndAChangedOneAgain) {
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() /
+      ("graspkit_reader_cache_" + std::to_string(::getpid()) + ".stl");
+  const std::vector<Eigen::Vector2d> square = {{0, 0}, {0.02, 0}, {0.02, 0.02}, {0, 0.02}};
+  const std::vector<Eigen::Vector2d> pentagon = {
+      {0, 0}, {0.02, 0}, {0.03, 0.01}, {0.02, 0.02}, {0, 0.02}};
+  ASSERT_TRUE(write_stl(prism_mesh(square, 0.01), file).ok);
+  const MeshReaderStats start = mesh_reader_stats();
+  const MeshLoadResult first = load_mesh(file);
+  const MeshLoadResult again = load_mesh(file, 2.0);  // the raw read is kept, not the scaled mesh
+  const MeshReaderStats read_twice = mesh_reader_stats();
+  ASSERT_TRUE(first.ok) << first.message;
+  ASSERT_TRUE(again.ok) << again.message;
+  EXPECT_EQ(read_twice.children - start.children, 1u);
+  EXPECT_EQ(read_twice.cache_hits - start.cache_hits, 1u);
+  EXPECT_EQ(again.mesh.triangles, first.mesh.triangles);
+  ASSERT_EQ(again.mesh.vertices_m.size(), first.mesh.vertices_m.size());
+  for (std::size_t i = 0; i < first.mesh.vertices_m.size(); ++i)
+    EXPECT_TRUE(again.mesh.vertices_m[i] == 2.0 * first.mesh.vertices_m[i]) << "vertex " << i;
+  ASSERT_TRUE(write_stl(prism_mesh(pentagon, 0.01), file).ok);  // another size: 16 facets, not 12
+  const MeshLoadResult changed = load_mesh(file);
+  std::filesystem::remove(file);
+  ASSERT_TRUE(changed.ok) << changed.message;
+  EXPECT_EQ(mesh_reader_stats().children - read_twice.children, 1u);
+  EXPECT_EQ(changed.mesh.triangles.size(), 16u);
+  EXPECT_EQ(first.mesh.triangles.size(), 12u);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cstddef>
 #include <filesystem>
 #include <span>
 #include <string>
@@ -51,7 +52,25 @@ struct MeshLoadResult {
 // reaching the caller. MeshReader::in_process is for fuzz targets, which need assimp's code
 // paths covered in their own process. The child adds the fork and the copy back: 1-9 ms a load
 // on the YCB scans, which read in 6-80 ms in-process (measured under load).
+//
+// The child's successful reads are kept for the life of the process (up to 16 files), keyed by
+// the file's canonical path, size and modification time: reading the same unchanged file again
+// gives the first read's result without a child. This is what keeps the fork out of threads:
+// fork() without exec copies only the calling thread, and a lock another thread held at that
+// moment stays locked in the child for ever. glibc's malloc guards itself across fork, but
+// ASan's allocator (GCC 12) does not, so a child forked by one comparison worker while another
+// allocated hung in its first malloc (seen in full asan runs, caught with gdb). A comparison
+// reads every mesh on its calling thread before the workers start, so they find it here.
 enum class MeshReader { child_process, in_process };
+
+// What the child-process reader has done in this process (tests, diagnostics).
+struct MeshReaderStats {
+  std::size_t children = 0;  // children started (reads the cache did not answer)
+  // Of those, children started while this process had more than one thread (/proc/self/task).
+  std::size_t children_while_multithreaded = 0;
+  std::size_t cache_hits = 0;  // reads answered from an earlier read of the same file
+};
+[[nodiscard]] MeshReaderStats mesh_reader_stats();
 
 [[nodiscard]] MeshLoadResult load_mesh(
     const std::filesystem::path& path, double scale = 1.0,
