@@ -12,13 +12,20 @@
 //    is a secondary goal too, and saves the second solve (about 4 ms, the bulk of the cost).
 // The result is projected onto exact equilibrium and checked by fill_force_plan.
 //
-// Spatial problems (grasp.model: spatial): the same torsion-lever loop as spatial_max_psi
-// (solve_spatial_forces) with Ipopt as its convex inner solver (spatial_tnlp.hpp); tie_break
-// least_force adds the same least-total-force solve. Both planners therefore maximise one Psi.
-// Each torsion round after the first starts from the last round's primal-dual point;
-// warm_start: barrier starts the other solves from the barrier's own answer (solve_spatial).
+// Spatial problems (grasp.model: spatial):
+// - soft torsion, lever: exact (the default): one Ipopt solve of the true problem, the torsion
+//   limit with the lever as the function of n_i it is (SpatialTnlp::Lever::kExact). Its optimum
+//   is at least the torsion loop's (whose answers are feasible for it) and on some grasps well
+//   above it (docs/spatial.md). If that solve does not converge, the loop below decides;
+// - no torsion, lever: rounds, or warm_start: barrier: the same torsion-lever loop as
+//   spatial_max_psi (solve_spatial_forces) with Ipopt as its convex inner solver
+//   (spatial_tnlp.hpp). Each torsion round after the first starts from the last round's
+//   primal-dual point; warm_start: barrier starts the other solves from the barrier's own answer
+//   (solve_spatial).
+// tie_break least_force adds the least-total-force solve (on the same constraints) to either.
 #include <IpIpoptApplication.hpp>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -132,6 +139,14 @@ class IpoptMaxPsi final : public ForceDistributor {
        .max = 12,
        .doc = "Ipopt's print_level (0 = silent, 5 = Ipopt's usual iteration log, on stdout: "
               "it mixes with graspkit's own output, --json included)"},
+      {.name = "lever",
+       .type = ParamType::kString,
+       .default_yaml = "exact",
+       .choices = "exact|rounds",
+       .doc = "spatial problems with soft torsion: exact = one Ipopt solve with the torsion "
+              "lever as the function of n_i it is (a smooth non-convex problem, exact "
+              "derivatives); rounds = spatial_max_psi's torsion loop of convex solves with "
+              "fixed levers (several Ipopt solves). warm_start: barrier always uses the rounds"},
       {.name = "warm_start",
        .type = ParamType::kString,
        .default_yaml = "none",
@@ -150,6 +165,7 @@ class IpoptMaxPsi final : public ForceDistributor {
         max_iter_(static_cast<int>(params.get_int("max_iter"))),
         warm_start_pinv_(params.get_string("warm_start") == "pinv_polygon"),
         warm_start_barrier_(params.get_string("warm_start") == "barrier"),
+        exact_lever_(params.get_string("lever") == "exact" && !warm_start_barrier_),
         app_(new Ipopt::IpoptApplication()) {
     // One application per instance: constructing it registers every option (expensive).
     Ipopt::OptionsList& o = *app_->Options();
@@ -185,13 +201,10 @@ class IpoptMaxPsi final : public ForceDistributor {
     plan.method_used = "ipopt_max_psi";
     if (problem.model == GraspModel::kSpatial) {
       if (init_status_ != Ipopt::Solve_Succeeded) return not_initialized(plan);
-      return distribute_spatial(
-          problem, contacts, n_min_, mechanics::SpatialObjective::kMaxPsi, least_force_,
-          "ipopt_max_psi",
-          [this](const mechanics::SpatialForceProblem& p, mechanics::SpatialObjective objective,
-                 const mechanics::SpatialForces* start) {
-            return solve_spatial(p, objective, start);
-          });
+      if (exact_lever_ && problem.torsion == TorsionModel::kSoft) {
+        return distribute_exact_lever(problem, contacts);
+      }
+      return distribute_rounds(problem, contacts);
     }
     const MaxPsiSetup setup = max_psi_setup(problem, contacts, n_min_);
     if (!setup.ok) {
@@ -251,6 +264,82 @@ class IpoptMaxPsi final : public ForceDistributor {
     return plan;
   }
 
+  // The torsion loop of convex solves (solve_spatial_forces) with Ipopt as its inner solver.
+  ForcePlan distribute_rounds(const GraspProblem& problem, const ContactSet& contacts) {
+    return distribute_spatial(
+        problem, contacts, n_min_, mechanics::SpatialObjective::kMaxPsi, least_force_,
+        "ipopt_max_psi",
+        [this](const mechanics::SpatialForceProblem& p, mechanics::SpatialObjective objective,
+               const mechanics::SpatialForces* start) {
+          return solve_spatial(p, objective, start);
+        });
+  }
+
+  // How a solve starts: kCold = Ipopt's defaults (mu 0.1, bounds pushed 1e-2 inside);
+  // kDuals = the last torsion round's primal-dual point; kPrimal = a near-optimal strictly
+  // feasible point without multipliers (bound multipliers mu / slack, consistent with the small
+  // mu; constraint multipliers by Ipopt's least-squares estimate).
+  enum class Start { kCold, kDuals, kPrimal };
+
+  // Soft torsion with lever: exact. One solve of the true problem (SpatialTnlp::Lever::kExact)
+  // replaces the torsion loop's rounds; tie_break least_force adds the loop's least-force solve
+  // (Psi kept to 1e-9 of its scale) on the same exact-lever constraints, from the max-Psi answer.
+  ForcePlan distribute_exact_lever(const GraspProblem& problem, const ContactSet& contacts) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ForcePlan plan;
+    plan.method_used = "ipopt_max_psi";
+    const SpatialSetup setup = spatial_force_setup(problem, contacts, n_min_);
+    if (!setup.ok) {
+      plan.status = StageStatus::kInfeasible;
+      plan.reason = "ipopt_max_psi: " + setup.reason;
+      return plan;
+    }
+    const mechanics::SpatialForceProblem& p = setup.problem;
+    mechanics::SpatialSolveResult best =
+        solve_exact(p, mechanics::SpatialObjective::kMaxPsi, nullptr);
+    if (!best.converged) {
+      // Not solved (the problem is not convex, so Ipopt's infeasibility verdict is not final
+      // either): the torsion loop's convex solves decide, with every iteration counted.
+      ForcePlan rounds = distribute_rounds(problem, contacts);
+      rounds.iterations += best.newton_steps;
+      rounds.diagnostics["exact_lever"] = 0.0;
+      return rounds;
+    }
+    if (least_force_) {
+      mechanics::SpatialForceProblem q = p;
+      q.psi_floor = best.psi_m_rad - 1e-9 * std::max(std::abs(best.psi_m_rad), psi_scale(p));
+      mechanics::SpatialSolveResult least =
+          solve_exact(q, mechanics::SpatialObjective::kMinForce, &best.x);
+      if (least.feasible && least.converged) {
+        least.newton_steps += best.newton_steps;
+        best = least;
+      }
+    }
+    fill_spatial_force_plan(problem, p, best, "ipopt_max_psi", plan);
+    plan.diagnostics["exact_lever"] = 1.0;
+    plan.diagnostics["solve_time_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return plan;
+  }
+
+  static double psi_scale(const mechanics::SpatialForceProblem& p) {
+    double s = 1e-12;
+    for (int i = 0; i < p.grasp.contact_count; ++i) {
+      s = std::max(s, p.margin[i].gain * std::sqrt(p.limits.f_max / p.limits.stiffness_N_per_m2));
+    }
+    return s;
+  }
+
+  mechanics::SpatialSolveResult solve_exact(const mechanics::SpatialForceProblem& p,
+                                            mechanics::SpatialObjective objective,
+                                            const mechanics::SpatialForces* start) {
+    Ipopt::SmartPtr<SpatialTnlp> nlp =
+        new SpatialTnlp(p, objective, start, nullptr, SpatialTnlp::Lever::kExact);
+    const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, Start::kCold, true);
+    last_.valid = false;  // its variables are scaled by e_ref: no warm start for the rounds
+    return spatial_result(p, status, *nlp, 0);
+  }
+
   // One convex solve of the spatial problem (the inner solver of solve_spatial_forces).
   mechanics::SpatialSolveResult solve_spatial(const mechanics::SpatialForceProblem& p,
                                               mechanics::SpatialObjective objective,
@@ -291,12 +380,6 @@ class IpoptMaxPsi final : public ForceDistributor {
     return spatial_result(p, status, *nlp, warm_iterations);
   }
 
-  // How a solve starts: kCold = Ipopt's defaults (mu 0.1, bounds pushed 1e-2 inside);
-  // kDuals = the last torsion round's primal-dual point; kPrimal = a near-optimal strictly
-  // feasible point without multipliers (bound multipliers mu / slack, consistent with the small
-  // mu; constraint multipliers by Ipopt's least-squares estimate).
-  enum class Start { kCold, kDuals, kPrimal };
-
   void set_start_options(Start start) {
     // Only on a change: the application starts with Ipopt's defaults, which are kCold's.
     if (start == start_options_) return;
@@ -317,13 +400,17 @@ class IpoptMaxPsi final : public ForceDistributor {
     o.SetNumericValue("warm_start_mult_bound_push", kWarmPush);
   }
 
+  // adaptive_mu: Ipopt's adaptive barrier update with Mehrotra's probing oracle instead of the
+  // monotone one (bench_spatial_forces' 64 prisms, exact lever: 19.8 -> 15.4 iterations a plan,
+  // 9.0 -> 8.6 ms, and the one plan of 100 test grasps that hit max_iter with monotone mu
+  // converges in 60; on the convex solves without torsion it was slower, 5.1 -> 6.2 ms).
   Ipopt::ApplicationReturnStatus optimize_spatial(const Ipopt::SmartPtr<SpatialTnlp>& nlp,
-                                                  Start start) {
+                                                  Start start, bool adaptive_mu = false) {
     Ipopt::OptionsList& o = *app_->Options();
     o.SetStringValue("jac_d_constant", "no");
     o.SetStringValue("hessian_constant", "no");
-    o.SetStringValue("mu_strategy", "monotone");
-    o.SetStringValue("mu_oracle", "quality-function");
+    o.SetStringValue("mu_strategy", adaptive_mu ? "adaptive" : "monotone");
+    o.SetStringValue("mu_oracle", adaptive_mu ? "probing" : "quality-function");
     set_start_options(start);
     const Ipopt::ApplicationReturnStatus status =
         optimize(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
@@ -412,6 +499,7 @@ class IpoptMaxPsi final : public ForceDistributor {
   int max_iter_;
   bool warm_start_pinv_;
   bool warm_start_barrier_;
+  bool exact_lever_;
   // Warm start of a torsion round from the last round's primal-dual point (bench_spatial_forces'
   // 64 prisms with soft torsion: ~76 -> ~44 Ipopt iterations a plan). The round only raises n_lo
   // to 1 - 1e-6 of the last n_i and lengthens the levers, so that point stays feasible and

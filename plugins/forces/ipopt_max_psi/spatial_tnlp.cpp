@@ -3,6 +3,7 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace graspkit::plugins {
 namespace {
@@ -14,12 +15,49 @@ using mechanics::SpatialForces;
 // Ipopt's default "infinity" (nlp_lower_bound_inf / nlp_upper_bound_inf are +-1e19).
 constexpr Number kInf = 2e19;
 
+// (16 / (3 pi))^2: e^2 = (3 pi / 16)^2 dr (2r - dr), so H = e_ref^2 / (n e^2) carries its inverse.
+constexpr double kInvLeverCoef2 =
+    (16.0 / (3.0 * std::numbers::pi)) * (16.0 / (3.0 * std::numbers::pi));
+
 }  // namespace
+
+double exact_lever_reference_m(const mechanics::SpatialForceLimits& limits) {
+  return mechanics::torsion_lever_m(limits.radius_m,
+                                    std::sqrt(limits.f_max / limits.stiffness_N_per_m2));
+}
+
+ExactLever exact_lever(const mechanics::SpatialForceLimits& limits, double e_ref_m, double n) {
+  // P(n) = n e(n)^2 / (3 pi / 16)^2 = n s(n), s = dr (2r - dr) = 2r sqrt(n / k) - n / k while
+  // dr < r, r^2 beyond (torsion_lever_m's cap); H = E / P with E = e_ref^2 / (3 pi / 16)^2.
+  const double k = limits.stiffness_N_per_m2, r = limits.radius_m;
+  const double E = e_ref_m * e_ref_m * kInvLeverCoef2;
+  double P = 0.0, dP = 0.0, d2P = 0.0;
+  if (n < k * r * r) {
+    const double root = std::sqrt(n / k);  // dr
+    const double s = 2.0 * r * root - n / k;
+    const double ds = r / (k * root) - 1.0 / k;  // d dr / dn = 1 / (2 k dr)
+    const double d2s = -r / (2.0 * k * k * root * root * root);
+    P = n * s;
+    dP = s + n * ds;
+    d2P = 2.0 * ds + n * d2s;
+  } else {
+    P = n * r * r;
+    dP = r * r;
+  }
+  ExactLever out;
+  out.h = E / P;
+  out.dh = -E * dP / (P * P);
+  out.d2h = E * (2.0 * dP * dP / (P * P * P) - d2P / (P * P));
+  return out;
+}
 
 SpatialTnlp::SpatialTnlp(const mechanics::SpatialForceProblem& problem,
                          mechanics::SpatialObjective objective, const SpatialForces* start,
-                         const Duals* warm)
-    : problem_(problem), objective_(objective), warm_(warm) {
+                         const Duals* warm, Lever lever)
+    : problem_(problem),
+      objective_(objective),
+      exact_(lever == Lever::kExact && problem.grasp.torsion()),
+      warm_(warm) {
   const mechanics::SpatialGrasp& g = problem_.grasp;
   const double f_max = problem_.limits.f_max;
   const double k = problem_.limits.stiffness_N_per_m2;
@@ -42,8 +80,9 @@ SpatialTnlp::SpatialTnlp(const mechanics::SpatialForceProblem& problem,
   }
   Bx_p_ = B_ * problem_.x_p;
   scale_ = SpatialForces::Ones(m);
+  if (exact_) e_ref_ = exact_lever_reference_m(problem_.limits);
   for (int i = 0; g.torsion() && i < g.contact_count; ++i)
-    scale_(g.normal_var(i) + 3) = problem_.lever_m[i];
+    scale_(g.normal_var(i) + 3) = exact_ ? e_ref_ : problem_.lever_m[i];
   B_ = B_ * scale_.asDiagonal();  // the equalities in Ipopt's variables
   if (start && start->size() == m) {
     start_ = *start;
@@ -142,9 +181,13 @@ bool SpatialTnlp::eval_g(Index n, const Number* x, bool, Index, Number* g) {
   for (int i = 0; i < gr.contact_count; ++i) {
     const int v = gr.normal_var(i);
     if (!(x[v] > 0.0)) return false;  // outside the cone row's domain: Ipopt cuts the step back
+    const int free_vars = exact_ ? 3 : gr.vars_per_contact;  // the entries with the 1 / n form
     double q = 0.0;
-    for (int j = 1; j < gr.vars_per_contact; ++j) q += x[v + j] * x[v + j];
-    g[eq_rows() + i] = (mu * mu * x[v] - q / x[v]) * cone_scale_;
+    for (int j = 1; j < free_vars; ++j) q += x[v + j] * x[v + j];
+    double row = mu * mu * x[v] - q / x[v];
+    // Exact lever (w = m / e_ref): the torsion term is w^2 H(n) instead of w^2 / n.
+    if (exact_) row -= x[v + 3] * x[v + 3] * exact_lever(problem_.limits, e_ref_, x[v]).h;
+    g[eq_rows() + i] = row * cone_scale_;
     if (!psi_rows()) continue;
     if (!(x[v] >= 0.0)) return false;  // outside sqrt's domain: Ipopt cuts the step back
     const double floor = epigraph() ? 0.0 : problem_.psi_floor;
@@ -174,16 +217,22 @@ bool SpatialTnlp::eval_jac_g(Index n, const Number* x, bool, Index, Index, Index
   for (int i = 0; i < gr.contact_count; ++i) {
     const int v = gr.normal_var(i);
     if (values && !(x[v] > 0.0)) return false;
+    const int free_vars = exact_ ? 3 : vpc;  // the entries with the 1 / n form
     double q = 0.0;
-    for (int j = 1; values && j < vpc; ++j) q += x[v + j] * x[v + j];
+    for (int j = 1; values && j < free_vars; ++j) q += x[v + j] * x[v + j];
+    ExactLever lever;
+    if (values && exact_) lever = exact_lever(problem_.limits, e_ref_, x[v]);
     for (int j = 0; j < vpc; ++j, ++e) {
       if (!values) {
         iRow[e] = eq_rows() + i;
         jCol[e] = v + j;
         continue;
       }
-      // d/dn = mu^2 + |w|^2 / n^2; d/dw_j = -2 w_j / n.
-      const double d = j == 0 ? mu * mu + q / (x[v] * x[v]) : -2.0 * x[v + j] / x[v];
+      // d/dn = mu^2 + |w|^2 / n^2; d/dw_j = -2 w_j / n. Exact lever, w = m / e_ref:
+      // d/dn gains -w^2 H'(n), d/dw = -2 w H(n).
+      double d = j == 0 ? mu * mu + q / (x[v] * x[v]) : -2.0 * x[v + j] / x[v];
+      if (exact_ && j == 0) d -= x[v + 3] * x[v + 3] * lever.dh;
+      if (exact_ && j == 3) d = -2.0 * x[v + 3] * lever.h;
       values[e] = d * cone_scale_;
     }
   }
@@ -230,10 +279,14 @@ bool SpatialTnlp::eval_h(Index, const Number* x, bool, Number, Index, const Numb
     }
     const double n = x[v];
     if (!(n > 0.0)) return false;
+    const int free_vars = exact_ ? 3 : size;  // the entries with the 1 / n form
     double q = 0.0;
-    for (int j = 1; j < size; ++j) q += x[v + j] * x[v + j];
+    for (int j = 1; j < free_vars; ++j) q += x[v + j] * x[v + j];
+    ExactLever lever;
+    if (exact_) lever = exact_lever(problem_.limits, e_ref_, n);
     // The cone row c = mu^2 n - |w|^2 / n: c_nn = -2 |w|^2 / n^3, c_nw = 2 w / n^2,
-    // c_ww = -2 I / n.
+    // c_ww = -2 I / n. Exact lever, the torsion entry w (index 3) as w^2 H(n) instead:
+    // c_nn gains -w^2 H'', c_nw = -2 w H', c_ww = -2 H.
     const double lc = lambda[eq_rows() + i] * cone_scale_;
     // Phi_i(n) = gain sqrt(n / k) + offset: Phi'' = -gain / (4 sqrt(k) n^1.5).
     const double h_psi =
@@ -246,6 +299,9 @@ bool SpatialTnlp::eval_h(Index, const Number* x, bool, Number, Index, const Numb
         double c = 0.0;
         if (a == 0) {
           c = -2.0 * q / (n * n * n);
+          if (exact_) c -= x[v + 3] * x[v + 3] * lever.d2h;
+        } else if (exact_ && a == 3) {
+          c = b == 0 ? -2.0 * x[v + 3] * lever.dh : b == 3 ? -2.0 * lever.h : 0.0;
         } else if (b == 0) {
           c = 2.0 * x[v + a] / (n * n);
         } else if (a == b) {

@@ -27,15 +27,38 @@
 // tolerance, as the torsion-lever loop needs (it restarts from the last answer); it costs
 // ~1e-9 relative of the optimum.
 // The Lagrangian Hessian has one dense block per contact over (n, t1, t2[, m / e]).
+//
+// Lever::kExact (torsion only): the true soft-finger limit in one solve, instead of the fixed
+// levers of the torsion loop. The torsion variable is w_i = m_i / e_ref (e_ref = e(f_max), the
+// largest lever: w is in N like the others) and the cone row is
+//   (mu^2 n - |t|^2 / n - w^2 H(n)) / (mu^2 f_max) >= kConeMargin,
+//   H(n) = e_ref^2 / (n e(n)^2),  e(n) = (3 pi / 16) sqrt(dr (2r - dr)),  dr = min(sqrt(n / k), r),
+// i.e. |(t, m / e(n))| < mu n at the depth the row's own n gives, with H, H' and H'' exact
+// (ExactLever below). w^2 H(n) is not convex (H ~ n^-1.5 for dr << r), so this problem is not
+// convex: Ipopt's answer is a local optimum, found from the same start as the convex solves
+// (docs/spatial.md, "ipopt_max_psi on spatial problems", for how it compares with the loop's).
 #include <IpTNLP.hpp>
 
 #include "graspkit/mechanics/spatial_forces.hpp"
 
 namespace graspkit::plugins {
 
+// H(n) = e_ref^2 / (n e(n)^2) of the exact-lever cone row and its first two derivatives.
+struct ExactLever {
+  double h = 0.0, dh = 0.0, d2h = 0.0;
+};
+// e_ref = e(f_max) for the limits' radius and stiffness (m).
+[[nodiscard]] double exact_lever_reference_m(const mechanics::SpatialForceLimits& limits);
+// n > 0 (N). Continuous in H' at dr = r, where the contact disc stops growing.
+[[nodiscard]] ExactLever exact_lever(const mechanics::SpatialForceLimits& limits, double e_ref_m,
+                                     double n_N);
+
 class SpatialTnlp final : public Ipopt::TNLP {
  public:
   static constexpr double kConeMargin = 1e-9;
+
+  // kFixed: the torsion loop's convex solve with problem.lever_m; kExact: see above (torsion only).
+  enum class Lever { kFixed, kExact };
 
   // A finished solve's primal-dual point in Ipopt's variables, to warm-start the next torsion
   // round (same objective, so the same variables and rows; only bounds and levers moved).
@@ -49,7 +72,8 @@ class SpatialTnlp final : public Ipopt::TNLP {
   // start: forces to begin from (any point; Ipopt moves it inside the bounds), or null.
   // warm: duals of the solve that returned *start (then Ipopt starts from them), or null.
   SpatialTnlp(const mechanics::SpatialForceProblem& problem, mechanics::SpatialObjective objective,
-              const mechanics::SpatialForces* start, const Duals* warm = nullptr);
+              const mechanics::SpatialForces* start, const Duals* warm = nullptr,
+              Lever lever = Lever::kFixed);
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
@@ -95,9 +119,12 @@ class SpatialTnlp final : public Ipopt::TNLP {
   // Size of one contact's Hessian block, (n, t1, t2[, m / e]), and its lower-triangle count.
   [[nodiscard]] int block_size() const { return problem_.grasp.vars_per_contact; }
   [[nodiscard]] int block_entries() const { return block_size() * (block_size() + 1) / 2; }
+  [[nodiscard]] bool exact() const { return exact_; }
 
   mechanics::SpatialForceProblem problem_;
   mechanics::SpatialObjective objective_;
+  bool exact_ = false;
+  double e_ref_ = 1.0;  // m, kExact only
   mechanics::SpatialForces start_;
   double psi_ref_ = 1.0;
   double cone_scale_ = 1.0;  // 1 / (mu^2 f_max)
@@ -105,7 +132,8 @@ class SpatialTnlp final : public Ipopt::TNLP {
                 mechanics::kMaxSpatialForceVars>
       B_;
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, mechanics::kMaxSpatialForceVars, 1> Bx_p_;
-  mechanics::SpatialForces scale_;  // x = scale_ * (Ipopt's variables): e_i for m_i, else 1
+  // x = scale_ * (Ipopt's variables): e_i (kFixed) or e_ref (kExact) for m_i, else 1
+  mechanics::SpatialForces scale_;
   mechanics::SpatialForces forces_;
   const Duals* warm_ = nullptr;
   Duals duals_;
