@@ -3,13 +3,23 @@
 // torsion, rotation axes x, y, z).
 //
 // What is checked, and the tolerances:
-// - ipopt_max_psi (Ipopt as the inner solver) and spatial_max_psi (the barrier method): without
-//   torsion the problem is convex and solved once, so their Psi agree to 1e-6 relative (the
-//   issue's bound; each is within ~1e-9 of the optimum: the barrier's gap, Ipopt's tolerance and
-//   cone margin). With soft torsion the lever follows the force, the true problem is not convex,
-//   and the torsion rounds (mechanics/spatial_forces.hpp) can take slightly different paths
-//   from the two solvers' answers (several force sets are optimal in a round; each solver
-//   returns its own): they agree to 1e-5 (the worst of 200 was 6.9e-6; 100 here, for CI time);
+// - ipopt_max_psi and spatial_max_psi (the barrier method): without torsion the problem is
+//   convex and solved once, so their Psi agree to 1e-6 relative (the bound; each is
+//   within ~1e-9 of the optimum: the barrier's gap, Ipopt's tolerance and cone margin);
+// - with soft torsion the lever follows the force and the true problem is not convex.
+//   spatial_max_psi (and ipopt_max_psi with `lever: rounds`) runs the torsion rounds
+//   (mechanics/spatial_forces.hpp): convex solves whose lower bounds n_lo only rise, so the
+//   first round (levers at n_min, almost no torsion) fixes how hard each finger presses at
+//   least. The two solvers' rounds agree to 1e-5 (the worst of 200 was 6.9e-6; 50 here, for CI
+//   time: several force sets are optimal in a round and each solver returns its own).
+//   ipopt_max_psi's default `lever: exact` solves the true problem in one solve, so it is no
+//   longer held to the rounds' answer: it must not be below it (which is feasible for it), and
+//   on 28 of these 100 grasps it is above it by more than 1e-5, by up to 68 % (grasp 90: the
+//   rounds keep finger 1 at round 1's 4.30 N and finger 2 gets 0.47 N; with finger 3's torsion
+//   at its true lever finger 1 needs only 3.03 N and finger 2 gets 1.58 N). Its value is checked
+//   independently instead: the barrier's optimum of the convex restriction at Ipopt's depths
+//   (n_i >= Ipopt's n_i (1 - 1e-6), the lever fixed there, which is feasible for the true
+//   problem) equals Ipopt's Psi to 1e-6: the barrier finds that Psi and nothing above it;
 // - every plan holds equilibrium with gravity (residual <= 1e-9), every cone at its own depth and
 //   the force bounds (1e-9 N);
 // - min_force's Psi is not above either max-Psi planner's, and its total normal force is not
@@ -24,6 +34,7 @@
 #include "graspkit/host/param_binding.hpp"
 #include "graspkit/host/plugin_loader.hpp"
 #include "graspkit/mechanics/random_spatial_grasp.hpp"
+#include "graspkit/planning/spatial_plan.hpp"
 
 namespace graspkit {
 namespace {
@@ -39,11 +50,13 @@ PluginLoader& loader() {
   return instance;
 }
 
-std::shared_ptr<ForceDistributor> make(const std::string& name,
-                                       const std::string& warm_start = "") {
+// overrides: string parameters to set (e.g. {{"warm_start", "barrier"}}).
+std::shared_ptr<ForceDistributor> make(
+    const std::string& name,
+    const std::vector<std::pair<std::string, std::string>>& overrides = {}) {
   Params params;
   for (const ParamInfo& p : loader().load_class(name).params) params.set(p.name, parse_default(p));
-  if (!warm_start.empty()) params.set("warm_start", warm_start);
+  for (const auto& [key, value] : overrides) params.set(key, value);
   return loader().create<ForceDistributor>(name, params);
 }
 
@@ -72,9 +85,30 @@ double total(const ForcePlan& plan) {
   return sum;
 }
 
+// The barrier's optimum of the convex restriction of the true problem at plan's depths (see the
+// top): n_lo_i = n_i (1 - 1e-6), the lever fixed at e(n_lo_i).
+double restricted_barrier_psi(const GraspProblem& problem, const ContactSet& contacts,
+                              const ForcePlan& plan) {
+  const SpatialSetup setup = spatial_force_setup(problem, contacts, 0.01);
+  EXPECT_TRUE(setup.ok) << setup.reason;
+  mechanics::SpatialForceProblem q = setup.problem;
+  for (std::size_t i = 0; i < plan.normal_n.size(); ++i) {
+    q.n_lo[i] = std::max(q.limits.n_min, plan.normal_n[i] * (1.0 - 1e-6));
+    q.lever_m[i] = mechanics::torsion_lever_m(q.limits.radius_m,
+                                              std::sqrt(q.n_lo[i] / q.limits.stiffness_N_per_m2));
+  }
+  const mechanics::SpatialSolveResult r =
+      mechanics::solve_spatial_barrier(q, mechanics::SpatialObjective::kMaxPsi);
+  EXPECT_TRUE(r.feasible && r.converged) << r.reason;
+  return r.psi_m_rad;
+}
+
+// exact_lever: ipopt uses `lever: exact` on soft torsion, so it is held to be no lower than the
+// barrier's rounds and to the restriction check instead of the agreement (see the top).
 void planners_agree(TorsionModel torsion, double psi_rel, int count,
-                    const std::string& ipopt_warm_start = "") {
-  const auto ipopt = make("ipopt_max_psi", ipopt_warm_start);
+                    const std::vector<std::pair<std::string, std::string>>& ipopt_params = {},
+                    bool exact_lever = false) {
+  const auto ipopt = make("ipopt_max_psi", ipopt_params);
   const auto barrier = make("spatial_max_psi");
   const auto least = make("min_force");
   mechanics::SpatialForceLimits limits;  // the GraspProblem defaults: mu 0.5, f_max 5 N
@@ -84,6 +118,7 @@ void planners_agree(TorsionModel torsion, double psi_rel, int count,
       mechanics::random_holdable_spatial_grasps(count, 7, limits, {0, 0, -9.81}, soft);
   ASSERT_EQ(static_cast<int>(grasps.size()), count);
   double worst_rel = 0.0;
+  int above = 0;
   for (std::size_t k = 0; k < grasps.size(); ++k) {
     const GraspProblem problem = problem_of(grasps[k], torsion);
     const ContactSet contacts = contacts_of(grasps[k]);
@@ -102,27 +137,43 @@ void planners_agree(TorsionModel torsion, double psi_rel, int count,
     const double psi_a = a.diagnostics.at("psi_m_rad"), psi_b = b.diagnostics.at("psi_m_rad");
     const double rel = std::abs(psi_a - psi_b) / std::abs(psi_b);
     worst_rel = std::max(worst_rel, rel);
-    EXPECT_LE(rel, psi_rel) << "grasp " << k << ": ipopt " << psi_a << ", barrier " << psi_b;
+    if (exact_lever) {
+      EXPECT_EQ(a.diagnostics.at("exact_lever"), 1.0) << "grasp " << k;
+      EXPECT_GE(psi_a, psi_b - psi_rel * std::abs(psi_b))
+          << "grasp " << k << ": ipopt " << psi_a << ", barrier " << psi_b;
+      if (psi_a - psi_b > psi_rel * std::abs(psi_b)) ++above;
+      const double restricted = restricted_barrier_psi(problem, contacts, a);
+      EXPECT_NEAR(restricted, psi_a, psi_rel * std::abs(psi_a))
+          << "grasp " << k << ": ipopt " << psi_a << ", barrier at its depths " << restricted;
+    } else {
+      EXPECT_LE(rel, psi_rel) << "grasp " << k << ": ipopt " << psi_a << ", barrier " << psi_b;
+    }
     const double psi_c = c.diagnostics.at("psi_m_rad");
     EXPECT_LE(psi_c, std::max(psi_a, psi_b) + 1e-12) << "grasp " << k;
     EXPECT_LE(total(c), std::min(total(a), total(b)) + 1e-9) << "grasp " << k;
   }
   ::testing::Test::RecordProperty("worst_psi_rel_difference", std::to_string(worst_rel));
+  if (exact_lever) ::testing::Test::RecordProperty("ipopt_above_the_rounds", above);
 }
 
 TEST(SpatialPlanners, WithoutTorsionIpoptAndTheBarrierAgreeTo1e6) {
   planners_agree(TorsionModel::kNone, 1e-6, 200);
 }
 
-TEST(SpatialPlanners, WithSoftTorsionTheyAgreeTo1e5AndMinForcePressesLeast) {
-  planners_agree(TorsionModel::kSoft, 1e-5, 100);
+TEST(SpatialPlanners, WithSoftTorsionTheRoundsAgreeTo1e5AndMinForcePressesLeast) {
+  planners_agree(TorsionModel::kSoft, 1e-5, 50, {{"lever", "rounds"}});
 }
 
-// warm_start: barrier (Ipopt starts each convex solve at the barrier's answer): the same bounds
-// as the independent cold start, on fewer grasps (it is no independent check of the barrier).
+TEST(SpatialPlanners, WithSoftTorsionTheExactLeverIsNoLowerAndItsPsiIsTheBarriers) {
+  planners_agree(TorsionModel::kSoft, 1e-6, 100, {}, true);
+}
+
+// warm_start: barrier (Ipopt starts each convex solve at the barrier's answer; always the
+// rounds): the same bounds as the independent cold start, on fewer grasps (it is no independent
+// check of the barrier).
 TEST(SpatialPlanners, IpoptFromTheBarrierAnswerKeepsTheBounds) {
-  planners_agree(TorsionModel::kNone, 1e-6, 50, "barrier");
-  planners_agree(TorsionModel::kSoft, 1e-5, 50, "barrier");
+  planners_agree(TorsionModel::kNone, 1e-6, 50, {{"warm_start", "barrier"}});
+  planners_agree(TorsionModel::kSoft, 1e-5, 50, {{"warm_start", "barrier"}});
 }
 
 TEST(SpatialPlanners, IpoptPlanarLimitIsEquation16) {
