@@ -7,6 +7,10 @@
 // problems above: mu 0.5, f_max 5 N, phi 0.25, axes x, y, z, n_min 0.01 N).
 #include <benchmark/benchmark.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "graspkit/host/param_binding.hpp"
 #include "graspkit/host/plugin_loader.hpp"
 #include "graspkit/mechanics/max_psi_exact.hpp"
@@ -114,17 +118,15 @@ const std::vector<PlannerCase>& planner_cases(bool torsion) {
   return torsion ? soft : point;
 }
 
-// arg 0: torsion (1 soft, 0 none); arg 1: tie_break least_force (1) or central (0); arg 2:
-// warm_start barrier (1) or none (0).
-void BM_IpoptMaxPsi(benchmark::State& state) {
+void run_ipopt(benchmark::State& state, bool torsion,
+               const std::vector<std::pair<std::string, std::string>>& overrides) {
   static const graspkit::PluginLoader loader{graspkit::LoaderOptions{}};
   graspkit::Params params;
   for (const graspkit::ParamInfo& p : loader.load_class("ipopt_max_psi").params)
     params.set(p.name, graspkit::parse_default(p));
-  if (state.range(1) != 0) params.set("tie_break", std::string("least_force"));
-  if (state.range(2) != 0) params.set("warm_start", std::string("barrier"));
+  for (const auto& [key, value] : overrides) params.set(key, value);
   const auto planner = loader.create<graspkit::ForceDistributor>("ipopt_max_psi", params);
-  const auto& set = planner_cases(state.range(0) != 0);
+  const auto& set = planner_cases(torsion);
   std::size_t k = 0;
   double iterations = 0.0;
   for (auto _ : state) {
@@ -137,6 +139,16 @@ void BM_IpoptMaxPsi(benchmark::State& state) {
   state.counters["ipopt_iterations"] =
       benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
 }
+
+// arg 0: torsion (1 soft, 0 none); arg 1: tie_break least_force (1) or central (0); arg 2:
+// warm_start barrier (1) or none (0). With soft torsion and no barrier start the default
+// `lever: exact` (one solve of the true problem) runs.
+void BM_IpoptMaxPsi(benchmark::State& state) {
+  std::vector<std::pair<std::string, std::string>> overrides;
+  if (state.range(1) != 0) overrides.emplace_back("tie_break", "least_force");
+  if (state.range(2) != 0) overrides.emplace_back("warm_start", "barrier");
+  run_ipopt(state, state.range(0) != 0, overrides);
+}
 BENCHMARK(BM_IpoptMaxPsi)
     ->Args({1, 1, 0})
     ->Args({1, 0, 0})
@@ -144,6 +156,13 @@ BENCHMARK(BM_IpoptMaxPsi)
     ->Args({1, 0, 1})
     ->Args({0, 0, 1})
     ->Unit(benchmark::kMillisecond);
+
+// `lever: rounds` with soft torsion: the torsion loop of convex Ipopt solves (before the exact
+// lever, the default), for the ratio in the same process.
+void BM_IpoptMaxPsiRounds(benchmark::State& state) {
+  run_ipopt(state, true, {{"lever", "rounds"}});
+}
+BENCHMARK(BM_IpoptMaxPsiRounds)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -411,6 +411,12 @@ class IpoptMaxPsi final : public ForceDistributor {
     o.SetStringValue("hessian_constant", "no");
     o.SetStringValue("mu_strategy", adaptive_mu ? "adaptive" : "monotone");
     o.SetStringValue("mu_oracle", adaptive_mu ? "probing" : "quality-function");
+    // No iterative refinement unless the residual asks for it (Ipopt's default is at least one
+    // step): each refinement is one more MUMPS solve, and MUMPS 5.5 computes its save/restore
+    // size (dmumps_compute_memory_save, Fortran string compares) on every call, over half of
+    // the instructions of a plan. callgrind over the 100 exact-lever test grasps: 3.93e9 ->
+    // 3.19e9 instructions in ipopt_max_psi, the same iterations. (The planar solves keep it.)
+    o.SetIntegerValue("min_refinement_steps", 0);
     set_start_options(start);
     const Ipopt::ApplicationReturnStatus status =
         optimize(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
@@ -466,6 +472,7 @@ class IpoptMaxPsi final : public ForceDistributor {
     app_->Options()->SetStringValue("mu_strategy", lp ? "adaptive" : "monotone");
     app_->Options()->SetStringValue("mu_oracle", lp ? "probing" : "quality-function");
     set_start_options(Start::kCold);  // the spatial path changes them on this application
+    app_->Options()->SetIntegerValue("min_refinement_steps", 1);  // Ipopt's default
     Solve result;
     result.status = optimize(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
     result.f = nlp->x().head<6>();
