@@ -141,8 +141,8 @@ void run_ipopt(benchmark::State& state, bool torsion,
 }
 
 // arg 0: torsion (1 soft, 0 none); arg 1: tie_break least_force (1) or central (0); arg 2:
-// warm_start barrier (1) or none (0). With soft torsion and no barrier start the default
-// `lever: exact` (one solve of the true problem) runs.
+// warm_start barrier (1) or none (0). With soft torsion and no barrier start the plugin solves
+// the true problem (the exact lever) in one Ipopt solve; with the barrier start, the rounds.
 void BM_IpoptMaxPsi(benchmark::State& state) {
   std::vector<std::pair<std::string, std::string>> overrides;
   if (state.range(1) != 0) overrides.emplace_back("tie_break", "least_force");
@@ -156,13 +156,6 @@ BENCHMARK(BM_IpoptMaxPsi)
     ->Args({1, 0, 1})
     ->Args({0, 0, 1})
     ->Unit(benchmark::kMillisecond);
-
-// `lever: rounds` with soft torsion: the torsion loop of convex Ipopt solves (before the exact
-// lever, the default), for the ratio in the same process.
-void BM_IpoptMaxPsiRounds(benchmark::State& state) {
-  run_ipopt(state, true, {{"lever", "rounds"}});
-}
-BENCHMARK(BM_IpoptMaxPsiRounds)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -13,11 +13,13 @@
 // The result is projected onto exact equilibrium and checked by fill_force_plan.
 //
 // Spatial problems (grasp.model: spatial):
-// - soft torsion, lever: exact (the default): one Ipopt solve of the true problem, the torsion
-//   limit with the lever as the function of n_i it is (SpatialTnlp::Lever::kExact). Its optimum
-//   is at least the torsion loop's (whose answers are feasible for it) and on some grasps well
-//   above it (docs/spatial.md). If that solve does not converge, the loop below decides;
-// - no torsion, lever: rounds, or warm_start: barrier: the same torsion-lever loop as
+// - soft torsion (without warm_start: barrier): one Ipopt solve of the true problem, the
+//   torsion limit with the lever as the function of n_i it is (SpatialTnlp::Lever::kExact). Its
+//   optimum is at least the torsion loop's (whose answers are feasible for it) and on some
+//   grasps well above it (docs/spatial.md). If that solve does not converge, the loop below
+//   decides. (No parameter selects the loop instead: a new parameter would show in the
+//   parameters every plan echoes, planar ones included, which stay byte-identical.);
+// - no torsion, or warm_start: barrier: the same torsion-lever loop as
 //   spatial_max_psi (solve_spatial_forces) with Ipopt as its convex inner solver
 //   (spatial_tnlp.hpp). Each torsion round after the first starts from the last round's
 //   primal-dual point; warm_start: barrier starts the other solves from the barrier's own answer
@@ -139,14 +141,6 @@ class IpoptMaxPsi final : public ForceDistributor {
        .max = 12,
        .doc = "Ipopt's print_level (0 = silent, 5 = Ipopt's usual iteration log, on stdout: "
               "it mixes with graspkit's own output, --json included)"},
-      {.name = "lever",
-       .type = ParamType::kString,
-       .default_yaml = "exact",
-       .choices = "exact|rounds",
-       .doc = "spatial problems with soft torsion: exact = one Ipopt solve with the torsion "
-              "lever as the function of n_i it is (a smooth non-convex problem, exact "
-              "derivatives); rounds = spatial_max_psi's torsion loop of convex solves with "
-              "fixed levers (several Ipopt solves). warm_start: barrier always uses the rounds"},
       {.name = "warm_start",
        .type = ParamType::kString,
        .default_yaml = "none",
@@ -154,8 +148,9 @@ class IpoptMaxPsi final : public ForceDistributor {
        .doc = "starting point: none = n_i = (n_min + f_max)/2, t_i = 0 projected onto "
               "equilibrium; pinv_polygon (planar) = the paper planner's forces (Eqs. 4-8) when "
               "they satisfy every constraint; barrier (spatial) = spatial_max_psi's barrier "
-              "answer to each convex solve, which Ipopt then verifies and polishes (2-3x "
-              "faster, but no longer an independent check of the barrier)"},
+              "answer to each convex solve of spatial_max_psi's torsion rounds, which Ipopt "
+              "then verifies and polishes (no longer an independent check of the barrier; "
+              "without it soft torsion is one Ipopt solve with the exact lever)"},
   };
 
   explicit IpoptMaxPsi(const Params& params)
@@ -165,7 +160,7 @@ class IpoptMaxPsi final : public ForceDistributor {
         max_iter_(static_cast<int>(params.get_int("max_iter"))),
         warm_start_pinv_(params.get_string("warm_start") == "pinv_polygon"),
         warm_start_barrier_(params.get_string("warm_start") == "barrier"),
-        exact_lever_(params.get_string("lever") == "exact" && !warm_start_barrier_),
+        exact_lever_(!warm_start_barrier_),
         app_(new Ipopt::IpoptApplication()) {
     // One application per instance: constructing it registers every option (expensive).
     Ipopt::OptionsList& o = *app_->Options();
@@ -281,7 +276,7 @@ class IpoptMaxPsi final : public ForceDistributor {
   // mu; constraint multipliers by Ipopt's least-squares estimate).
   enum class Start { kCold, kDuals, kPrimal };
 
-  // Soft torsion with lever: exact. One solve of the true problem (SpatialTnlp::Lever::kExact)
+  // Soft torsion, no barrier start. One solve of the true problem (SpatialTnlp::Lever::kExact)
   // replaces the torsion loop's rounds; tie_break least_force adds the loop's least-force solve
   // (Psi kept to 1e-9 of its scale) on the same exact-lever constraints, from the max-Psi answer.
   ForcePlan distribute_exact_lever(const GraspProblem& problem, const ContactSet& contacts) {

@@ -7,19 +7,20 @@
 //   convex and solved once, so their Psi agree to 1e-6 relative (the bound; each is
 //   within ~1e-9 of the optimum: the barrier's gap, Ipopt's tolerance and cone margin);
 // - with soft torsion the lever follows the force and the true problem is not convex.
-//   spatial_max_psi (and ipopt_max_psi with `lever: rounds`) runs the torsion rounds
-//   (mechanics/spatial_forces.hpp): convex solves whose lower bounds n_lo only rise, so the
-//   first round (levers at n_min, almost no torsion) fixes how hard each finger presses at
-//   least. The two solvers' rounds agree to 1e-5 (the worst of 200 was 6.9e-6; 50 here, for CI
-//   time: several force sets are optimal in a round and each solver returns its own).
-//   ipopt_max_psi's default `lever: exact` solves the true problem in one solve, so it is no
-//   longer held to the rounds' answer: it must not be below it (which is feasible for it), and
-//   on 28 of these 100 grasps it is above it by more than 1e-5, by up to 68 % (grasp 90: the
-//   rounds keep finger 1 at round 1's 4.30 N and finger 2 gets 0.47 N; with finger 3's torsion
-//   at its true lever finger 1 needs only 3.03 N and finger 2 gets 1.58 N). Its value is checked
-//   independently instead: the barrier's optimum of the convex restriction at Ipopt's depths
-//   (n_i >= Ipopt's n_i (1 - 1e-6), the lever fixed there, which is feasible for the true
-//   problem) equals Ipopt's Psi to 1e-6: the barrier finds that Psi and nothing above it;
+//   spatial_max_psi runs the torsion rounds (mechanics/spatial_forces.hpp): convex solves whose
+//   lower bounds n_lo only rise, so the first round (levers at n_min, little torsion) fixes how
+//   hard each finger presses at least. ipopt_max_psi with `warm_start: barrier` runs the same
+//   rounds, and the two agree to 1e-5 (the worst of 200 was 6.9e-6 when Ipopt ran the rounds
+//   from its own start; several force sets are optimal in a round and each solver returns its
+//   own). By default ipopt_max_psi solves the true problem in one solve, the lever following
+//   the force, so it is no longer held to the rounds' answer: it must not be below it (which is
+//   feasible for it), and on 28 of these 100 grasps it is above it by more than 1e-5, by up to
+//   68 % (grasp 90: the rounds keep finger 1 at round 1's 4.30 N and finger 2 gets 0.47 N; with
+//   finger 3's torsion at its true lever finger 1 needs only 3.03 N and finger 2 gets 1.58 N).
+//   Its value is checked independently instead: the barrier's optimum of the convex restriction
+//   at Ipopt's depths (n_i >= Ipopt's n_i (1 - 1e-6), the lever fixed there, every point of which
+//   is feasible for the true problem) equals Ipopt's Psi to 1e-6: the barrier reaches that Psi
+//   and finds nothing above it among force sets pressing at least as hard;
 // - every plan holds equilibrium with gravity (residual <= 1e-9), every cone at its own depth and
 //   the force bounds (1e-9 N);
 // - min_force's Psi is not above either max-Psi planner's, and its total normal force is not
@@ -103,8 +104,9 @@ double restricted_barrier_psi(const GraspProblem& problem, const ContactSet& con
   return r.psi_m_rad;
 }
 
-// exact_lever: ipopt uses `lever: exact` on soft torsion, so it is held to be no lower than the
-// barrier's rounds and to the restriction check instead of the agreement (see the top).
+// exact_lever: ipopt solves soft torsion with the exact lever (no barrier start), so it is held
+// to be no lower than the barrier's rounds and to the restriction check instead of the agreement
+// (see the top).
 void planners_agree(TorsionModel torsion, double psi_rel, int count,
                     const std::vector<std::pair<std::string, std::string>>& ipopt_params = {},
                     bool exact_lever = false) {
@@ -160,17 +162,13 @@ TEST(SpatialPlanners, WithoutTorsionIpoptAndTheBarrierAgreeTo1e6) {
   planners_agree(TorsionModel::kNone, 1e-6, 200);
 }
 
-TEST(SpatialPlanners, WithSoftTorsionTheRoundsAgreeTo1e5AndMinForcePressesLeast) {
-  planners_agree(TorsionModel::kSoft, 1e-5, 50, {{"lever", "rounds"}});
-}
-
-TEST(SpatialPlanners, WithSoftTorsionTheExactLeverIsNoLowerAndItsPsiIsTheBarriers) {
+TEST(SpatialPlanners, WithSoftTorsionTheExactLeverIsNoLowerItsPsiIsTheBarriersAndMinForceLeast) {
   planners_agree(TorsionModel::kSoft, 1e-6, 100, {}, true);
 }
 
-// warm_start: barrier (Ipopt starts each convex solve at the barrier's answer; always the
-// rounds): the same bounds as the independent cold start, on fewer grasps (it is no independent
-// check of the barrier).
+// warm_start: barrier (the torsion rounds, Ipopt starting each convex solve at the barrier's
+// answer): the same bounds as the independent cold start without torsion, the rounds' 1e-5 with
+// it, on fewer grasps (it is no independent check of the barrier).
 TEST(SpatialPlanners, IpoptFromTheBarrierAnswerKeepsTheBounds) {
   planners_agree(TorsionModel::kNone, 1e-6, 50, {{"warm_start", "barrier"}});
   planners_agree(TorsionModel::kSoft, 1e-5, 50, {{"warm_start", "barrier"}});
