@@ -397,8 +397,9 @@ class IpoptMaxPsi final : public ForceDistributor {
 
   // adaptive_mu: Ipopt's adaptive barrier update with Mehrotra's probing oracle instead of the
   // monotone one (bench_spatial_forces' 64 prisms, exact lever: 19.8 -> 15.4 iterations a plan,
-  // 9.0 -> 8.6 ms, and the one plan of 100 test grasps that hit max_iter with monotone mu
-  // converges in 60; on the convex solves without torsion it was slower, 5.1 -> 6.2 ms).
+  // 9.0 -> 8.6 ms in one run each, and the one of the 100 test grasps that hit max_iter with
+  // monotone mu converges in 60; on the convex solves without torsion it was slower,
+  // 5.1 -> 6.2 ms).
   Ipopt::ApplicationReturnStatus optimize_spatial(const Ipopt::SmartPtr<SpatialTnlp>& nlp,
                                                   Start start, bool adaptive_mu = false) {
     Ipopt::OptionsList& o = *app_->Options();
@@ -409,8 +410,10 @@ class IpoptMaxPsi final : public ForceDistributor {
     // No iterative refinement unless the residual asks for it (Ipopt's default is at least one
     // step): each refinement is one more MUMPS solve, and MUMPS 5.5 computes its save/restore
     // size (dmumps_compute_memory_save, Fortran string compares) on every call, over half of
-    // the instructions of a plan. callgrind over the 100 exact-lever test grasps: 3.93e9 ->
-    // 3.19e9 instructions in ipopt_max_psi, the same iterations. (The planar solves keep it.)
+    // the instructions of a plan. callgrind over spatial_planners_test's grasps: 3.93e9 ->
+    // 3.19e9 instructions in ipopt_max_psi on the 100 with torsion, 4.55e9 -> 3.51e9 on the 200
+    // without, the same iterations. (The planar solves keep Ipopt's default: their outputs
+    // stay byte-identical.)
     o.SetIntegerValue("min_refinement_steps", 0);
     set_start_options(start);
     const Ipopt::ApplicationReturnStatus status =
