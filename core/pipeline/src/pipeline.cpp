@@ -1,8 +1,11 @@
 #include "graspkit/pipeline/pipeline.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <optional>
@@ -22,6 +25,16 @@
 
 namespace graspkit {
 namespace {
+
+// The selector's reachability checks skip a pose (without FCL) when a distal link leaves its
+// fingertip into its contact's surface steeper than this (u . m < -0.5: 30 deg below the tangent
+// plane; SpatialPalmOptions::outward_min_cos). Overridable per run for measurements with
+// GRASPKIT_OUTWARD_MIN_COS.
+double selector_outward_min_cos() {
+  if (const char* v = std::getenv("GK_OUTWARD_MIN_COS")) return std::atof(v);
+  return -0.5;
+}
+const double kSelectorOutwardMinCos = selector_outward_min_cos();
 
 struct StageSpec {
   const char* name;
@@ -237,6 +250,21 @@ class StageClock {
   std::string stage_;
   std::chrono::steady_clock::time_point start_;
 };
+
+// One entry per stage: a stage run again (the next candidate) adds its time to the first entry.
+void merge_timings(std::vector<StageTiming>& timing) {
+  std::vector<StageTiming> merged;
+  for (const StageTiming& t : timing) {
+    auto it = std::find_if(merged.begin(), merged.end(),
+                           [&](const StageTiming& m) { return m.stage == t.stage; });
+    if (it == merged.end()) {
+      merged.push_back(t);
+    } else {
+      it->seconds += t.seconds;
+    }
+  }
+  timing = std::move(merged);
+}
 
 // The ranking stages of a selector (contact_ranking.hpp), built like any stage; `fixed` takes its
 // contacts verbatim and ranks nothing, so it gets them only when `rank:` is written.
@@ -469,6 +497,7 @@ PlanResult Pipeline::plan() const {
       reach->spatial_palm = spatial_palm_;
       reach->spatial_palm.stop_at_first = true;  // is the tuple reachable; the pose comes later
       reach->spatial_palm.max_collision_checks = 8;
+      reach->spatial_palm.outward_min_cos = kSelectorOutwardMinCos;
       reach->budget = palm_budget;
     }
     const SelectionContext context = make_selection_context(problem_, ranking_, reach);
@@ -490,34 +519,65 @@ PlanResult Pipeline::plan() const {
     result.selection.reason = result.reason = plugin_violation(stage("contacts"), bad);
     return result;
   }
-  {
-    StageClock clock(result.timing, "forces");
-    result.forces =
-        guarded(stage("forces"), [&] { return forces_->distribute(problem_, result.contacts); });
+  // With the spatial palm search, a candidate the selector found reachable (with the ranking
+  // distributor's forces) can still fail the final search with the plan's forces (other fingertip
+  // depths, so other link positions); the next candidate is then tried, in the selector's order.
+  std::string first_failure;
+  for (std::size_t cand = 0;; ++cand) {
+    if (cand > 0) {
+      result.contacts = result.selection.candidates[cand];
+      result.palm_search.reset();
+    }
+    {
+      StageClock clock(result.timing, "forces");
+      result.forces =
+          guarded(stage("forces"), [&] { return forces_->distribute(problem_, result.contacts); });
+    }
+    if (result.forces.status != StageStatus::kOk) {
+      result.reason = "forces: " + result.forces.reason;
+      return result;
+    }
+    if (const std::string bad = check_force_plan(problem_, result.contacts, result.forces);
+        !bad.empty()) {
+      result.forces.status = StageStatus::kFailed;
+      result.forces.reason = result.reason = plugin_violation(stage("forces"), bad);
+      return result;
+    }
+    {
+      StageClock clock(result.timing, "targets");
+      result.fingertip_targets_O = fingertip_targets(problem_.fingertip, result.contacts,
+                                                     result.forces.normal_n, &result.deformation_m);
+    }
+    if (!spatial_palm) break;
+    // Before the index: the search may put the contacts in finger order.
+    bool placed = false;
+    {
+      StageClock clock(result.timing, "ik");
+      const SpatialPalmStages palm{hand_,           ik_.get(),        stage("ik"),  forces_.get(),
+                                   stage("forces"), collision_.get(), spatial_palm_};
+      // The final search has a budget of its own, so a long selection leaves it time.
+      PalmSearchBudget final_budget(palm_time_limit_s_);
+      placed = place_spatial_palm(problem_, palm, &final_budget, result);
+    }
+    if (placed) {
+      if (cand > 0) {
+        std::string& why = result.palm_search->reason;
+        why += fmt::format("{}candidate {} of {} (the better ones failed the final search: {})",
+                           why.empty() ? "" : "; ", cand + 1, result.selection.candidates.size(),
+                           first_failure);
+      }
+      break;
+    }
+    if (cand == 0) first_failure = result.reason;
+    if (cand + 1 >= result.selection.candidates.size()) {
+      if (cand > 0) {
+        result.reason = fmt::format("{} (and the {} further candidates)", first_failure, cand);
+      }
+      merge_timings(result.timing);
+      return result;
+    }
   }
-  if (result.forces.status != StageStatus::kOk) {
-    result.reason = "forces: " + result.forces.reason;
-    return result;
-  }
-  if (const std::string bad = check_force_plan(problem_, result.contacts, result.forces);
-      !bad.empty()) {
-    result.forces.status = StageStatus::kFailed;
-    result.forces.reason = result.reason = plugin_violation(stage("forces"), bad);
-    return result;
-  }
-  {
-    StageClock clock(result.timing, "targets");
-    result.fingertip_targets_O = fingertip_targets(problem_.fingertip, result.contacts,
-                                                   result.forces.normal_n, &result.deformation_m);
-  }
-  if (spatial_palm) {  // before the index: the search may put the contacts in finger order
-    StageClock clock(result.timing, "ik");
-    const SpatialPalmStages palm{hand_,           ik_.get(),        stage("ik"),  forces_.get(),
-                                 stage("forces"), collision_.get(), spatial_palm_};
-    // The final search has a budget of its own, so a long selection leaves it time.
-    PalmSearchBudget final_budget(palm_time_limit_s_);
-    if (!place_spatial_palm(problem_, palm, &final_budget, result)) return result;
-  }
+  merge_timings(result.timing);
   if (index_) {
     StageClock clock(result.timing, "index");
     result.index = guarded(

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <numeric>
 
+#include "graspkit/kinematics/forward.hpp"
 #include "graspkit/pipeline/palm_placement.hpp"
 #include "graspkit/pipeline/palm_spatial.hpp"
 
@@ -27,7 +28,8 @@ class SpatialPalmSearch {
   SpatialPalmSearch(const std::shared_ptr<const HandModel>& hand, IkSolver& ik,
                     const HandCollisionChecker& collision, const std::vector<Eigen::Vector3d>& t,
                     const std::vector<double>& dr, const SpatialPalmOptions& options,
-                    PalmSearchBudget* budget, PalmSearchResult& result)
+                    PalmSearchBudget* budget, PalmSearchResult& result,
+                    const std::vector<Eigen::Vector3d>& normals)
       : hand_(hand),
         ik_(ik),
         collision_(collision),
@@ -36,6 +38,8 @@ class SpatialPalmSearch {
         options_(options),
         budget_(budget),
         result_(result),
+        normals_(normals),
+        outward_test_(options.outward_min_cos > -1.0 && normals.size() == t.size()),
         reach_(finger_reach_spheres(*hand, options.reach_slack_m)),
         permutations_(options.all_assignments ? finger_permutations(t.size())
                                               : finger_permutations(0)) {
@@ -120,6 +124,18 @@ class SpatialPalmSearch {
         ++result_.joint_margin;
         continue;
       }
+      if (outward_test_) {
+        bool outward = true;
+        for (std::size_t f = 0; f < reach_.size() && outward; ++f) {
+          const auto j = static_cast<std::size_t>(perm[f]);
+          const Eigen::Vector3d u_O = X_OH.linear() * finger_ik(f, j).u_H;
+          outward = u_O.dot(-normals_[j]) >= options_.outward_min_cos;
+        }
+        if (!outward) {
+          ++result_.distal_inward;
+          continue;
+        }
+      }
       ++result_.reachable_poses;
       out.push_back({X_OH, k, margin, std::move(solved)});
     }
@@ -192,6 +208,7 @@ class SpatialPalmSearch {
     bool ok = false;
     std::vector<double> q_rad;
     double residual_m = 0.0;
+    Eigen::Vector3d u_H = Eigen::Vector3d::Zero();  // tip centre -> distal joint, unit (outward)
   };
   const FingerIk& finger_ik(std::size_t finger, std::size_t target) {
     FingerIk& m = finger_ik_[finger * targets_.size() + target];
@@ -203,6 +220,14 @@ class SpatialPalmSearch {
     m.state = m.ok ? 1 : -1;
     m.q_rad = std::move(r.q_rad);
     m.residual_m = r.residual_m.empty() ? 0.0 : r.residual_m.front();
+    if (m.ok && outward_test_) {
+      // The distal link's direction from the fingertip centre: the last joint's frame maps the
+      // tip's offset p_LF, so u = -R p_LF / |p_LF|.
+      const FingerModel& model = hand_->fingers[finger];
+      const kinematics::FingerPose pose = kinematics::forward_kinematics(model, m.q_rad);
+      const Eigen::Vector3d tip = pose.X_HJ.back().linear() * model.p_LF;
+      m.u_H = tip.norm() > 0.0 ? Eigen::Vector3d(-tip / tip.norm()) : Eigen::Vector3d::Zero();
+    }
     return m;
   }
 
@@ -214,6 +239,8 @@ class SpatialPalmSearch {
   const SpatialPalmOptions& options_;
   PalmSearchBudget* budget_;
   PalmSearchResult& result_;
+  const std::vector<Eigen::Vector3d>& normals_;
+  bool outward_test_;
   std::vector<FingerReach> reach_;
   std::vector<std::vector<int>> permutations_;
   Eigen::Vector3d centroid_;
@@ -228,10 +255,13 @@ class SpatialPalmSearch {
 
 std::string spatial_drop_summary(const PalmSearchResult& r, double margin_min_rad) {
   return fmt::format(
-      "{} out of reach, {} IK failed, {} joint margin < {:.3g} rad, {} collide with the object, "
+      "{} out of reach, {} IK failed, {} joint margin < {:.3g} rad, {}{} collide with the object, "
       "{} collide with the support plane, {} passed but not chosen",
-      r.out_of_reach, r.ik_failed, r.joint_margin, margin_min_rad, r.collision_object,
-      r.collision_support, r.not_chosen);
+      r.out_of_reach, r.ik_failed, r.joint_margin, margin_min_rad,
+      r.distal_inward > 0
+          ? fmt::format("{} distal link into its contact's surface, ", r.distal_inward)
+          : "",
+      r.collision_object, r.collision_support, r.not_chosen);
 }
 
 }  // namespace
@@ -303,7 +333,8 @@ PalmSearchResult search_spatial_palm_pose(const std::shared_ptr<const HandModel>
                                           const std::vector<Eigen::Vector3d>& targets_O,
                                           const std::vector<double>& tip_deformation_m,
                                           const SpatialPalmOptions& options,
-                                          PalmSearchBudget* budget) {
+                                          PalmSearchBudget* budget,
+                                          const std::vector<Eigen::Vector3d>& contact_normals_O) {
   PalmSearchResult result;
   result.spatial = true;
   if (targets_O.empty() || targets_O.size() != hand->fingers.size()) {
@@ -313,7 +344,7 @@ PalmSearchResult search_spatial_palm_pose(const std::shared_ptr<const HandModel>
   }
   if (budget) budget->note(0);
   SpatialPalmSearch search(hand, ik, collision, targets_O, tip_deformation_m, options, budget,
-                           result);
+                           result, contact_normals_O);
   const std::vector<Eigen::Vector3d> directions = fibonacci_directions(options.directions);
   const int rolls = std::max(1, options.rolls);
   const int standoffs = std::max(

@@ -109,6 +109,8 @@ SurfaceSelectionSettings surface_selection_settings(const Params& params) {
   s.top_k = static_cast<std::size_t>(params.get_int("top_k"));
   s.min_separation_m = params.get_double("min_separation");
   s.time_limit_s = params.get_double("time_limit");
+  s.reach_batches = static_cast<std::size_t>(params.get_int("reach_batches"));
+  s.reach_patience = static_cast<std::size_t>(params.get_int("reach_patience"));
   s.hand_span_m = params.get_double("hand_span");
   s.hand_reach_m = params.get_double("hand_reach");
   return s;
@@ -278,15 +280,20 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
     t.priority = t.cone_margin_rad / alpha;
     if (weight > 0.0) t.priority = std::min(t.priority, (t.lift_bound_n - weight) / t.lift_bound_n);
   }
-  // Only the first max_scored are ever examined: a partial sort is enough.
-  const auto examined =
-      static_cast<std::ptrdiff_t>(std::min(survivors.size(), settings.max_scored));
-  std::partial_sort(survivors.begin(), survivors.begin() + examined, survivors.end(),
-                    [](const Tuple& x, const Tuple& y) {
-                      if (x.priority != y.priority) return x.priority > y.priority;
-                      return x.index < y.index;
-                    });
-
+  // Only the batches examined are ever sorted: a partial sort of the next batch is enough.
+  const auto by_priority = [](const Tuple& x, const Tuple& y) {
+    if (x.priority != y.priority) return x.priority > y.priority;
+    return x.index < y.index;
+  };
+  std::size_t sorted_end = 0;  // survivors[0, sorted_end) are in priority order
+  const auto sort_batch = [&](std::size_t upto) {
+    upto = std::min(upto, survivors.size());
+    if (upto <= sorted_end) return;
+    std::partial_sort(survivors.begin() + static_cast<std::ptrdiff_t>(sorted_end),
+                      survivors.begin() + static_cast<std::ptrdiff_t>(upto), survivors.end(),
+                      by_priority);
+    sorted_end = upto;
+  };
   // Step 3: the 6-D closure test and the host's score, best first, within the budgets.
   mechanics::SpatialEpsilonParams eps;
   eps.friction_coefficient = mu;
@@ -320,76 +327,148 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
   ContactSet scratch;
   std::size_t next = 0;
   bool out_of_time = false;
+  // Scores survivors[next, upto) (in priority order) onto `scored`.
   // The budget counts every tuple examined here, whether it fails the epsilon test, the score or
   // neither: a failed force solve (phase I proving infeasibility) costs as much as a good one.
-  for (; next < survivors.size() && next < settings.max_scored; ++next) {
-    if (settings.time_limit_s > 0.0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
-            settings.time_limit_s) {
-      out_of_time = true;
-      break;
-    }
-    const Tuple& t = survivors[next];
-    fill(scratch, t);
-    std::array<Eigen::Vector3d, kMaxFingers> p, n;
-    for (int f = 0; f < k; ++f) {
-      p[f] = scratch.contacts[f].p_OC;
-      n[f] = scratch.contacts[f].n_hat_O;
-    }
-    const mechanics::SpatialEpsilonResult e =
-        mechanics::epsilon_l1_spatial(std::span(p.data(), k), std::span(n.data(), k), levers, eps);
-    if (!e.ok || !(e.epsilon > 0.0)) {
-      ++sel.dropped[e.ok ? "not force closure (6-D epsilon 0)"
-                         : "closure test failed: " + reason_key(e.reason)];
-      continue;
-    }
-    closed.push_back(next);
-    double s = e.epsilon;
-    if (context.score) {
-      why.clear();
-      s = context.score(scratch, &why);
-      if (!std::isfinite(s)) {
-        ++sel.dropped["score: " + reason_key(why)];
+  const auto score_batch = [&](std::size_t upto) {
+    sort_batch(upto);
+    for (; next < survivors.size() && next < upto; ++next) {
+      if (settings.time_limit_s > 0.0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+              settings.time_limit_s) {
+        out_of_time = true;
+        break;
+      }
+      const Tuple& t = survivors[next];
+      fill(scratch, t);
+      std::array<Eigen::Vector3d, kMaxFingers> p, n;
+      for (int f = 0; f < k; ++f) {
+        p[f] = scratch.contacts[f].p_OC;
+        n[f] = scratch.contacts[f].n_hat_O;
+      }
+      const mechanics::SpatialEpsilonResult e = mechanics::epsilon_l1_spatial(
+          std::span(p.data(), k), std::span(n.data(), k), levers, eps);
+      if (!e.ok || !(e.epsilon > 0.0)) {
+        ++sel.dropped[e.ok ? "not force closure (6-D epsilon 0)"
+                           : "closure test failed: " + reason_key(e.reason)];
         continue;
       }
+      closed.push_back(next);
+      double s = e.epsilon;
+      if (context.score) {
+        why.clear();
+        s = context.score(scratch, &why);
+        if (!std::isfinite(s)) {
+          ++sel.dropped["score: " + reason_key(why)];
+          continue;
+        }
+      }
+      scored.push_back({s, next, e.epsilon});
     }
-    scored.push_back({s, next, e.epsilon});
+  };
+  score_batch(settings.max_scored);
+
+  // Step 4: near duplicates, reachability, top K. Without a reachability check the candidates
+  // are the best scores in order. With one, the checks (a palm search each, ~10-30 ms on a scan)
+  // go in score order, but a tuple whose samples were in tuples found unreachable waits behind
+  // those whose samples were not: the scans' unreachable tuples share samples (on the cracker
+  // box the top 200 share a few contacts near its top and bottom edges, none of which any
+  // reachable tuple uses), so a count of failed checks per sample steers the checks to other
+  // contacts without a hand model in the selector. While none is reachable, the next max_scored
+  // tuples are scored and checked (reach_batches).
+  std::vector<std::size_t> failed(static_cast<std::size_t>(m), 0);  // per sample
+  const auto penalty = [&](const Tuple& t) {
+    std::size_t sum = 0;
+    for (int f = 0; f < k; ++f) sum += failed[static_cast<std::size_t>(t.index[f])];
+    return sum;
+  };
+  std::vector<ScoredTuple> kept;     // in the order found
+  std::vector<ScoredTuple> pending;  // scored, not yet decided, best score first
+  std::size_t taken = 0;             // scored[0, taken) moved to pending
+  std::size_t failed_in_a_row = 0, batches = 0, unreachable = 0;
+  bool patience_ended = false;
+  const auto add_pending = [&] {
+    std::vector<ScoredTuple> fresh(scored.begin() + static_cast<std::ptrdiff_t>(taken),
+                                   scored.end());
+    taken = scored.size();
+    std::stable_sort(fresh.begin(), fresh.end(),
+                     [](const ScoredTuple& x, const ScoredTuple& y) { return x.score > y.score; });
+    // A later batch after what is pending: its tuples were less promising before the scores.
+    pending.insert(pending.end(), fresh.begin(), fresh.end());
+  };
+  add_pending();
+  while (true) {
+    while (!pending.empty() && kept.size() < settings.top_k && !patience_ended) {
+      std::size_t pick = 0;
+      if (context.reachable) {
+        std::size_t least = penalty(survivors[pending[0].tuple]);
+        for (std::size_t i = 1; i < pending.size() && least > 0; ++i) {
+          const std::size_t p = penalty(survivors[pending[i].tuple]);
+          if (p < least) {
+            least = p;
+            pick = i;
+          }
+        }
+      }
+      const ScoredTuple cand = pending[pick];
+      pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(pick));
+      const Tuple& t = survivors[cand.tuple];
+      ContactSet set;
+      fill(set, t);
+      if (settings.min_separation_m > 0.0 &&
+          std::any_of(kept.begin(), kept.end(), [&](const ScoredTuple& other) {
+            if (other.score < cand.score) return false;  // only a better one makes it a duplicate
+            const Tuple& o = survivors[other.tuple];
+            for (int f = 0; f < k; ++f) {
+              if ((c[o.index[f]].p_OC - set.contacts[f].p_OC).norm() > settings.min_separation_m)
+                return false;
+            }
+            return true;
+          })) {
+        ++sel.dropped["near duplicate of a better candidate"];
+        continue;
+      }
+      std::string ik_why;
+      if (context.reachable && !context.reachable(set, &ik_why)) {
+        ++sel.dropped["unreachable: " + reason_key(ik_why)];
+        for (int f = 0; f < k; ++f) ++failed[static_cast<std::size_t>(t.index[f])];
+        ++failed_in_a_row;
+        ++unreachable;
+        if (!kept.empty() && settings.reach_patience > 0 &&
+            failed_in_a_row >= settings.reach_patience)
+          patience_ended = true;
+        continue;
+      }
+      failed_in_a_row = 0;
+      kept.push_back(cand);
+    }
+    // Only reachability widens the search: a selection whose scored tuples all failed the score
+    // (the drill: too heavy) reports that as before.
+    if (!kept.empty() || unreachable == 0 || batches >= settings.reach_batches || out_of_time ||
+        next >= survivors.size())
+      break;
+    ++batches;
+    score_batch(next + settings.max_scored);
+    add_pending();
+  }
+  if (!pending.empty()) {
+    sel.dropped[patience_ended ? "not checked (reach_patience)" : "below the top K"] +=
+        pending.size();
   }
   if (next < survivors.size()) {
     sel.dropped[out_of_time ? "not examined (time_limit)" : "not examined (max_scored)"] +=
         survivors.size() - next;
   }
-  std::stable_sort(scored.begin(), scored.end(),
+  if (batches > 0) sel.dropped["scored in further batches (reach_batches)"] = batches;
+  std::stable_sort(kept.begin(), kept.end(),
                    [](const ScoredTuple& x, const ScoredTuple& y) { return x.score > y.score; });
-
-  // Step 4: near duplicates, reachability, top K.
-  for (std::size_t r = 0; r < scored.size(); ++r) {
-    if (sel.candidates.size() >= settings.top_k) {
-      sel.dropped["below the top K"] += scored.size() - r;
-      break;
-    }
-    const Tuple& t = survivors[scored[r].tuple];
+  for (const ScoredTuple& r : kept) {
+    const Tuple& t = survivors[r.tuple];
     ContactSet set;
     fill(set, t);
-    if (settings.min_separation_m > 0.0 &&
-        std::any_of(sel.candidates.begin(), sel.candidates.end(), [&](const ContactSet& better) {
-          for (int f = 0; f < k; ++f) {
-            if ((better.contacts[f].p_OC - set.contacts[f].p_OC).norm() > settings.min_separation_m)
-              return false;
-          }
-          return true;
-        })) {
-      ++sel.dropped["near duplicate of a better candidate"];
-      continue;
-    }
-    std::string ik_why;
-    if (context.reachable && !context.reachable(set, &ik_why)) {
-      ++sel.dropped["unreachable: " + reason_key(ik_why)];
-      continue;
-    }
-    set.score = scored[r].score;
-    set.scores["score"] = scored[r].score;
-    set.scores["epsilon_l1_closure_test"] = scored[r].epsilon;
+    set.score = r.score;
+    set.scores["score"] = r.score;
+    set.scores["epsilon_l1_closure_test"] = r.epsilon;
     set.scores["cone_margin_rad"] = t.cone_margin_rad;
     set.scores["lift_bound_n"] = t.lift_bound_n;
     for (int f = 0; f < k; ++f) {

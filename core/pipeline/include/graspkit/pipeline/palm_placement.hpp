@@ -56,6 +56,9 @@ struct PalmSearchResult {
   std::size_t out_of_reach = 0, ik_failed = 0, joint_margin = 0, collision_object = 0,
               collision_support = 0;
   std::size_t not_chosen = 0;  // passed what was checked, but a pose with more margin won
+  // With SpatialPalmOptions::outward_min_cos (the selector's checks; 0 in the final search): a
+  // distal link leaving its fingertip into its contact's surface, counted before FCL.
+  std::size_t distal_inward = 0;
   Eigen::Vector3d approach_O = Eigen::Vector3d::Zero();  // H's z axis in O
   double roll_rad = 0.0;
   double standoff_m = 0.0;

@@ -50,6 +50,16 @@ struct SpatialPalmOptions {
   // costs ~50 us a pose on a 16k-triangle scan (first_hit), and a tuple whose best-margin poses
   // all collide is rarely saved by its worst ones.
   std::size_t max_collision_checks = 64;
+  // With the contacts' normals given (search_spatial_palm_pose's contact_normals_O): a pose is
+  // collision-checked only when every finger's distal link leaves its fingertip on the outer
+  // side of its contact's tangent plane, u . m >= outward_min_cos (u from the fingertip centre
+  // to the distal joint, m the outward normal, -n_hat); the others count as `distal_inward`
+  // without FCL. The axis of a link with u . m < -0.5 crosses the tangent plane within ~15 mm of
+  // the contact, inside the solid wherever the surface is flat that far: on the scans nearly
+  // every such pose collides (the mustard bottle's checked poses, docs/spatial.md). Not exact
+  // (a surface curving away can leave such a link free), so the selector's reachability checks
+  // use it and the final search does not (-2: off).
+  double outward_min_cos = -2.0;
 };
 
 // The palm-search budget shared by every search of one plan (the candidates the selector checks
@@ -87,12 +97,13 @@ class PalmSearchBudget {
 // All permutations of 0..k-1 in lexicographic order (the identity first).
 [[nodiscard]] std::vector<std::vector<int>> finger_permutations(std::size_t k);
 
-// targets_O, tip_deformation_m: per contact. PalmSearchResult gains the spatial fields
+// targets_O, tip_deformation_m, contact_normals_O (into the object; optional, for
+// outward_min_cos): per contact. PalmSearchResult gains the spatial fields
 // (finger_contact, dropped counts, approach, roll, stand-off). The budget may be null.
 [[nodiscard]] PalmSearchResult search_spatial_palm_pose(
     const std::shared_ptr<const HandModel>& hand, IkSolver& ik,
     const HandCollisionChecker& collision, const std::vector<Eigen::Vector3d>& targets_O,
     const std::vector<double>& tip_deformation_m, const SpatialPalmOptions& options = {},
-    PalmSearchBudget* budget = nullptr);
+    PalmSearchBudget* budget = nullptr, const std::vector<Eigen::Vector3d>& contact_normals_O = {});
 
 }  // namespace graspkit

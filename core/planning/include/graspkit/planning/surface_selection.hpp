@@ -16,6 +16,11 @@
 //     Between 2 and 3, the span test: the tuple's fingertip centres must fit the hand (every
 //     pairwise distance within hand_span, their smallest enclosing ball within hand_reach);
 //  4. best score first, near duplicates dropped, reachability (when the host gives it), top_k.
+//     The reachability checks go in score order, except that a tuple sharing samples with tuples
+//     already found unreachable waits behind those that do not (a per-sample count of failed
+//     checks, the least sum first); while none is reachable, further batches of max_scored
+//     tuples are scored and checked (reach_batches). The kept candidates are reported best
+//     score first.
 // Each test counts what it drops (ContactSelection::dropped). Deterministic for a seed unless
 // time_limit stops the scoring early.
 #include <array>
@@ -114,6 +119,21 @@ inline constexpr auto kSurfaceSelectionParams = std::to_array<ParamDecl>({
             "fingertip centre, max_i |b_i - c| + R_i; a tuple whose targets' smallest enclosing "
             "ball is larger is dropped. -1: the host's hand (0.176 m for the reference hand); 0: "
             "off"},
+    {.name = "reach_batches",
+     .type = ParamType::kInt,
+     .default_yaml = "8",
+     .min = 0,
+     .max = 1000,
+     .doc = "with the host's reachability check: while no checked tuple is reachable, score up "
+            "to this many further batches of max_scored tuples (the next most promising) and "
+            "check those (0: only the first max_scored)"},
+    {.name = "reach_patience",
+     .type = ParamType::kInt,
+     .default_yaml = "16",
+     .min = 0,
+     .max = 1000000,
+     .doc = "with the host's reachability check: once one candidate is reachable, stop looking "
+            "for the rest of top_k after this many checks in a row fail (0: no limit)"},
     {.name = "time_limit",
      .type = ParamType::kDouble,
      .default_yaml = "0",
@@ -134,6 +154,10 @@ struct SurfaceSelectionSettings {
   std::size_t top_k = 10;
   double min_separation_m = 0.005;
   double time_limit_s = 0.0;
+  // Reachability (with the host's check): further scored batches while nothing is reachable, and
+  // the failed checks in a row after the first reachable one that end the search (0: no limit).
+  std::size_t reach_batches = 8;
+  std::size_t reach_patience = 16;
   // The span test (<= 0: off); the pipeline fills both from the hand (hand_span_bounds).
   double hand_span_m = -1.0;
   double hand_reach_m = -1.0;
