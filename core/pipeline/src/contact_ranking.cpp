@@ -3,8 +3,6 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <mutex>
 #include <vector>
@@ -175,6 +173,7 @@ SelectionContext make_selection_context(const GraspProblem& problem,
       if (reach->palm_auto && reach->collision) {
         const PalmSearchResult found = guarded(reach->ik_stage, [&] {
           if (problem.model == GraspModel::kSpatial) {  // any side, any finger assignment
+            // The normals for the selector's distal-link test (outward_min_cos).
             std::vector<Eigen::Vector3d> normals;
             for (const Contact& c : set.contacts) normals.push_back(c.n_hat_O);
             return search_spatial_palm_pose(reach->hand, *reach->ik, *reach->collision, targets, dr,
@@ -184,23 +183,6 @@ SelectionContext make_selection_context(const GraspProblem& problem,
                                   reach->palm_search);
         });
         if (!found.found) say(why_not, "palm: " + found.reason);
-        if (std::getenv("GK_REACH_DEBUG")) {
-          std::fprintf(stderr, "REACH %d", found.found ? 1 : 0);
-          for (const Contact& c : set.contacts)
-            std::fprintf(stderr, " %.4f %.4f %.4f %.3f %.3f %.3f", c.p_OC.x(), c.p_OC.y(),
-                         c.p_OC.z(), c.n_hat_O.x(), c.n_hat_O.y(), c.n_hat_O.z());
-          std::fprintf(stderr,
-                       " | poses %zu oor %zu ik %zu jm %zu di %zu co %zu cs %zu nc %zu cc %zu\n",
-                       found.poses, found.out_of_reach, found.ik_failed, found.joint_margin,
-                       found.distal_inward, found.collision_object, found.collision_support,
-                       found.not_chosen, found.collision_checked);
-          if (found.found) {
-            const Eigen::Vector3d a = found.X_OH.linear().col(2);
-            std::fprintf(stderr, "FOUND a %.3f %.3f %.3f m.a", a.x(), a.y(), a.z());
-            for (const Contact& c : set.contacts) std::fprintf(stderr, " %.3f", -c.n_hat_O.dot(a));
-            std::fprintf(stderr, "\n");
-          }
-        }
         return found.found;
       }
       IkRequest request;

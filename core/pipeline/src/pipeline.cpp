@@ -26,15 +26,14 @@
 namespace graspkit {
 namespace {
 
-// The selector's reachability checks skip a pose (without FCL) when a distal link leaves its
-// fingertip into its contact's surface steeper than this (u . m < -0.5: 30 deg below the tangent
-// plane; SpatialPalmOptions::outward_min_cos). Overridable per run for measurements with
-// GRASPKIT_OUTWARD_MIN_COS.
-double selector_outward_min_cos() {
-  if (const char* v = std::getenv("GK_OUTWARD_MIN_COS")) return std::atof(v);
-  return -0.5;
-}
-const double kSelectorOutwardMinCos = selector_outward_min_cos();
+// The selector's reachability checks (whether, not where): a pose is skipped without FCL when a
+// distal link leaves its fingertip into its contact's surface steeper than 30 deg below the
+// tangent plane (SpatialPalmOptions::outward_min_cos), and the stand-offs are 20 mm apart, not
+// the final search's 10 mm. Measured on the five YCB scans (docs/spatial.md, "Reaching"): the same
+// tuples are found reachable with 20 mm as with 10 mm, in a third less CPU; 30 mm, or 6 rolls
+// instead of 12, lose reachable tuples of the cracker box and the mustard bottle.
+constexpr double kSelectorOutwardMinCos = -0.5;
+constexpr double kSelectorStandoffStepM = 0.02;
 
 struct StageSpec {
   const char* name;
@@ -498,6 +497,8 @@ PlanResult Pipeline::plan() const {
       reach->spatial_palm.stop_at_first = true;  // is the tuple reachable; the pose comes later
       reach->spatial_palm.max_collision_checks = 8;
       reach->spatial_palm.outward_min_cos = kSelectorOutwardMinCos;
+      reach->spatial_palm.standoff_step_m =
+          std::max(spatial_palm_.standoff_step_m, kSelectorStandoffStepM);
       reach->budget = palm_budget;
     }
     const SelectionContext context = make_selection_context(problem_, ranking_, reach);

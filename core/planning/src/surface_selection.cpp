@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -60,12 +62,14 @@ struct Tuple {
   double cone_margin_rad = 0.0;
   double lift_bound_n = 0.0;
   double priority = 0.0;  // larger first, see the sort
+  int order = 0;          // the reachability batches' class (0 first), see step 4
 };
 
 struct ScoredTuple {
   double score;
   std::size_t tuple;  // into the survivors
   double epsilon;
+  std::size_t axis = 0;  // 0, or the reachability order's penalty for normals off one axis
 };
 
 // The radius of the smallest ball holding k = 2 or 3 points: half the longest side when the
@@ -111,6 +115,7 @@ SurfaceSelectionSettings surface_selection_settings(const Params& params) {
   s.time_limit_s = params.get_double("time_limit");
   s.reach_batches = static_cast<std::size_t>(params.get_int("reach_batches"));
   s.reach_patience = static_cast<std::size_t>(params.get_int("reach_patience"));
+  s.reach_axis = params.get_double("reach_axis");
   s.hand_span_m = params.get_double("hand_span");
   s.hand_reach_m = params.get_double("hand_reach");
   return s;
@@ -377,8 +382,23 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
   // contacts without a hand model in the selector. While none is reachable, the next max_scored
   // tuples are scored and checked (reach_batches).
   std::vector<std::size_t> failed(static_cast<std::size_t>(m), 0);  // per sample
-  const auto penalty = [&](const Tuple& t) {
-    std::size_t sum = 0;
+  // The normals' axis: the largest eigenvalue of (1/k) sum n n^T, 1 when every normal lies along
+  // one axis. Tuples below reach_axis go after every tuple above it: each penalty step counts
+  // one failed check, so kOffAxis outweighs any count a selection reaches.
+  constexpr std::size_t kOffAxis = std::size_t{1} << 40;
+  const auto axis_class = [&](const Tuple& t) -> std::size_t {
+    if (!(settings.reach_axis > 0.0)) return 0;
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    for (int f = 0; f < k; ++f) M += c[t.index[f]].n_hat * c[t.index[f]].n_hat.transpose();
+    const double largest =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M / k, Eigen::EigenvaluesOnly)
+            .eigenvalues()
+            .maxCoeff();
+    return largest >= settings.reach_axis ? 0 : kOffAxis;
+  };
+  const auto penalty = [&](const ScoredTuple& s) {
+    const Tuple& t = survivors[s.tuple];
+    std::size_t sum = s.axis;
     for (int f = 0; f < k; ++f) sum += failed[static_cast<std::size_t>(t.index[f])];
     return sum;
   };
@@ -391,6 +411,9 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
     std::vector<ScoredTuple> fresh(scored.begin() + static_cast<std::ptrdiff_t>(taken),
                                    scored.end());
     taken = scored.size();
+    if (context.reachable) {
+      for (ScoredTuple& f : fresh) f.axis = axis_class(survivors[f.tuple]);
+    }
     std::stable_sort(fresh.begin(), fresh.end(),
                      [](const ScoredTuple& x, const ScoredTuple& y) { return x.score > y.score; });
     // A later batch after what is pending: its tuples were less promising before the scores.
@@ -401,9 +424,9 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
     while (!pending.empty() && kept.size() < settings.top_k && !patience_ended) {
       std::size_t pick = 0;
       if (context.reachable) {
-        std::size_t least = penalty(survivors[pending[0].tuple]);
+        std::size_t least = penalty(pending[0]);
         for (std::size_t i = 1; i < pending.size() && least > 0; ++i) {
-          const std::size_t p = penalty(survivors[pending[i].tuple]);
+          const std::size_t p = penalty(pending[i]);
           if (p < least) {
             least = p;
             pick = i;
@@ -448,6 +471,21 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
         next >= survivors.size())
       break;
     ++batches;
+    // The next batch by the checks' order as well: tuples on one axis and with no sample that
+    // failed a check first, then by priority (on the mustard bottle the reachable tuples rank
+    // past the 600th by priority alone).
+    for (std::size_t i = next; i < survivors.size(); ++i) {
+      Tuple& t = survivors[i];
+      ScoredTuple probe{0.0, i, 0.0, axis_class(t)};
+      t.order = penalty(probe) > 0 ? 1 : 0;
+      if (probe.axis > 0) t.order = 2;
+    }
+    std::sort(survivors.begin() + static_cast<std::ptrdiff_t>(next), survivors.end(),
+              [&](const Tuple& x, const Tuple& y) {
+                if (x.order != y.order) return x.order < y.order;
+                return by_priority(x, y);
+              });
+    sorted_end = survivors.size();
     score_batch(next + settings.max_scored);
     add_pending();
   }

@@ -54,8 +54,8 @@ SpatialPalmOptions spatial_palm_every() {
 
 // Every searched pose is counted once: under the first test it failed, as not chosen, or chosen.
 std::size_t spatial_palm_count_sum(const PalmSearchResult& r) {
-  return r.out_of_reach + r.ik_failed + r.joint_margin + r.collision_object + r.collision_support +
-         r.not_chosen + (r.found ? 1 : 0);
+  return r.out_of_reach + r.ik_failed + r.joint_margin + r.distal_inward + r.collision_object +
+         r.collision_support + r.not_chosen + (r.found ? 1 : 0);
 }
 
 // The fingertip centres of the hand at palm pose X_OH and the same posture q on every finger.
@@ -65,6 +65,61 @@ std::vector<Eigen::Vector3d> spatial_palm_tips(const Eigen::Isometry3d& X_OH,
   for (const FingerModel& f : spatial_palm_hand().hand.fingers)
     tips.push_back(X_OH * kinematics::fingertip_position(f, q));
   return tips;
+}
+
+// The selector's distal-link test (SpatialPalmOptions::outward_min_cos) on the column's side
+// grasp below: with -0.5 the chosen pose's distal links, recomputed here by forward kinematics
+// from its joint values, all leave their fingertips at u . m >= -0.5 (u from the tip centre to
+// the distal joint, m the outward normal); with 1 (a link exactly along its contact's outward
+// normal, which no grid pose gives) every pose passing IK and the margin is counted as
+// distal_inward before FCL and nothing is found.
+TEST(SpatialPalm, TheDistalLinkTestSkipsLinksEnteringTheirContactsSurface) {
+  const auto hand = std::make_shared<const HandModel>(spatial_palm_hand().hand);
+  const HandCollisionChecker checker(spatial_palm_hand(), spatial_palm_box(0.02, 0.30));
+  const double r = 0.012, dr = 0.003, z = 0.15;
+  const std::vector<Eigen::Vector3d> targets = {
+      {0.02 + r - dr, 0.005, z}, {-0.02 - (r - dr), 0.005, z}, {0.0, 0.02 + r - dr, z}};
+  const std::vector<Eigen::Vector3d> normals = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}};  // inward
+  const std::vector<double> deformation = {dr, dr, dr};
+  const auto ik = spatial_palm_ik();
+
+  SpatialPalmOptions o = spatial_palm_every();
+  o.stop_at_first = true;  // as the selector's checks
+  o.outward_min_cos = -0.5;
+  const PalmSearchResult on =
+      search_spatial_palm_pose(hand, *ik, checker, targets, deformation, o, nullptr, normals);
+  ASSERT_TRUE(on.found) << on.reason;
+  EXPECT_GT(on.distal_inward, 0u);
+  EXPECT_EQ(spatial_palm_count_sum(on), on.poses + on.refined_poses);
+  std::size_t offset = 0;
+  for (std::size_t f = 0; f < hand->fingers.size(); ++f) {
+    const FingerModel& finger = hand->fingers[f];
+    const std::vector<double> q(
+        on.ik.q_rad.begin() + static_cast<std::ptrdiff_t>(offset),
+        on.ik.q_rad.begin() + static_cast<std::ptrdiff_t>(offset + finger.joints.size()));
+    offset += finger.joints.size();
+    const kinematics::FingerPose pose = kinematics::forward_kinematics(finger, q);
+    const Eigen::Vector3d u_O =
+        on.X_OH.linear() * (pose.X_HJ.back().translation() - pose.p_HF).normalized();
+    const Eigen::Vector3d m_O = -normals[static_cast<std::size_t>(on.finger_contact[f])];
+    EXPECT_GE(u_O.dot(m_O), -0.5) << "finger " << f + 1;
+  }
+
+  o.outward_min_cos = 1.0;
+  const PalmSearchResult none =
+      search_spatial_palm_pose(hand, *ik, checker, targets, deformation, o, nullptr, normals);
+  EXPECT_FALSE(none.found);
+  EXPECT_EQ(none.reachable_poses, 0u);  // counted after the distal-link test
+  EXPECT_GT(none.distal_inward, 0u);
+  EXPECT_EQ(none.collision_checked, 0u);
+  EXPECT_THAT(none.reason, HasSubstr("distal link into its contact's surface"));
+  EXPECT_EQ(spatial_palm_count_sum(none), none.poses);
+
+  // Without the normals the test is off, whatever the option says.
+  const PalmSearchResult without =
+      search_spatial_palm_pose(hand, *ik, checker, targets, deformation, o);
+  EXPECT_TRUE(without.found) << without.reason;
+  EXPECT_EQ(without.distal_inward, 0u);
 }
 
 // Contacts at mid-height of a 40 mm square column 300 mm tall, on three of its sides: from above
@@ -317,8 +372,11 @@ TEST(SpatialPalm, YcbScans) {
     const char* limit;  // nullptr: reached
   };
   const std::vector<Scan> objects = {
-      {"cracker_box.obj", 0.411, "unreachable: palm: no palm pose reaches every contact"},
-      {"mustard_bottle.stl", 0.603, "unreachable: palm: no palm pose reaches every contact"},
+      // Reached since the selector steers its checks to two-against-one tuples away from samples
+      // of unreachable ones and scores further batches while none is reachable (before: none of
+      // the first 200 scored tuples was reachable).
+      {"cracker_box.obj", 0.411, nullptr},
+      {"mustard_bottle.stl", 0.603, nullptr},
       {"mug.obj", 0.118, nullptr},
       {"banana.ply", 0.066, nullptr},
       {"power_drill.stl", 0.895, "exceeds the largest load"}};

@@ -4,8 +4,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <string>
 
@@ -360,6 +363,140 @@ TEST(SurfaceSelection, TheReachTestUsesTheSmallestEnclosingBall) {
     if (reason.rfind("span: fingertips outside any ball", 0) == 0) dropped += n;
   }
   EXPECT_GT(dropped, 0u);
+}
+
+// The contacts of one candidate, for comparing what the host was asked about.
+std::vector<V3> candidate_points(const ContactSet& set) {
+  std::vector<V3> p;
+  for (const Contact& c : set.contacts) p.push_back(c.p_OC);
+  return p;
+}
+
+// The largest eigenvalue of (1/k) sum n n^T: 1 when every normal lies along one axis.
+double normals_axis(const ContactSet& set) {
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  for (const Contact& c : set.contacts) M += c.n_hat_O * c.n_hat_O.transpose();
+  M /= static_cast<double>(set.contacts.size());
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M).eigenvalues().maxCoeff();
+}
+
+// Step 4's order of the host's reachability checks. A host that refuses every tuple holding the
+// first checked tuple's first contact: after that one failure no further check holds it while
+// tuples without it are pending (the per-sample count of failed checks), so exactly one check
+// holds it and the second candidate checked is kept.
+TEST(SurfaceSelection, ReachabilityChecksAvoidTheSamplesOfUnreachableTuples) {
+  const GraspProblem problem = box_problem(0.05);
+  SurfaceSelectionSettings s = small_settings();
+  s.top_k = 1;
+  s.reach_axis = 0.0;  // the score order and the failure counts only
+  SelectionContext context = min_force_context(problem);
+  std::vector<std::vector<V3>> asked;
+  context.reachable = [&](const ContactSet& set, std::string* why) {
+    asked.push_back(candidate_points(set));
+    const V3 bad = asked.front().front();
+    for (const V3& p : asked.back()) {
+      if (p == bad) {
+        if (why) *why = "palm: refused by the test";
+        return false;
+      }
+    }
+    return true;
+  };
+  const ContactSelection sel = select_on_surface(problem, context, s);
+  ASSERT_EQ(sel.status, StageStatus::kOk) << sel.reason;
+  ASSERT_EQ(asked.size(), 2u);
+  for (const V3& p : asked[1]) EXPECT_NE(p, asked[0].front());
+  EXPECT_EQ(sel.dropped.at("unreachable: palm: refused by the test"), 1u);
+  EXPECT_EQ(candidate_points(sel.candidates.front()), asked[1]);
+
+  // The same host without the steering would have asked about the next best scores in order:
+  // the first ones after the refused tuple share its contact (the top tuples of the box differ
+  // by one sample), which is what the steering skips.
+  std::size_t in_score_order = 0;  // checks a score-order search makes before a kept one
+  SurfaceSelectionSettings all = s;
+  all.top_k = 100000;
+  all.min_separation_m = 0.0;
+  const ContactSelection ranked = select_on_surface(problem, min_force_context(problem), all);
+  for (const ContactSet& set : ranked.candidates) {
+    ++in_score_order;
+    const std::vector<V3> p = candidate_points(set);
+    if (std::find(p.begin(), p.end(), asked[0].front()) == p.end()) break;
+  }
+  EXPECT_GE(in_score_order, 2u);
+}
+
+// While no checked tuple is reachable, the next max_scored tuples are scored and checked
+// (reach_batches); without further batches the selection ends with the unreachable count.
+TEST(SurfaceSelection, FurtherBatchesAreScoredWhileNoTupleIsReachable) {
+  const GraspProblem problem = box_problem(0.05);
+  SurfaceSelectionSettings s = small_settings();
+  s.max_scored = 10;
+  s.top_k = 1;
+  s.reach_axis = 0.0;
+  std::size_t calls = 0;
+  SelectionContext context = min_force_context(problem);
+  context.reachable = [&](const ContactSet&, std::string* why) {
+    ++calls;
+    if (calls <= 12) {  // more than one batch of 10 scored tuples can hold
+      if (why) *why = "palm: refused by the test";
+      return false;
+    }
+    return true;
+  };
+  const ContactSelection sel = select_on_surface(problem, context, s);
+  ASSERT_EQ(sel.status, StageStatus::kOk) << sel.reason;
+  EXPECT_EQ(calls, 13u);
+  EXPECT_GE(sel.dropped.at("scored in further batches (reach_batches)"), 1u);
+  EXPECT_EQ(sel.dropped.at("unreachable: palm: refused by the test"), 12u);
+
+  calls = 0;
+  s.reach_batches = 0;
+  const ContactSelection one = select_on_surface(problem, context, s);
+  EXPECT_EQ(one.status, StageStatus::kInfeasible);
+  EXPECT_LE(calls, 10u);
+  EXPECT_EQ(one.dropped.count("scored in further batches (reach_batches)"), 0u);
+  EXPECT_THAT(one.reason, HasSubstr("unreachable: palm: refused by the test"));
+}
+
+// reach_axis: every tuple whose normals' largest eigenvalue (computed here) is at least the
+// bound is checked before any below it; a host refusing everything sees the whole order.
+TEST(SurfaceSelection, TuplesOnOneAxisAreCheckedFirst) {
+  // An octagonal column (faces 45 deg apart, 22 mm wide): its tuples include two-against-one
+  // pinches across opposite faces (eigenvalue 1) and tripods on faces 90-135 deg apart (below
+  // 0.9). The box has only the former.
+  GraspProblem problem = box_problem(0.05);
+  problem.prism.polygon_O_m.clear();
+  for (int i = 0; i < 8; ++i) {
+    const double a = (i + 0.5) * std::numbers::pi / 4;
+    problem.prism.polygon_O_m.emplace_back(0.03 * std::cos(a), 0.03 * std::sin(a));
+  }
+  SurfaceSelectionSettings s = small_settings();
+  s.reach_batches = 0;
+  s.reach_patience = 0;
+  s.reach_axis = 0.9;
+  s.min_separation_m = 0.0;
+  std::vector<double> axis;
+  SelectionContext context = min_force_context(problem);
+  context.reachable = [&](const ContactSet& set, std::string* why) {
+    axis.push_back(normals_axis(set));
+    if (why) *why = "palm: refused by the test";
+    return false;
+  };
+  (void)select_on_surface(problem, context, s);
+  ASSERT_FALSE(axis.empty());
+  std::size_t on = 0, off = 0;
+  bool seen_off = false;
+  for (const double a : axis) {
+    if (a >= 0.9 - 1e-12) {
+      ++on;
+      EXPECT_FALSE(seen_off) << "an on-axis tuple checked after an off-axis one";
+    } else {
+      ++off;
+      seen_off = true;
+    }
+  }
+  EXPECT_GT(on, 0u);
+  EXPECT_GT(off, 0u);
 }
 
 }  // namespace

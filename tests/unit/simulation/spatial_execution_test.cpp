@@ -99,11 +99,12 @@ struct SpatialYcb {
 };
 // The mug's best tuple pinches the cup's wall near its base, finger 2 inside the cup: after 1 s
 // of closing only finger 2 touches and the mug has slid ~35 mm on the table; fingers 1 and 3
-// never touch. The cracker box's and the mustard bottle's 200 scored tuples all have a distal link
-// in the object or a link below the table at every pose that passes IK (or, for the cracker box's
-// wide tuples, no pose passing IK at all).
-const SpatialYcb kSpatialYcb[] = {{"cracker_box.obj", 0.411, SpatialYcbOutcome::kUnreachable},
-                                  {"mustard_bottle.stl", 0.603, SpatialYcbOutcome::kUnreachable},
+// never touch. The cracker box and the mustard bottle are reached since the selector checks
+// two-against-one tuples first, away from samples of unreachable ones, and scores further batches
+// while none is reachable (docs/spatial.md, "Reaching"): both pinched across their thin sides and
+// held through the lift.
+const SpatialYcb kSpatialYcb[] = {{"cracker_box.obj", 0.411, SpatialYcbOutcome::kHeld},
+                                  {"mustard_bottle.stl", 0.603, SpatialYcbOutcome::kHeld},
                                   {"mug.obj", 0.118, SpatialYcbOutcome::kLost},
                                   {"banana.ply", 0.066, SpatialYcbOutcome::kHeld},
                                   {"power_drill.stl", 0.895, SpatialYcbOutcome::kTooHeavy}};

@@ -134,6 +134,15 @@ inline constexpr auto kSurfaceSelectionParams = std::to_array<ParamDecl>({
      .max = 1000000,
      .doc = "with the host's reachability check: once one candidate is reachable, stop looking "
             "for the rest of top_k after this many checks in a row fail (0: no limit)"},
+    {.name = "reach_axis",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.85",
+     .min = 0.0,
+     .max = 1.0,
+     .doc = "with the host's reachability check: tuples whose contact normals lie near one axis "
+            "are checked first, those where the largest eigenvalue of (1/k) sum n n^T is at "
+            "least this (1: every normal along +-one axis, two fingers against one; 0.5: three "
+            "normals 120 deg apart in a plane); 0: score order only"},
     {.name = "time_limit",
      .type = ParamType::kDouble,
      .default_yaml = "0",
@@ -158,6 +167,7 @@ struct SurfaceSelectionSettings {
   // the failed checks in a row after the first reachable one that end the search (0: no limit).
   std::size_t reach_batches = 8;
   std::size_t reach_patience = 16;
+  double reach_axis = 0.85;
   // The span test (<= 0: off); the pipeline fills both from the hand (hand_span_bounds).
   double hand_span_m = -1.0;
   double hand_reach_m = -1.0;
