@@ -1,7 +1,7 @@
 // The spatial palm search (issue 19: selection + palm search + plan <= 2 s on a 16k-triangle YCB
 // scan): the whole `graspkit plan` of configs/spatial_auto.yaml on the shipped rounded box, the
-// mug and the mustard bottle (stage times as counters: contacts includes the selector's palm
-// checks, ik the final palm search; the bottle ends infeasible, no scored tuple reachable); the
+// mug, the mustard bottle and the cracker box (stage times as counters: contacts includes the
+// selector's palm checks, ik the final palm search; all four reached); the
 // final palm search alone on the box plan's targets, against the baseline run in the same
 // process: the same search with palm-down only (one direction); and the hand's collision test on
 // the mug: the full report (check, every shape exact: the baseline) against the search's boolean
@@ -23,7 +23,7 @@ namespace {
 namespace gk = graspkit;
 
 const std::string kSpatialPalmBenchRepo = GRASPKIT_SOURCE_DIR;
-// 0: the shipped box; 1, 2: YCB scans with their masses.
+// 0: the shipped box; 1-3: YCB scans with their masses.
 struct SpatialPalmBenchObject {
   const char* label;
   const char* file;  // in GRASPKIT_OBJECTS_DIR; nullptr: the config's own mesh
@@ -32,7 +32,8 @@ struct SpatialPalmBenchObject {
 constexpr SpatialPalmBenchObject kSpatialPalmBenchObjects[] = {
     {"rounded_box", nullptr, nullptr},
     {"mug", "mug.obj", "0.118"},
-    {"mustard_bottle", "mustard_bottle.stl", "0.603"}};
+    {"mustard_bottle", "mustard_bottle.stl", "0.603"},
+    {"cracker_box", "cracker_box.obj", "0.411"}};
 
 std::filesystem::path spatial_palm_bench_scan(int object) {
   return std::filesystem::path(GRASPKIT_OBJECTS_DIR) / kSpatialPalmBenchObjects[object].file;
@@ -62,8 +63,12 @@ SpatialPalmBenchSetup& spatial_palm_setup(int object) {
     static SpatialPalmBenchSetup mug(1);
     return mug;
   }
-  static SpatialPalmBenchSetup bottle(2);
-  return bottle;
+  if (object == 2) {
+    static SpatialPalmBenchSetup bottle(2);
+    return bottle;
+  }
+  static SpatialPalmBenchSetup cracker(3);
+  return cracker;
 }
 
 bool spatial_palm_bench_has(int object, benchmark::State& state) {
@@ -87,7 +92,13 @@ void BM_SpatialPlan(benchmark::State& state) {
                  (r.feasible ? "" : " (infeasible)"));
   for (const gk::StageTiming& t : r.timing) state.counters[t.stage + "_s"] = t.seconds;
 }
-BENCHMARK(BM_SpatialPlan)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_SpatialPlan)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 // The hand against the mug: 256 seeded palm poses around it (approach over the lower
 // hemisphere, stand-off 30..150 mm from a point inside it) with joint values drawn within the

@@ -349,19 +349,20 @@ TEST(SpatialPalm, SpatialAutoConfigPlansEndToEnd) {
   }
 }
 
-// The YCB scans with their masses (issue 19): reached without collision (the mug, the banana),
-// or infeasible with the limit named: no scored tuple reachable (the cracker box, the mustard
-// bottle), the weight (the drill). The 10 s palm budget (the config's) is far above what any scan
-// needs (each search ends by itself), so the outcome does not depend on the machine; printed for
-// docs/spatial.md.
+// The YCB scans with their masses (issue 19): reached without collision (the cracker box, the
+// mustard bottle, the mug, the banana), or infeasible with the limit named (the drill: its
+// weight). The palm budget is 30 s here, not the config's 10 s: the mustard bottle's ~100 checks
+// take ~2 s CPU but 10 s of wall time were exceeded once under a load average of ~10 (two test
+// jobs and other builds on two cores); far above what any scan needs, so the outcome does not
+// depend on the machine's load. Printed for docs/spatial.md.
 TEST(SpatialPalm, YcbScans) {
   const std::filesystem::path dir = kSpatialPalmRepo.parent_path() / "shared" / "objects";
   if (!std::filesystem::is_directory(dir))
     GTEST_SKIP() << "no YCB scans at " << dir << " (../shared/objects)";
   if (test::kSanitized) {
-    // The outcomes need the searches to end by themselves inside the 10 s budget, which takes
-    // up to ~4 s a scan at -O2 but can exceed the budget under ASan on a loaded machine (seen
-    // in a full asan run: the mustard bottle cut off by the clock).
+    // The outcomes need the searches to end by themselves inside the budget, which takes up to
+    // ~2 s CPU a scan at -O2 (the mustard bottle, ~100 palm checks) but can exceed it under ASan
+    // on a loaded machine (seen in a full asan run: the mustard bottle cut off by the clock).
     GTEST_SKIP() << "the five scans' palm searches can outrun the 10 s budget under ASan; the "
                     "search code runs under ASan in SpatialPalm.SpatialAutoConfigPlansEndToEnd "
                     "and SpatialPalm.FirstHitGivesTheFullChecksVerdict";
@@ -384,7 +385,7 @@ TEST(SpatialPalm, YcbScans) {
     const auto start = std::chrono::steady_clock::now();
     const PlanResult r =
         spatial_auto_plan({"object.mesh.file=" + (dir / file).string(),
-                           "object.mass=" + std::to_string(mass), "hand.search_time_limit=10"});
+                           "object.mass=" + std::to_string(mass), "hand.search_time_limit=30"});
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // The selector's span test took the hand's reach-sphere bounds from the pipeline (0.340 m
