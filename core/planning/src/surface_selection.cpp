@@ -63,6 +63,7 @@ struct Tuple {
   double lift_bound_n = 0.0;
   double priority = 0.0;  // larger first, see the sort
   int order = 0;          // the reachability batches' class (0 first), see step 4
+  int off_axis = -1;      // step 4's axis class: -1 not computed yet, 0 on the axis, 1 off it
 };
 
 struct ScoredTuple {
@@ -386,15 +387,17 @@ ContactSelection select_on_surface(const GraspProblem& problem, const SelectionC
   // one axis. Tuples below reach_axis go after every tuple above it: each penalty step counts
   // one failed check, so kOffAxis outweighs any count a selection reaches.
   constexpr std::size_t kOffAxis = std::size_t{1} << 40;
-  const auto axis_class = [&](const Tuple& t) -> std::size_t {
+  const auto axis_class = [&](Tuple& t) -> std::size_t {
     if (!(settings.reach_axis > 0.0)) return 0;
+    if (t.off_axis >= 0) return t.off_axis > 0 ? kOffAxis : 0;  // each batch asks again
     Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
     for (int f = 0; f < k; ++f) M += c[t.index[f]].n_hat * c[t.index[f]].n_hat.transpose();
     const double largest =
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M / k, Eigen::EigenvaluesOnly)
             .eigenvalues()
             .maxCoeff();
-    return largest >= settings.reach_axis ? 0 : kOffAxis;
+    t.off_axis = largest >= settings.reach_axis ? 0 : 1;
+    return t.off_axis > 0 ? kOffAxis : 0;
   };
   const auto penalty = [&](const ScoredTuple& s) {
     const Tuple& t = survivors[s.tuple];
