@@ -173,8 +173,11 @@ SelectionContext make_selection_context(const GraspProblem& problem,
       if (reach->palm_auto && reach->collision) {
         const PalmSearchResult found = guarded(reach->ik_stage, [&] {
           if (problem.model == GraspModel::kSpatial) {  // any side, any finger assignment
+            // The normals for the selector's distal-link test (outward_min_cos).
+            std::vector<Eigen::Vector3d> normals;
+            for (const Contact& c : set.contacts) normals.push_back(c.n_hat_O);
             return search_spatial_palm_pose(reach->hand, *reach->ik, *reach->collision, targets, dr,
-                                            reach->spatial_palm, reach->budget.get());
+                                            reach->spatial_palm, reach->budget.get(), normals);
           }
           return search_palm_pose(reach->hand, *reach->ik, *reach->collision, targets, dr,
                                   reach->palm_search);
