@@ -84,6 +84,30 @@ GraspWorld::GraspWorld(std::shared_ptr<const HandModel> hand, ObjectModel object
     const double r2 = (p - object_.mass.p_OBcm).squaredNorm();
     support_mass_.push_back(1.0 / (1.0 / object_.mass.mass_kg + (I_min > 0 ? r2 / I_min : 0.0)));
   }
+  // The support's normal dampers in parallel, per N s/m of each: the largest rate
+  // lambda_max(M^-1 C) of the object's 6-D motion they damp (C = sum_i J_i^T J_i, J_i the
+  // vertical velocity of point i from the twist at the centre of mass). A light object with a
+  // small inertia tilts on a wide base fast: the 66 g banana scan's lambda dt is 1.94 at 20 N s/m
+  // and dt = 2e-4 s, at the explicit step's limit of 2, and it rattles on the table at ~0.2 rad/s
+  // in alternate steps; the paper prism's is 0.42, the rounded box's 0.64.
+  {
+    Eigen::Matrix<double, 6, 6> C = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
+    M.topLeftCorner<3, 3>() = object_.mass.mass_kg * Eigen::Matrix3d::Identity();
+    M.bottomRightCorner<3, 3>() = object_.mass.I_Bcm_O;
+    for (const Eigen::Vector3d& p : support_points_O_) {
+      Eigen::Matrix<double, 6, 1> J;
+      J << 0.0, 0.0, 1.0, (p - object_.mass.p_OBcm).cross(Eigen::Vector3d::UnitZ());
+      C += J * J.transpose();
+    }
+    if (!support_points_O_.empty() && object_.mass.mass_kg > 0 &&
+        object_.mass.I_Bcm_O.determinant() > 0) {
+      support_damping_rate_ = Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(
+                                  C, M, Eigen::EigenvaluesOnly)
+                                  .eigenvalues()
+                                  .maxCoeff();
+    }
+  }
   if (!object_.mesh.triangles.empty()) {
     mesh_tree_ =
         object_.mesh_tree ? object_.mesh_tree : std::make_shared<const MeshNearest>(object_.mesh);
@@ -134,12 +158,17 @@ void GraspWorld::support_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau, double
   if (!s.enabled) return;
   const Eigen::Isometry3d X_WO = this->X_WO();
   const double n_points = static_cast<double>(support_points_O_.size());
+  // The normal dampers together at most dead-beat (lambda dt <= 1, half the stability limit),
+  // as the friction dampers below; no shipped planar case reaches the cap.
+  const double c_n = dt > 0 && support_damping_rate_ * s.damping * dt > 1.0
+                         ? 1.0 / (support_damping_rate_ * dt)
+                         : s.damping;
   for (std::size_t i = 0; i < support_points_O_.size(); ++i) {
     const Eigen::Vector3d p = X_WO * support_points_O_[i];
     const double pen = s.height_m - p.z();
     if (pen <= 0) continue;
     const Eigen::Vector3d v = point_velocity(body_, p);
-    const double fn = std::max(0.0, s.stiffness * pen - s.damping * v.z());
+    const double fn = std::max(0.0, s.stiffness * pen - c_n * v.z());
     const Eigen::Vector3d vt(v.x(), v.y(), 0.0);
     // The regularised Coulomb law is a damper mu f_n / slip_speed below slip_speed, stiffer than
     // the explicit step allows for a light object (mu f_n / 1 mm/s = 245 N s/m for the 50 g box

@@ -15,6 +15,9 @@ void Scenario::command(SimWorld& world, const std::vector<double>& q_goal, doubl
   phase_ = Phase::kMoving;
   phase_start_ = command_time_ = world.time();
   hold_done_ = false;
+  first_touch_.assign(world.contacts().size(), -1.0);
+  closed_ = false;
+  X_WO_command_ = world.X_WO();
 }
 
 void Scenario::advance(SimWorld& world, double seconds) {
@@ -67,11 +70,26 @@ void Scenario::step_once(SimWorld& world) {
   }
   world.step(p_.dt_s);
   ++steps_;
+  if (!closed_ && (phase_ == Phase::kMoving || phase_ == Phase::kHold)) track_closing(world);
   if (phase_ == Phase::kHold && world.time() >= hold_start_ + p_.hold_s - p_.settle_window_s) {
     window_speed_ = std::max(window_speed_, world.body().v_WBcm.norm());
     window_angular_ = std::max(window_angular_, world.body().w_WB.norm());
   }
   if (world.time() + 1e-12 >= next_record_) record(world);
+}
+
+void Scenario::track_closing(const SimWorld& world) {
+  const std::vector<ContactForce>& contacts = world.contacts();
+  bool all = true;
+  for (std::size_t i = 0; i < contacts.size() && i < first_touch_.size(); ++i) {
+    if (first_touch_[i] < 0 && contacts[i].mode != ContactMode::kNone)
+      first_touch_[i] = world.time() - command_time_;
+    all = all && first_touch_[i] >= 0;
+  }
+  if (all) {
+    closed_ = true;
+    X_WO_closed_ = world.X_WO();
+  }
 }
 
 void Scenario::record(const SimWorld& world) {
@@ -122,6 +140,17 @@ SimSummary Scenario::summary(const SimWorld& world) const {
     if (dp > p_.settle_band_m || da > p_.settle_band_rad) last_out = s.t_s;
   }
   out.settling_time_s = last_out - command_time_;
+  out.report_closing = p_.report_closing;
+  out.first_touch_s = first_touch_;
+  out.closed = closed_;
+  if (closed_ && !first_touch_.empty()) {
+    const auto [lo, hi] = std::minmax_element(first_touch_.begin(), first_touch_.end());
+    out.touch_spread_s = *hi - *lo;
+  }
+  const Eigen::Isometry3d X_close = closed_ ? X_WO_closed_ : X_end;
+  out.closing_slide_m = (X_close.translation() - X_WO_command_.translation()).norm();
+  out.closing_rotation_rad =
+      Eigen::AngleAxisd(X_WO_command_.linear().transpose() * X_close.linear()).angle();
   std::vector<std::string> why;
   const bool hold_reached = hold_done_ || phase_ == Phase::kHold;
   if (!hold_reached) why.push_back("the hold phase was not reached");

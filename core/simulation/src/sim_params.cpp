@@ -20,7 +20,13 @@ void read_shared_sim_params(const Params& p, SimOptions& o) {
   o.initial_rpy_rad = three(p, "initial_rotation");
   w.gravity_W = three(p, "gravity");
   o.approach = p.get_string("start") == "approach";
+  sc.report_closing = o.approach;
+  const std::string posture = p.get_string("approach_posture");
+  o.approach_posture = posture == "open"       ? ApproachPosture::kOpen
+                       : posture == "pregrasp" ? ApproachPosture::kPregrasp
+                                               : ApproachPosture::kAuto;
   o.approach_open_rad = p.get_double("approach_open");
+  o.approach_standoff_m = p.get_double("approach_standoff");
   o.object_mass_kg = p.get_double("object_mass");
   o.friction = p.get_double("friction");
   sc.dt_s = p.get_double("step");

@@ -31,6 +31,16 @@ std::vector<std::pair<std::string, ReportValue>> summary_fields(const SimSummary
       {"step_s", step_s},
       {"real_time_factor", wall_s > 0 ? s.simulated_s / wall_s : 0.0}};
   if (s.held) fields.emplace_back("lift_error_m", s.lift_error_m);
+  // Only for start: approach, so the reports of runs from the targets keep their fields.
+  if (s.report_closing) {
+    if (!s.approach.empty()) fields.emplace_back("approach", s.approach);
+    fields.emplace_back("closed", s.closed);
+    ReportValue spread;
+    if (s.closed) spread = s.touch_spread_s;
+    fields.emplace_back("touch_spread_s", spread);
+    fields.emplace_back("closing_slide_m", s.closing_slide_m);
+    fields.emplace_back("closing_rotation_rad", s.closing_rotation_rad);
+  }
   return fields;
 }
 

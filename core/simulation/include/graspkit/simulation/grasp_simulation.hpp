@@ -13,8 +13,9 @@ class GraspSimulation {
  public:
   using Phase = Scenario::Phase;
 
-  GraspSimulation(GraspWorld world, ScenarioParams scenario)
-      : world_(std::move(world)), scenario_(scenario, world_) {}
+  // approach: the start posture as the report names it (SimInputs::approach_note).
+  GraspSimulation(GraspWorld world, ScenarioParams scenario, std::string approach = {})
+      : world_(std::move(world)), scenario_(scenario, world_), approach_(std::move(approach)) {}
 
   void command(const std::vector<double>& q_goal, double duration_s) {
     scenario_.command(world_, q_goal, duration_s);
@@ -24,12 +25,17 @@ class GraspSimulation {
   Phase phase() const { return scenario_.phase(); }
   const GraspWorld& world() const { return world_; }
   const std::vector<Sample>& samples() const { return scenario_.samples(); }
-  SimSummary summary() const { return scenario_.summary(world_); }
+  SimSummary summary() const {
+    SimSummary s = scenario_.summary(world_);
+    s.approach = approach_;
+    return s;
+  }
   std::string csv() const { return scenario_.csv(world_); }
 
  private:
   GraspWorld world_;
   Scenario scenario_;
+  std::string approach_;
 };
 
 }  // namespace graspkit::simulation

@@ -82,7 +82,8 @@ class GraspWorld final : public SimWorld {
   ServoBank servos_;
   BodyState body_;
   std::vector<Eigen::Vector3d> support_points_O_;
-  std::vector<double> support_mass_;  // per support point: effective mass for its friction cap
+  std::vector<double> support_mass_;   // per support point: effective mass for its friction cap
+  double support_damping_rate_ = 0.0;  // lambda_max(M^-1 C) per N s/m of normal support damping
   std::shared_ptr<const MeshNearest>
       mesh_tree_;                         // a mesh object's contact queries; shared by copies
   std::vector<std::int32_t> mesh_hints_;  // per finger: the last nearest triangle

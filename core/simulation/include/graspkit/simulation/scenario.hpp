@@ -32,6 +32,7 @@ struct ScenarioParams {
   double lost_distance_m = 0.02;
   double settle_band_m = 5e-5;    // settling time: last entry into this band around the final
   double settle_band_rad = 5e-4;  // position and rotation of the hold
+  bool report_closing = false;    // the summary's closing fields are reported (start: approach)
 };
 
 struct SimSummary {
@@ -52,7 +53,19 @@ struct SimSummary {
   double lift_error_m = 0.0;      // |object rise - hand rise| at the end (with a lift)
   double simulated_s = 0.0;
   long steps = 0;
-  std::string reason;  // why not converged / lost / dropped; "" when all is well
+  // The closing, from the command to the moment every finger has touched once ("closed"),
+  // within the moving and hold phases: when each finger first touched (from the command; < 0:
+  // not by the end of the hold), and how far the object moved and turned from its pose at the
+  // command until closed (until the end of the hold when it never closed). A first finger that
+  // shoves a light object before the others arrive shows here.
+  bool report_closing = false;  // ScenarioParams::report_closing
+  std::vector<double> first_touch_s;
+  bool closed = false;
+  double touch_spread_s = 0.0;  // last first touch - first first touch (when closed)
+  double closing_slide_m = 0.0;
+  double closing_rotation_rad = 0.0;
+  std::string approach;  // the start posture (GraspSimulation's, "" when not reported)
+  std::string reason;    // why not converged / lost / dropped; "" when all is well
 };
 
 // The phases, the record and the judgement; the world is passed to each call (the owner keeps
@@ -76,6 +89,7 @@ class Scenario {
 
  private:
   void step_once(SimWorld& world);
+  void track_closing(const SimWorld& world);
   void record(const SimWorld& world);
 
   ScenarioParams p_;
@@ -92,6 +106,12 @@ class Scenario {
   double window_speed_ = 0.0, window_angular_ = 0.0;
   double hold_start_ = 0.0;
   double command_time_ = 0.0;
+  // The closing (SimSummary): first touches since the command, the pose at the command and
+  // when every finger had touched.
+  std::vector<double> first_touch_;
+  bool closed_ = false;
+  Eigen::Isometry3d X_WO_command_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WO_closed_ = Eigen::Isometry3d::Identity();
   std::vector<Sample> samples_;
 };
 

@@ -31,7 +31,24 @@ inline constexpr ParamDecl kSimPoseAndPhaseParams[] = {
      .default_yaml = "targets",
      .choices = "targets|approach",
      .doc = "targets: the joints start at the IK targets (paper Sec. 6.2); approach: they start "
-            "open and move to the targets over execution.duration"},
+            "clear of the object (approach_posture) and move to the targets over "
+            "execution.duration"},
+    {.name = "approach_posture",
+     .type = ParamType::kString,
+     .default_yaml = "auto",
+     .choices = "auto|open|pregrasp",
+     .doc = "start: approach from open (approach_open) or from a pre-grasp (every fingertip "
+            "backed off its contact along the normal, gaps scaled so all touch together); "
+            "auto: pregrasp for spatial grasps, open for planar ones"},
+    {.name = "approach_standoff",
+     .type = ParamType::kDouble,
+     .default_yaml = "0.005",
+     .unit = "m",
+     .min = 0.001,
+     .max = 0.05,
+     .doc = "pre-grasp: the gap of the deepest-pressing fingertip to the surface (the others' "
+            "in proportion to their depths); halved down to 1 mm, then open, when a finger "
+            "cannot take it"},
     {.name = "approach_open",
      .type = ParamType::kDouble,
      .default_yaml = "0.3",
@@ -39,7 +56,7 @@ inline constexpr ParamDecl kSimPoseAndPhaseParams[] = {
      .min = 0.0,
      .max = 1.5,
      .doc = "open posture for start: approach: every joint but each finger's first (the "
-            "flexions of the reference hand) this much less than its target"},
+            "flexions of the reference hand) this much from its target, away from the object"},
     {.name = "hold_time",
      .type = ParamType::kDouble,
      .default_yaml = "1.0",
