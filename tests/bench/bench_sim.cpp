@@ -2,13 +2,14 @@
 // sim actuator's default step; the goal (issue 7) is >= 50x real time. With MuJoCo, the same
 // second in the mujoco actuator at its default step beside it (issue 15: goal >= 10x).
 // The spatial lift (issue 19): configs/spatial_auto.yaml's plan executed as its actuator stage
-// does (fingers closing from open over 1 s, 1 s hold on the table, 5 cm lift, 0.5 s hold; 3.5 s
-// simulated) on the shipped rounded box and on the same box with every triangle split into four
-// until it has >= 16 384 (the same surface, so the same grasp, at the YCB scans' triangle count;
-// no YCB scan has a reachable plan yet). Goal: >= 20x real time. Beside it the contact query
-// alone on a YCB scan: the box tree against the loop over all triangles.
-// real_time_factor is simulated seconds per CPU second of this process (CPU, not wall time: the
-// machine is shared, as in bench_paper_planner); step_s the integration step used.
+// does (fingers closing from the pre-grasp along the contact normals over 1 s, 1 s hold on the
+// table, 5 cm lift, 0.5 s hold; 3.5 s simulated; 2: the same from open, the approach before the
+// pre-grasp, as the baseline of the closing's cost) on the shipped rounded box and on the same box
+// with every triangle split into four until it has >= 16 384 (the same surface, so the same grasp,
+// at the YCB scans' triangle count). Goal: >= 20x real time.
+// Beside it the contact query alone on a YCB scan: the box tree against the loop over all
+// triangles. real_time_factor is simulated seconds per CPU second of this process (CPU, not wall
+// time: the machine is shared, as in bench_paper_planner); step_s the integration step used.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -101,7 +102,8 @@ graspkit::MeshShape split_until(graspkit::MeshShape mesh, std::size_t min_triang
   return mesh;
 }
 
-// 0: the shipped rounded box; 1: the same box split to >= 16 384 triangles.
+// 0: the shipped rounded box; 1: the same box split to >= 16 384 triangles; 2: the shipped box
+// closed from open.
 void BM_SpatialLift(benchmark::State& state) {
   const graspkit::PlanResult& plan = spatial_plan();
   if (!plan.feasible) {
@@ -112,6 +114,7 @@ void BM_SpatialLift(benchmark::State& state) {
   if (state.range(0) == 1) setup.problem.mesh = split_until(setup.problem.mesh, 16384);
   gs::SimOptions o;  // the plugin's defaults and the config's actuator stage
   o.approach = true;
+  if (state.range(0) == 2) o.approach_posture = gs::ApproachPosture::kOpen;
   o.world.support.enabled = true;
   o.scenario.lift_height_m = 0.05;
   double simulated = 0.0;
@@ -127,7 +130,7 @@ void BM_SpatialLift(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(setup.problem.mesh.triangles.size());
   state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SpatialLift)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SpatialLift)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // The nearest-surface query on the mustard bottle scan (16 384 triangles) at random centres
 // within 5 mm of its surface: 0 = the box tree (with the simulation's hint, the last answer),

@@ -85,6 +85,47 @@ TEST(SpatialExecution, RoundedBoxIsHeldThroughTheLift) {
               r.exec.report.reason.c_str());
 }
 
+// The shove (issue 19): closing from open (`approach_posture: open`, the only approach before the
+// pre-grasp) the fingers touch one after another, and the first one pushes the light object
+// along the table before the grasp closes; from the pre-grasp (the default for spatial grasps)
+// they touch together and squeeze it where it stands. On the 50 g rounded box closing over
+// 0.5 s (as here), from open: the last finger touches 28 ms after the first, by then the box has
+// moved 0.18 mm and turned 4.0 mrad, and it ends 1.7 mm and 0.028 rad from the plan's pose; from
+// the pre-grasp: all within one step, 6 um (its weight settling into the table), and it ends
+// 8 um and 1.4e-4 rad from the plan's pose.
+void expect_closed_together(const SpatialRun& r) {
+  const ExecutionReport& rep = r.exec.report;
+  EXPECT_TRUE(spatial_exec_flag(rep, "closed")) << rep.reason;
+  EXPECT_LT(spatial_exec_field(rep, "touch_spread_s"), 0.005);
+  EXPECT_LT(spatial_exec_field(rep, "closing_slide_m"), 1e-4);
+  EXPECT_LT(spatial_exec_field(rep, "closing_rotation_rad"), 1e-3);
+}
+
+TEST(SpatialExecution, FingersClosingFromOpenPushTheBoxButNotFromThePregrasp) {
+  const SpatialRun open = run_spatial_auto({"stages.actuator.with.approach_posture=open"});
+  ASSERT_TRUE(open.plan.feasible) << open.plan.reason;
+  ASSERT_TRUE(open.exec.executed) << open.exec.reason;
+  const ExecutionReport& o = open.exec.report;
+  std::printf(
+      "[ spatial  ] rounded box from open: spread %.4f s, closing %.3g m %.3g rad, final "
+      "%.3g m %.3g rad\n",
+      spatial_exec_field(o, "touch_spread_s"), spatial_exec_field(o, "closing_slide_m"),
+      spatial_exec_field(o, "closing_rotation_rad"),
+      spatial_exec_field(o, "final_position_error_m"),
+      spatial_exec_field(o, "final_rotation_error_rad"));
+  EXPECT_GT(spatial_exec_field(o, "touch_spread_s"), 0.02);
+  EXPECT_GT(spatial_exec_field(o, "closing_rotation_rad"), 3e-3);
+  EXPECT_GT(spatial_exec_field(o, "final_position_error_m"), 1e-3);
+
+  const SpatialRun pre = run_spatial_auto({});
+  ASSERT_TRUE(pre.exec.executed) << pre.exec.reason;
+  const ExecutionReport& p = pre.exec.report;
+  expect_held_through_the_lift(pre);
+  expect_closed_together(pre);
+  EXPECT_LT(spatial_exec_field(p, "final_position_error_m"), 1e-4);
+  EXPECT_LT(spatial_exec_field(p, "final_rotation_error_rad"), 1e-3);
+}
+
 // What each scan gives today with configs/spatial_auto.yaml (docs/spatial.md, "Execution").
 enum class SpatialYcbOutcome {
   kHeld,         // planned, reached without collision, held through the lift
@@ -97,14 +138,15 @@ struct SpatialYcb {
   double mass_kg;  // the YCB object list
   SpatialYcbOutcome expected;
 };
-// The mug's best tuple pinches the cup's wall near its base, finger 2 inside the cup: after 1 s
-// of closing only finger 2 touches and the mug has slid ~35 mm on the table; fingers 1 and 3
-// never touch. The cracker box's and the mustard bottle's 200 scored tuples all have a distal link
-// in the object or a link below the table at every pose that passes IK (or, for the cracker box's
-// wide tuples, no pose passing IK at all).
+// The mug's best tuple pinches the cup's wall near its base, finger 2 inside the cup: closing
+// from open, finger 2 touched first and shoved the mug ~35 mm along the table (fingers 1 and 3
+// never touched, MugIsNotShovedBeforeTheGraspCloses below); from the pre-grasp all three touch
+// within ~2 ms and it is held. The cracker box's and the mustard bottle's 200 scored tuples all
+// have a distal link in the object or a link below the table at every pose that passes IK (or, for
+// the cracker box's wide tuples, no pose passing IK at all).
 const SpatialYcb kSpatialYcb[] = {{"cracker_box.obj", 0.411, SpatialYcbOutcome::kUnreachable},
                                   {"mustard_bottle.stl", 0.603, SpatialYcbOutcome::kUnreachable},
-                                  {"mug.obj", 0.118, SpatialYcbOutcome::kLost},
+                                  {"mug.obj", 0.118, SpatialYcbOutcome::kHeld},
                                   {"banana.ply", 0.066, SpatialYcbOutcome::kHeld},
                                   {"power_drill.stl", 0.895, SpatialYcbOutcome::kTooHeavy}};
 void PrintTo(const SpatialYcb& y, std::ostream* os) { *os << y.file << ", " << y.mass_kg << " kg"; }
@@ -112,10 +154,9 @@ void PrintTo(const SpatialYcb& y, std::ostream* os) { *os << y.file << ", " << y
 class SpatialYcbExecution : public ::testing::TestWithParam<SpatialYcb> {};
 
 // Each scan is either planned, reached and held through the lift, or infeasible with the limit
-// named (the weight against what the friction cones allow at f_max, or no reachable pose); the
-// mug is reached and lost (above). The palm budget (10 s, the config's) is far above what any scan
-// needs (the searches end by themselves within ~2.5 s on one loaded core), so the outcome does not
-// depend on the machine's speed.
+// named (the weight against what the friction cones allow at f_max, or no reachable pose). The palm
+// budget (10 s, the config's) is far above what any scan needs (the searches end by themselves
+// within ~2.5 s on one loaded core), so the outcome does not depend on the machine's speed.
 TEST_P(SpatialYcbExecution, HeldThroughTheLiftOrTheLimitNamed) {
   const std::filesystem::path dir = GRASPKIT_OBJECTS_DIR;
   if (!std::filesystem::is_directory(dir))
@@ -158,6 +199,39 @@ TEST_P(SpatialYcbExecution, HeldThroughTheLiftOrTheLimitNamed) {
       expect_held_through_the_lift(r);
       return;
   }
+}
+
+// The mug (118 g), the case of issue 19: from open, finger 2 (inside the cup) touched first and
+// shoved the mug ~35 mm along the table before fingers 1 and 3 arrived, and it was lost; from the
+// pre-grasp all three touch within a few ms and the mug moves < 0.1 mm before the grasp closes.
+TEST(SpatialExecution, MugIsNotShovedBeforeTheGraspCloses) {
+  const std::filesystem::path dir = GRASPKIT_OBJECTS_DIR;
+  if (!std::filesystem::is_directory(dir))
+    GTEST_SKIP() << "object meshes folder not found: " << dir;
+  if (test::kSanitized) GTEST_SKIP() << "two plans on a 16k-triangle scan (see the scans above)";
+  const std::vector<std::string> mug = {"object.mesh.file=" + (dir / "mug.obj").string(),
+                                        "object.mass=0.118", "hand.search_time_limit=10"};
+  std::vector<std::string> from_open = mug;
+  from_open.push_back("stages.actuator.with.approach_posture=open");
+  const SpatialRun open = run_spatial_auto(from_open);
+  ASSERT_TRUE(open.plan.feasible) << open.plan.reason;
+  ASSERT_TRUE(open.exec.executed) << open.exec.reason;
+  const ExecutionReport& o = open.exec.report;
+  EXPECT_FALSE(spatial_exec_flag(o, "closed"));
+  EXPECT_GT(spatial_exec_field(o, "closing_slide_m"), 0.02);
+  EXPECT_TRUE(spatial_exec_flag(o, "lost"));
+
+  const SpatialRun pre = run_spatial_auto(mug);
+  ASSERT_TRUE(pre.exec.executed) << pre.exec.reason;
+  std::printf(
+      "[ spatial  ] mug: from open slid %.3g m before closing (%s); from the pre-grasp "
+      "%.3g m, spread %.4f s, lift error %.3g m\n",
+      spatial_exec_field(o, "closing_slide_m"), o.reason.c_str(),
+      spatial_exec_field(pre.exec.report, "closing_slide_m"),
+      spatial_exec_field(pre.exec.report, "touch_spread_s"),
+      spatial_exec_field(pre.exec.report, "lift_error_m"));
+  expect_closed_together(pre);
+  expect_held_through_the_lift(pre);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scans, SpatialYcbExecution, ::testing::ValuesIn(kSpatialYcb),
