@@ -85,6 +85,7 @@ std::optional<std::vector<double>> pregrasp_posture(const ActuatorSetup& setup,
     if (why) *why = std::move(reason);
     return std::nullopt;
   };
+  if (!setup.hand) return fail("no hand");
   const HandModel& hand = *setup.hand;
   const double radius = setup.problem.fingertip.radius_m;
   const std::size_t fingers = hand.fingers.size();
@@ -117,8 +118,7 @@ std::optional<std::vector<double>> pregrasp_posture(const ActuatorSetup& setup,
     const double residual = kinematics::descend_within_limits(f, X_HO * centre_O, qf);
     if (residual > 1e-6) {
       std::snprintf(buf, sizeof buf,
-                    "finger %zu cannot reach its pre-grasp within its joint "
-                    "limits (%.3g mm short)",
+                    "finger %zu cannot reach its pre-grasp within its joint limits (%.3g mm short)",
                     i + 1, residual * 1e3);
       return fail(buf);
     }
@@ -136,12 +136,13 @@ std::optional<std::vector<double>> pregrasp_posture(const ActuatorSetup& setup,
 std::optional<JointPath> closing_path(const ActuatorSetup& setup,
                                       const std::vector<double>& q_start, double max_step_m,
                                       std::string* why) {
-  const HandModel& hand = *setup.hand;
   const std::vector<double>& q_goal = setup.q_target_rad;
-  if (q_start.size() != q_goal.size() || q_goal.size() != kinematics::joint_count(hand)) {
-    if (why) *why = "no joint target per joint";
+  if (!setup.hand || q_start.size() != q_goal.size() ||
+      q_goal.size() != kinematics::joint_count(*setup.hand)) {
+    if (why) *why = "no hand, or no start and target per joint";
     return std::nullopt;
   }
+  const HandModel& hand = *setup.hand;
   const std::size_t fingers = hand.fingers.size();
   std::vector<Eigen::Vector3d> from(fingers), to(fingers);
   double longest = 0.0;
