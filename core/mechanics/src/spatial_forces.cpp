@@ -227,6 +227,208 @@ CentreResult<Dim> centre(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec 
   return out;
 }
 
+// The main stage as a primal-dual interior-point method (Boyd and Vandenberghe, section 11.7) on
+// the barrier's own constraints, each a concave c_j(z) > 0: per contact the cone split as
+// a - |v|^2 / a > 0 and a > 0 with a = mu n, v = (t1, t2, m / e) (-log of the two is the
+// barrier's -log h), the bounds and the Psi row. Its Newton steps move t by a factor ~10 a step
+// instead of a centring a factor, with the multipliers lambda_j carrying what the centring would
+// otherwise rebuild. It stops near the central point of the barrier's last t, where `centre`
+// finishes: the answer is the same central point the barrier's centrings end at (the
+// non-unique maximisers of max-Psi are pinned by that point, which the regression table holds).
+constexpr int kRowsPerContact = 5;
+constexpr int kPrimalDualSteps = 100;  // cone, a > 0, upper, lower, Psi
+
+template <int Dim>
+struct PrimalDual {
+  using Vec = typename BarrierTypes<Dim>::Vec;
+  using Mat = typename BarrierTypes<Dim>::Mat;
+  using Vec5 = Eigen::Matrix<double, 5, 1>;
+  using Mat5 = Eigen::Matrix<double, 5, 5>;
+
+  const Barrier<Dim>& b;
+  int rows;  // rows per contact in use: 4, or 5 with the Psi row
+  double f_scale, psi_scale;
+
+  explicit PrimalDual(const Barrier<Dim>& barrier)
+      : b(barrier),
+        rows(barrier.stage == Stage::kMaxPsi || std::isfinite(barrier.p.psi_floor) ? 5 : 4),
+        f_scale(1.0 / barrier.p.limits.f_max),
+        psi_scale(1.0 / barrier.psi_ref) {}
+
+  [[nodiscard]] int count() const noexcept { return rows * b.p.grasp.contact_count; }
+
+  Vec5 local(int i, const Vec& z) const {
+    Vec5 x;
+    x.template head<4>() = b.x_local[i] + b.J[i].template topRows<4>() * z;
+    x(4) = b.extra() ? z(b.d) : 0.0;
+    return x;
+  }
+
+  // Contact i's rows at local x: values c (scaled to O(1): forces by f_max, Psi by its scale),
+  // gradients (columns of G) and, when hess is non-null, sum_j lambda_j (-Hessian of c_j).
+  // False outside the strict interior.
+  bool rows_at(int i, const Vec5& x, Vec5& c, Mat5& G, const double* lambda, Mat5* hess) const {
+    const SpatialForceProblem& p = b.p;
+    const double mu = p.limits.mu, k = p.limits.stiffness_N_per_m2;
+    const double inv_e2 = p.grasp.torsion() ? 1.0 / (p.lever_m[i] * p.lever_m[i]) : 0.0;
+    const double n = x(0), t1 = x(1), t2 = x(2), m = x(3);
+    const double a = mu * n;
+    if (!(a > 0.0)) return false;
+    const double q = t1 * t1 + t2 * t2 + m * m * inv_e2;
+    c(0) = (a - q / a) * f_scale;
+    c(1) = a * f_scale;
+    c(2) = (p.limits.f_max - n) * f_scale;
+    c(3) = (n - p.n_lo[i]) * f_scale;
+    c(4) = 1.0;
+    const double floor = b.stage == Stage::kMaxPsi ? x(4) : p.psi_floor;
+    const double root_n = std::sqrt(n);
+    if (rows == 5)
+      c(4) = (p.margin[i].gain * root_n / std::sqrt(k) + p.margin[i].offset - floor) * psi_scale;
+    if (!(c(0) > 0.0 && c(2) > 0.0 && c(3) > 0.0 && c(4) > 0.0)) return false;
+    const double ia = 1.0 / a;
+    G.setZero();
+    G(0, 0) = mu * (1.0 + q * ia * ia) * f_scale;
+    G(1, 0) = -2.0 * t1 * ia * f_scale;
+    G(2, 0) = -2.0 * t2 * ia * f_scale;
+    G(3, 0) = -2.0 * m * inv_e2 * ia * f_scale;
+    G(0, 1) = mu * f_scale;
+    G(0, 2) = -f_scale;
+    G(0, 3) = f_scale;
+    const double dpsi = p.margin[i].gain / (2.0 * std::sqrt(k) * root_n);
+    if (rows == 5) {
+      G(0, 4) = dpsi * psi_scale;
+      G(4, 4) = b.stage == Stage::kMaxPsi ? -psi_scale : 0.0;
+    }
+    if (hess) {
+      // -Hessian of the cone row: the Hessian of q / a over (n, t1, t2, m), a = mu n.
+      const double l0 = lambda[0] * f_scale;
+      hess->setZero();
+      (*hess)(0, 0) = l0 * 2.0 * mu * mu * q * ia * ia * ia;
+      const double dr[3] = {t1, t2, m * inv_e2};
+      const double diag[3] = {1.0, 1.0, inv_e2};
+      for (int r = 0; r < 3; ++r) {
+        (*hess)(0, r + 1) = (*hess)(r + 1, 0) = -l0 * 2.0 * mu * dr[r] * ia * ia;
+        (*hess)(r + 1, r + 1) = l0 * 2.0 * diag[r] * ia;
+      }
+      if (rows == 5) {
+        (*hess)(0, 0) +=
+            lambda[4] * psi_scale * p.margin[i].gain / (4.0 * std::sqrt(k) * n * root_n);
+      }
+    }
+    return true;
+  }
+};
+
+struct PrimalDualResult {
+  bool ok = false;
+  int steps = 0;
+};
+
+// From the strictly feasible z, to near the central point at t_final; z is updated in place.
+template <int Dim>
+PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec& z,
+                             double t_final, int max_steps) {
+  using Vec = typename BarrierTypes<Dim>::Vec;
+  using Mat = typename BarrierTypes<Dim>::Mat;
+  using Vec5 = Eigen::Matrix<double, 5, 1>;
+  using Mat5 = Eigen::Matrix<double, 5, 5>;
+  const PrimalDual<Dim> pd(b);
+  const int nc = b.p.grasp.contact_count;
+  const int rows = pd.rows;
+  const int m = pd.count();
+  std::array<double, kRowsPerContact * kMaxSpatialContacts> lambda{}, dlambda{}, lt{};
+  std::array<Vec5, kMaxSpatialContacts> c, dlocal;
+  std::array<Mat5, kMaxSpatialContacts> G;
+  PrimalDualResult out;
+  // Multipliers of the central point at t = 1 (the barrier's first t): lambda_j c_j = 1 / t.
+  for (int i = 0; i < nc; ++i) {
+    if (!pd.rows_at(i, pd.local(i, z), c[i], G[i], nullptr, nullptr)) return out;
+    for (int j = 0; j < rows; ++j) lambda[rows * i + j] = 1.0 / c[i](j);
+  }
+  constexpr double kGrowth = 10.0;
+  constexpr double kSafe = 10.0;
+  constexpr double kCentred = 1.5;  // mu of B&V: t = kGrowth m / (surrogate gap)
+  Vec g0(b.dim), rhs(b.dim);
+  Mat M(b.dim, b.dim);
+  while (out.steps < max_steps) {
+    double gap = 0.0, lc_min = HUGE_VAL, lc_max = 0.0;
+    for (int i = 0; i < nc; ++i) {
+      for (int j = 0; j < rows; ++j) {
+        const double lc = lambda[rows * i + j] * c[i](j);
+        gap += lc;
+        lc_min = std::min(lc_min, lc);
+        lc_max = std::max(lc_max, lc);
+      }
+    }
+    const double t = std::min(kGrowth * m / gap, t_final);
+    // Hand over to `centre` once every lambda_j c_j is within a factor of 1 / t_final: from there
+    // its Newton steps at t_final converge at once (far off-centre they would be damped).
+    if (t >= t_final && lc_max * t_final < kCentred && lc_min * t_final > 1.0 / kCentred) {
+      out.ok = true;
+      break;
+    }
+    b.objective(z, &g0);
+    rhs = -g0;
+    M.setZero();
+    for (int i = 0; i < nc; ++i) {
+      Mat5 H;
+      pd.rows_at(i, pd.local(i, z), c[i], G[i], &lambda[rows * i], &H);
+      Vec5 r = Vec5::Zero();
+      for (int j = 0; j < rows; ++j) {
+        const double l = lambda[rows * i + j], cj = c[i](j);
+        H.noalias() += (l / cj) * G[i].col(j) * G[i].col(j).transpose();
+        r += G[i].col(j) / (t * cj);
+      }
+      rhs.noalias() += b.J[i].transpose() * r;
+      const typename BarrierTypes<Dim>::LocalJacobian HJ = H * b.J[i];
+      M.noalias() += b.J[i].transpose() * HJ;
+    }
+    const Eigen::LDLT<Mat> ldlt(M);
+    const Vec dz = ldlt.solve(rhs);
+    ++out.steps;
+    if (!dz.allFinite()) return out;
+    double s_max = 1.0;
+    for (int i = 0; i < nc; ++i) {
+      dlocal[i].template head<4>() = b.J[i].template topRows<4>() * dz;
+      dlocal[i](4) = b.extra() ? dz(b.d) : 0.0;
+      for (int j = 0; j < rows; ++j) {
+        const int k = rows * i + j;
+        const double dc = G[i].col(j).dot(dlocal[i]);
+        dlambda[k] = (1.0 / t - lambda[k] * c[i](j) - lambda[k] * dc) / c[i](j);
+        if (dlambda[k] < 0.0) s_max = std::min(s_max, -lambda[k] / dlambda[k]);
+      }
+    }
+    // Armijo on the barrier function at this t: dz is its descent direction (M is positive
+    // definite and the right-hand side is -grad / t), and it needs values only.
+    const double f0 = t * b.objective(z, nullptr) + b.value(z, nullptr, nullptr);
+    const double slope = -t * rhs.dot(dz);
+    double s = 0.99 * s_max;
+    Vec trial;
+    for (;;) {
+      trial = z + s * dz;
+      const double ft = t * b.objective(trial, nullptr) + b.value(trial, nullptr, nullptr);
+      if (ft <= f0 + 0.01 * s * slope) break;
+      s *= 0.5;
+      if (s < 1e-12) return out;  // no progress: the caller falls back to the centrings
+    }
+    for (int k = 0; k < m; ++k) lt[k] = lambda[k] + s * dlambda[k];
+    z = trial;
+    lambda = lt;
+    // Keep each lambda_j within a factor kSafe of its central value 1 / (t c_j): a multiplier
+    // far below it (a constraint the start put close to its bound) would leave that bound's
+    // curvature out of M, and the steps would run into it.
+    for (int i = 0; i < nc; ++i) {
+      pd.rows_at(i, pd.local(i, z), c[i], G[i], nullptr, nullptr);
+      for (int j = 0; j < rows; ++j) {
+        const double central = 1.0 / (t * c[i](j));
+        double& l = lambda[rows * i + j];
+        l = std::clamp(l, central / kSafe, central * kSafe);
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 SpatialForceProblemResult make_spatial_force_problem(const SpatialGrasp& grasp,
@@ -322,6 +524,27 @@ SpatialSolveResult finish_barrier(const SpatialForceProblem& p, Stage stage, con
     return out;
   }
   bool converged = false;
+  // The barrier's last t: the first of 1, 50, 50^2, ... whose gap degree / t is below gap_rel.
+  double t_final = 1.0;
+  while (!(b.degree() / t_final < options.gap_rel)) t_final *= kBarrierGrowth;
+  if (stage == Stage::kMinForce && !std::isfinite(p.psi_floor)) {
+    typename BarrierTypes<Dim>::Vec zp = z;
+    // A primal-dual run that needs more than kPrimalDualSteps (seen: a start on a bound's edge
+    // whose steps stall) gives way to the centrings from the same start.
+    const PrimalDualResult pd = primal_dual(b, zp, t_final, std::min(budget, kPrimalDualSteps));
+    budget -= pd.steps;
+    out.newton_steps += pd.steps;
+    if (pd.ok) {
+      const auto c = centre(b, zp, t_final, budget, [](const auto&) { return false; });
+      out.newton_steps += c.steps;
+      out.feasible = true;
+      out.converged = c.ok;
+      out.x = b.forces(c.z);
+      out.psi_m_rad = spatial_psi(p, out.x);
+      if (!c.ok) out.reason = "the Newton step limit was reached before the gap closed";
+      return out;
+    }
+  }
   for (double t = 1.0;; t *= kBarrierGrowth) {
     const auto c = centre(b, z, t, budget, [](const auto&) { return false; });
     budget -= c.steps;
