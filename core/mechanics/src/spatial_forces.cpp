@@ -230,13 +230,15 @@ CentreResult<Dim> centre(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec 
 // The main stage as a primal-dual interior-point method (Boyd and Vandenberghe, section 11.7) on
 // the barrier's own constraints, each a concave c_j(z) > 0: per contact the cone split as
 // a - |v|^2 / a > 0 and a > 0 with a = mu n, v = (t1, t2, m / e) (-log of the two is the
-// barrier's -log h), the bounds and the Psi row. Its Newton steps move t by a factor ~10 a step
-// instead of a centring a factor, with the multipliers lambda_j carrying what the centring would
-// otherwise rebuild. It stops near the central point of the barrier's last t, where `centre`
-// finishes: the answer is the same central point the barrier's centrings end at (the
-// non-unique maximisers of max-Psi are pinned by that point, which the regression table holds).
-constexpr int kRowsPerContact = 5;
-constexpr int kPrimalDualSteps = 100;  // cone, a > 0, upper, lower, Psi
+// barrier's -log h, so the central path is the barrier's), the bounds and the Psi row. Its Newton
+// steps move t by a factor ~10 a step instead of 50 a centring, with the multipliers lambda_j
+// carrying what the centring would otherwise rebuild. It stops near the central point of the
+// barrier's last t, where `centre` finishes: the answer is the central point the barrier's
+// centrings end at. Used for min-force without a Psi floor only (a unique optimum): on max-Psi
+// the answers moved within the non-unique maximisers beyond the regression table's tolerances,
+// and the tie-break's thin set stalled it (docs/spatial.md, "Tried and not kept").
+constexpr int kRowsPerContact = 5;  // cone, a > 0, upper, lower, Psi
+constexpr int kPrimalDualSteps = 100;
 
 template <int Dim>
 struct PrimalDual {

@@ -34,6 +34,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -198,6 +199,56 @@ TEST(SpatialPlansRegression, PlansEqualTheReferenceTableToSolverTolerance) {
       "worst Psi difference %.3g of the Psi scale; worst force difference (of f_max): max-Psi "
       "%.3g without torsion, %.3g with; min-force %.3g\n",
       worst_psi, worst_force[0], worst_force[1], worst_force[2]);
+}
+
+// The min-force stage (primal-dual since issue #18) against a closed form: three contacts 120
+// degrees apart around a vertical cylinder of radius 30 mm, normals towards the axis, the centre
+// of mass on the axis at the contacts' height, gravity along -z. By symmetry each finger carries
+// W / 3 by vertical friction (no moment about any axis is left), and the least normal force that
+// keeps it inside its cone is n = W / (3 mu), so the least total is W / mu, the normal forces
+// cancel in the plane, and no torsion is needed. With and without the torsion term, and with
+// n_min above W / (3 mu) (then n_i = n_min: the lower bound binds).
+TEST(SpatialPlansRegression, MinForceOnASymmetricGraspIsWeightOverMu) {
+  const double radius = 0.03, height = 0.028, mass = 0.2, g = 9.81, mu = 0.5;
+  std::vector<Eigen::Vector3d> p, n;
+  for (int i = 0; i < 3; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / 3.0;
+    p.emplace_back(radius * std::cos(a), radius * std::sin(a), height);
+    n.emplace_back(-std::cos(a), -std::sin(a), 0.0);
+  }
+  const double weight = mass * g;
+  const std::vector<Eigen::Vector3d> xyz = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                            Eigen::Vector3d::UnitZ()};
+  const SpatialInnerSolver inner = [](const SpatialForceProblem& q, SpatialObjective o,
+                                      const SpatialForces* s) {
+    return solve_spatial_barrier(q, o, s);
+  };
+  for (const bool torsion : {false, true}) {
+    for (const double n_min : {0.01, 2.0}) {
+      SCOPED_TRACE(testing::Message() << "torsion " << torsion << ", n_min " << n_min);
+      const SpatialGraspResult grasp =
+          make_spatial_grasp(p, n, torsion, mass, {0, 0, height}, {0, 0, -g});
+      ASSERT_TRUE(grasp.ok) << grasp.reason;
+      SpatialForceLimits limits;
+      limits.mu = mu;
+      limits.n_min = n_min;
+      const SpatialForceProblemResult problem =
+          make_spatial_force_problem(grasp.grasp, limits, 0.25, xyz);
+      ASSERT_TRUE(problem.ok) << problem.reason;
+      const SpatialSolveResult r =
+          solve_spatial_forces(problem.problem, SpatialObjective::kMinForce, false, inner);
+      ASSERT_TRUE(r.feasible) << r.reason;
+      EXPECT_TRUE(r.converged);
+      const double expected = std::max(n_min, weight / (3.0 * mu));  // 1.308 N, or n_min
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(r.x(grasp.grasp.normal_var(i)), expected, 1e-7 * limits.f_max);
+        EXPECT_LE(
+            cone_violation_n(grasp.grasp, r.x, i, mu, limits.stiffness_N_per_m2, limits.radius_m),
+            1e-9);
+      }
+      EXPECT_LE(spatial_equilibrium_residual(grasp.grasp, r.x), 1e-12);
+    }
+  }
 }
 
 }  // namespace
