@@ -239,6 +239,7 @@ CentreResult<Dim> centre(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec 
 // and the tie-break's thin set stalled it (docs/spatial.md, "Tried and not kept").
 constexpr int kRowsPerContact = 5;  // cone, a > 0, upper, lower, Psi
 constexpr int kPrimalDualSteps = 100;
+constexpr int kPhaseOneSteps = 40;
 
 template <int Dim>
 struct PrimalDual {
@@ -253,7 +254,10 @@ struct PrimalDual {
 
   explicit PrimalDual(const Barrier<Dim>& barrier)
       : b(barrier),
-        rows(barrier.stage == Stage::kMaxPsi || std::isfinite(barrier.p.psi_floor) ? 5 : 4),
+        rows(barrier.stage == Stage::kMaxPsi ||
+                     (barrier.stage == Stage::kMinForce && std::isfinite(barrier.p.psi_floor))
+                 ? 5
+                 : 4),
         f_scale(1.0 / barrier.p.limits.f_max),
         psi_scale(1.0 / barrier.psi_ref) {}
 
@@ -274,13 +278,16 @@ struct PrimalDual {
     const double mu = p.limits.mu, k = p.limits.stiffness_N_per_m2;
     const double inv_e2 = p.grasp.torsion() ? 1.0 / (p.lever_m[i] * p.lever_m[i]) : 0.0;
     const double n = x(0), t1 = x(1), t2 = x(2), m = x(3);
-    const double a = mu * n;
+    // Phase I shifts every row by u (the extra variable): a = mu n + u, bounds + u.
+    const bool shifted = b.stage == Stage::kPhaseOne;
+    const double u = shifted ? x(4) : 0.0;
+    const double a = mu * n + u;
     if (!(a > 0.0)) return false;
     const double q = t1 * t1 + t2 * t2 + m * m * inv_e2;
     c(0) = (a - q / a) * f_scale;
     c(1) = a * f_scale;
-    c(2) = (p.limits.f_max - n) * f_scale;
-    c(3) = (n - p.n_lo[i]) * f_scale;
+    c(2) = (p.limits.f_max - n + u) * f_scale;
+    c(3) = (n - p.n_lo[i] + u) * f_scale;
     c(4) = 1.0;
     const double floor = b.stage == Stage::kMaxPsi ? x(4) : p.psi_floor;
     const double root_n = std::sqrt(n);
@@ -296,22 +303,33 @@ struct PrimalDual {
     G(0, 1) = mu * f_scale;
     G(0, 2) = -f_scale;
     G(0, 3) = f_scale;
+    if (shifted) {
+      G(4, 0) = (1.0 + q * ia * ia) * f_scale;
+      G(4, 1) = G(4, 2) = G(4, 3) = f_scale;
+    }
     const double dpsi = p.margin[i].gain / (2.0 * std::sqrt(k) * root_n);
     if (rows == 5) {
       G(0, 4) = dpsi * psi_scale;
       G(4, 4) = b.stage == Stage::kMaxPsi ? -psi_scale : 0.0;
     }
     if (hess) {
-      // -Hessian of the cone row: the Hessian of q / a over (n, t1, t2, m), a = mu n.
+      // -Hessian of the cone row: the Hessian of q / a over (n, t1, t2, m, u), a = mu n + u
+      // (da = w . dx with w = (mu, 0, 0, 0, 1 in phase I else 0)).
       const double l0 = lambda[0] * f_scale;
+      const double w[2] = {mu, shifted ? 1.0 : 0.0};
+      const int wi[2] = {0, 4};
       hess->setZero();
-      (*hess)(0, 0) = l0 * 2.0 * mu * mu * q * ia * ia * ia;
       const double dr[3] = {t1, t2, m * inv_e2};
       const double diag[3] = {1.0, 1.0, inv_e2};
-      for (int r = 0; r < 3; ++r) {
-        (*hess)(0, r + 1) = (*hess)(r + 1, 0) = -l0 * 2.0 * mu * dr[r] * ia * ia;
-        (*hess)(r + 1, r + 1) = l0 * 2.0 * diag[r] * ia;
+      for (int r = 0; r < 2; ++r) {
+        for (int col = 0; col < 2; ++col) {
+          (*hess)(wi[r], wi[col]) = l0 * 2.0 * w[r] * w[col] * q * ia * ia * ia;
+        }
+        for (int k = 0; k < 3; ++k) {
+          (*hess)(wi[r], k + 1) = (*hess)(k + 1, wi[r]) = -l0 * 2.0 * w[r] * dr[k] * ia * ia;
+        }
       }
+      for (int k = 0; k < 3; ++k) (*hess)(k + 1, k + 1) = l0 * 2.0 * diag[k] * ia;
       if (rows == 5) {
         (*hess)(0, 0) +=
             lambda[4] * psi_scale * p.margin[i].gain / (4.0 * std::sqrt(k) * n * root_n);
@@ -323,13 +341,14 @@ struct PrimalDual {
 
 struct PrimalDualResult {
   bool ok = false;
+  bool stopped = false;  // `stop` ended it (phase I: a strictly feasible point found)
   int steps = 0;
 };
 
 // From the strictly feasible z, to near the central point at t_final; z is updated in place.
-template <int Dim>
+template <int Dim, class Stop>
 PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec& z,
-                             double t_final, int max_steps) {
+                             double t_final, int max_steps, Stop stop) {
   using Vec = typename BarrierTypes<Dim>::Vec;
   using Mat = typename BarrierTypes<Dim>::Mat;
   using Vec5 = Eigen::Matrix<double, 5, 1>;
@@ -416,6 +435,10 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
     for (int k = 0; k < m; ++k) lt[k] = lambda[k] + s * dlambda[k];
     z = trial;
     lambda = lt;
+    if (stop(z)) {
+      out.ok = out.stopped = true;
+      return out;
+    }
     // Keep each lambda_j within a factor kSafe of its central value 1 / (t c_j): a multiplier
     // far below it (a constraint the start put close to its bound) would leave that bound's
     // curvature out of M, and the steps would run into it.
@@ -533,7 +556,8 @@ SpatialSolveResult finish_barrier(const SpatialForceProblem& p, Stage stage, con
     typename BarrierTypes<Dim>::Vec zp = z;
     // A primal-dual run that needs more than kPrimalDualSteps (seen: a start on a bound's edge
     // whose steps stall) gives way to the centrings from the same start.
-    const PrimalDualResult pd = primal_dual(b, zp, t_final, std::min(budget, kPrimalDualSteps));
+    const PrimalDualResult pd = primal_dual(b, zp, t_final, std::min(budget, kPrimalDualSteps),
+                                            [](const auto&) { return false; });
     budget -= pd.steps;
     out.newton_steps += pd.steps;
     if (pd.ok) {
@@ -613,7 +637,25 @@ SpatialSolveResult solve_barrier_sized(const SpatialForceProblem& p, SpatialObje
     }
     z(d) = u + f_max;
     bool feasible = false;
-    for (double t = 1.0;; t *= kBarrierGrowth) {
+    if (objective == SpatialObjective::kMinForce && !std::isfinite(p.psi_floor)) {
+      // Phase I by primal-dual steps too (min-force only: its answer does not depend on the
+      // start; a max-Psi start moves its answer within the non-unique maximisers). A point it
+      // finds is strictly feasible, the same test the centrings stop on; when it finds none in
+      // kPhaseOneSteps the centrings decide from the same start.
+      double t_last = 1.0;
+      while (!(b.degree() / t_last < 1e-12)) t_last *= kBarrierGrowth;
+      VecZ zp = z;
+      const PrimalDualResult pd =
+          primal_dual(b, zp, t_last, std::min(budget, kPhaseOneSteps),
+                      [&](const VecZ& zz) { return zz(d) < -1e-3 * f_max; });
+      budget -= pd.steps;
+      out.newton_steps += pd.steps;
+      if (pd.stopped) {
+        feasible = true;
+        z = zp;
+      }
+    }
+    for (double t = 1.0; !feasible; t *= kBarrierGrowth) {
       const auto c = centre(b, z, t, budget, [&](const VecZ& zz) { return zz(d) < -1e-3 * f_max; });
       budget -= c.steps;
       out.newton_steps += c.steps;
