@@ -639,7 +639,7 @@ SpatialSolveResult solve_barrier_sized(const SpatialForceProblem& p, SpatialObje
     bool feasible = false;
     if (objective == SpatialObjective::kMinForce && !std::isfinite(p.psi_floor)) {
       // Phase I by primal-dual steps too (min-force only: its answer does not depend on the
-      // start; a max-Psi start moves its answer within the non-unique maximisers). A point it
+      // start; max-Psi's may, within its non-unique maximisers: not tried there). A point it
       // finds is strictly feasible, the same test the centrings stop on; when it finds none in
       // kPhaseOneSteps the centrings decide from the same start.
       double t_last = 1.0;
