@@ -2,7 +2,7 @@
 # (docs/comparison.md, "Over a set of objects"): each object is configs/spatial_auto.yaml with
 # its mesh and its YCB mass (kg, from the YCB object list), contacts sampled on the scan, the
 # reference hand's palm searched from any side, standing on the table.
-#   graspkit compare configs/compare_ycb.yaml --output results/ycb   # ~3 min on 2 cores (171 s once)
+#   graspkit compare configs/compare_ycb.yaml --output results/ycb   # ~5 s on 2 cores (2026-12-21)
 #   scripts/plot success results/ycb        # planned / reachable / feasible per object and variant
 # The palm search is the slow part (docs/spatial.md, "Numbers"): an unreachable candidate costs
 # the selector seconds on a 16k-triangle scan. So every cell has a budget: hand.search_time_limit
