@@ -19,6 +19,7 @@ add_library(graspkit_fuzz_code STATIC
   ${src}/core/geometry/src/mesh_io.cpp
   ${src}/core/geometry/src/assimp_read.cpp
   ${src}/core/geometry/src/assimp_read_child.cpp
+  ${src}/core/geometry/src/assimp_read_cache.cpp
   ${src}/core/geometry/src/child_process.cpp
   ${src}/core/geometry/src/ply_list_check.cpp
   ${src}/core/geometry/src/mesh_check.cpp
