@@ -4,7 +4,8 @@
 //
 // Frames and units: a TriangleMesh is in the object frame O (metres) once loaded; the file's own
 // frame M is mapped by p_O = X_OM * (scale * p_M). Prisms follow docs/notation.md: base at z = 0,
-// axis +z. No assimp type appears here: the importer is an implementation detail of assimp_read.cpp.
+// axis +z. No assimp type appears here: the importer is an implementation detail of
+// assimp_read.cpp.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
