@@ -351,7 +351,7 @@ ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& 
   std::exception_ptr failure;
   std::atomic<bool> abort{false};  // a worker failed: the others stop too
   ProblemStagesCache stages(spec.problems.size());
-  // Every cell's config and problem are read here, on the calling thread, before any worker
+  // Every cell's config and object are read here, on the calling thread, before any worker
   // starts: reading a mesh forks a child for assimp (geometry/child_process) without an exec,
   // and a child forked while another thread holds a lock (ASan's allocator) waits for it for
   // ever. The mesh reader keeps what it read, so the workers' pipelines get these reads back
@@ -364,7 +364,11 @@ ComparisonResult run_comparison(const ComparisonSpec& spec, const PluginLoader& 
     const ComparisonVariant& v = spec.variants[variant];
     try {
       configs[i].emplace(cell_config(p, v, stages.get(p, problem, v)));
-      (void)problem_from_config(*configs[i]);
+      // Each problem's object is built once (its first variant), and again only for a variant
+      // that changes the object: a mesh file is read once, and the reader's cache answers after.
+      if (variant == 0 || std::any_of(v.overrides.begin(), v.overrides.end(),
+                                      [](const std::string& o) { return o.starts_with("object"); }))
+        (void)problem_from_config(*configs[i]);
     } catch (const ConfigError&) {
       throw;
     } catch (const std::exception&) {
