@@ -27,9 +27,11 @@ target_compile_features(graspkit_simulation PUBLIC cxx_std_20)
 target_include_directories(graspkit_simulation PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # Forward kinematics comes from core/kinematics, the box tree (mesh contacts) and the convex hull
-# (support points) from core/geometry, and the value types from the interfaces.
+# (support points) from core/geometry, the torsion lever (soft contacts' torsional friction) from
+# core/mechanics, and the value types from the interfaces.
 target_include_directories(graspkit_simulation PRIVATE
   $<TARGET_PROPERTY:graspkit_kinematics,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:graspkit_mechanics,INTERFACE_INCLUDE_DIRECTORIES>
   $<TARGET_PROPERTY:graspkit_geometry,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(graspkit_simulation PUBLIC Eigen3::Eigen graspkit::interfaces fmt::fmt)
 if(TARGET graspkit_warnings)

@@ -73,6 +73,10 @@ GraspWorld::GraspWorld(std::shared_ptr<const HandModel> hand, ObjectModel object
   const std::size_t n = hand_->fingers.size();
   tips_W_.assign(n, Eigen::Vector3d::Zero());
   tips_v_W_.assign(n, Eigen::Vector3d::Zero());
+  if (params_.contact.torsion) {
+    tips_R_W_.assign(n, Eigen::Matrix3d::Identity());
+    tips_w_W_.assign(n, Eigen::Vector3d::Zero());
+  }
   forces_.assign(n, {});
   memory_.assign(n, {});
   support_points_O_ = lowest_points(object_);
@@ -132,12 +136,29 @@ void GraspWorld::update_fingertips(double dt) {
     k += f.joints.size();
     tips_v_W_[i] =
         tips_valid_ && dt > 0 ? Eigen::Vector3d((p - tips_W_[i]) / dt) : Eigen::Vector3d::Zero();
+    if (params_.contact.torsion) {
+      // The last link's orientation by the chain's convention (kinematics/forward.hpp); its
+      // angular velocity from the rotation since the last step (the palm only translates).
+      Eigen::Matrix3d R = X_WH.linear();
+      for (std::size_t j = 0; j < f.joints.size(); ++j) {
+        const JointModel& jm = f.joints[j];
+        R = R * jm.X_PJ.linear() *
+            Eigen::AngleAxisd(q[k - f.joints.size() + j], jm.axis_J).toRotationMatrix();
+      }
+      if (tips_valid_ && dt > 0) {
+        const Eigen::AngleAxisd d(R * tips_R_W_[i].transpose());
+        tips_w_W_[i] = d.axis() * (d.angle() / dt);
+      } else {
+        tips_w_W_[i].setZero();
+      }
+      tips_R_W_[i] = R;
+    }
     tips_W_[i] = p;
   }
   tips_valid_ = true;
 }
 
-void GraspWorld::contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau) {
+void GraspWorld::contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau, double dt) {
   const Eigen::Isometry3d X_WO = this->X_WO();
   const Eigen::Isometry3d X_OW = X_WO.inverse();
   const SoftContactParams& cp = params_.contact;
@@ -147,7 +168,13 @@ void GraspWorld::contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau) {
                                  ? sphere_mesh(*mesh_tree_, p_OS, cp.radius_m, &mesh_hints_[i])
                                  : sphere_prism(object_.prism, p_OS, cp.radius_m);
     const Eigen::Vector3d v_obj = point_velocity(body_, X_WO * g.p_OC);
-    forces_[i] = soft_contact_force(cp, g, X_WO, tips_v_W_[i] - v_obj, memory_[i]);
+    if (cp.torsion) {
+      forces_[i] = soft_contact_force(cp, g, X_WO, tips_v_W_[i] - v_obj, memory_[i],
+                                      tips_w_W_[i] - body_.w_WB, dt);
+      tau += forces_[i].moment_nm * forces_[i].n_out_W;
+    } else {
+      forces_[i] = soft_contact_force(cp, g, X_WO, tips_v_W_[i] - v_obj, memory_[i]);
+    }
     F += forces_[i].force_on_object_W;
     tau += (forces_[i].p_WC - body_.p_WBcm).cross(forces_[i].force_on_object_W);
   }
@@ -190,7 +217,7 @@ void GraspWorld::step(double dt) {
   update_fingertips(dt);
   Eigen::Vector3d F = object_.mass.mass_kg * params_.gravity_W;
   Eigen::Vector3d tau = Eigen::Vector3d::Zero();
-  contact_forces(F, tau);
+  contact_forces(F, tau, dt);
   support_forces(F, tau, dt);
   step_semi_implicit(body_, object_.mass, F, tau, dt);
   // Time from the step count: a running sum of dt drifts by ulps per step.

@@ -20,7 +20,18 @@ double joint_torque_ratio(const HandModel& hand, const Eigen::Isometry3d& X_WH,
     const Eigen::Matrix3Xd J = kinematics::position_jacobian(f, qi);
     // The object pushes back on the fingertip with -F; expressed in H for H's Jacobian.
     const Eigen::Vector3d f_H = X_WH.linear().transpose() * -contacts[i].force_on_object_W;
-    const Eigen::VectorXd torque = J.transpose() * f_H;
+    Eigen::VectorXd torque = J.transpose() * f_H;
+    if (contacts[i].moment_nm != 0.0) {
+      // The moment about the normal (torsional friction) loads joint k through its axis z_k:
+      // the rotational Jacobian's column. The fingertip feels -M n.
+      const kinematics::FingerPose pose = kinematics::forward_kinematics(f, qi);
+      const Eigen::Vector3d m_H =
+          X_WH.linear().transpose() * (-contacts[i].moment_nm * contacts[i].n_out_W);
+      for (std::size_t k2 = 0; k2 < f.joints.size(); ++k2) {
+        torque(static_cast<Eigen::Index>(k2)) +=
+            (pose.X_HJ[k2].linear() * f.joints[k2].axis_J).dot(m_H);
+      }
+    }
     worst = std::max(worst, torque.cwiseAbs().maxCoeff() / stall_torque_nm);
   }
   return worst;

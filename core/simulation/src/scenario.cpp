@@ -71,6 +71,21 @@ void Scenario::step_once(SimWorld& world) {
   world.step(p_.dt_s);
   ++steps_;
   if (!closed_ && (phase_ == Phase::kMoving || phase_ == Phase::kHold)) track_closing(world);
+  if (world.torsional_friction() && phase_ != Phase::kMoving && phase_ != Phase::kIdle) {
+    const std::vector<ContactForce>& contacts = world.contacts();
+    if (max_moment_.size() != contacts.size()) {
+      max_moment_.assign(contacts.size(), 0.0);
+      max_torsion_use_.assign(contacts.size(), 0.0);
+      max_friction_use_.assign(contacts.size(), 0.0);
+    }
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+      const ContactForce& c = contacts[i];
+      if (c.mode == ContactMode::kNone) continue;
+      max_moment_[i] = std::max(max_moment_[i], std::abs(c.moment_nm));
+      max_torsion_use_[i] = std::max(max_torsion_use_[i], c.torsion_use);
+      max_friction_use_[i] = std::max(max_friction_use_[i], c.friction_use);
+    }
+  }
   if (phase_ == Phase::kHold && world.time() >= hold_start_ + p_.hold_s - p_.settle_window_s) {
     window_speed_ = std::max(window_speed_, world.body().v_WBcm.norm());
     window_angular_ = std::max(window_angular_, world.body().w_WB.norm());
@@ -102,7 +117,8 @@ void Scenario::record(const SimWorld& world) {
   for (std::size_t i = 0; i < world.contacts().size(); ++i) {
     const ContactForce& c = world.contacts()[i];
     s.fingers.push_back({c.normal_n, c.tangential_W.norm(), c.depth_m,
-                         world.contact_memory()[i].slip_m, static_cast<int>(c.mode)});
+                         world.contact_memory()[i].slip_m, static_cast<int>(c.mode), c.moment_nm,
+                         c.friction_use});
   }
   samples_.push_back(std::move(s));
   max_torque_ratio_ = std::max(max_torque_ratio_, world.torque_ratio());
@@ -114,6 +130,10 @@ SimSummary Scenario::summary(const SimWorld& world) const {
   out.simulated_s = world.time();
   out.steps = steps_;
   out.max_torque_ratio = max_torque_ratio_;
+  out.torsion = world.torsional_friction();
+  out.max_moment_nm = max_moment_;
+  out.max_torsion_use = max_torsion_use_;
+  out.max_friction_use = max_friction_use_;
   for (const ContactMemory& m : world.contact_memory())
     out.max_slip_m = std::max(out.max_slip_m, m.slip_m);
   out.contacts_at_end = touching(world);

@@ -1,5 +1,7 @@
 #include "graspkit/simulation/sim_report.hpp"
 
+#include <cstdio>
+
 namespace graspkit::simulation {
 
 std::vector<std::pair<std::string, ReportValue>> summary_fields(const SimSummary& s, double step_s,
@@ -40,6 +42,19 @@ std::vector<std::pair<std::string, ReportValue>> summary_fields(const SimSummary
     fields.emplace_back("touch_spread_s", spread);
     fields.emplace_back("closing_slide_m", s.closing_slide_m);
     fields.emplace_back("closing_rotation_rad", s.closing_rotation_rad);
+  }
+  // Only with torsional friction (spatial soft-finger plans), per finger i from 1: what the
+  // contacts used of their limit surface from the hold's start to the end.
+  if (s.torsion) {
+    char key[48];
+    for (std::size_t i = 0; i < s.max_moment_nm.size(); ++i) {
+      std::snprintf(key, sizeof key, "max_torsion_nm_%zu", i + 1);
+      fields.emplace_back(key, s.max_moment_nm[i]);
+      std::snprintf(key, sizeof key, "max_torsion_use_%zu", i + 1);
+      fields.emplace_back(key, s.max_torsion_use[i]);
+      std::snprintf(key, sizeof key, "max_friction_use_%zu", i + 1);
+      fields.emplace_back(key, s.max_friction_use[i]);
+    }
   }
   return fields;
 }

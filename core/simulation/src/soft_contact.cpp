@@ -1,18 +1,93 @@
 #include "graspkit/simulation/soft_contact.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
+#include "graspkit/mechanics/spatial_contacts.hpp"
+
 namespace graspkit::simulation {
+namespace {
+
+// The contact with torsional friction (soft_contact.hpp): the point contact's normal force and
+// tangential spring, a twist spring beside it, both limited by one elliptic limit surface.
+ContactForce soft_contact_force_twist(const SoftContactParams& p, const SurfaceContact& g,
+                                      const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& v_rel_W,
+                                      const Eigen::Vector3d& w_rel_W, double dt,
+                                      ContactMemory& memory) {
+  ContactForce out;
+  const double dr = g.depth_m;
+  out.depth_m = dr;
+  out.n_out_W = X_WO.linear() * g.n_out_O;
+  out.p_WC = X_WO * g.p_OC;
+  const Eigen::Vector3d& n = out.n_out_W;
+  const double dr_dot = -v_rel_W.dot(n);
+  const double xi = p.c_xi * std::numbers::pi * dr * (2 * p.radius_m - dr);
+  out.normal_n = std::max(0.0, p.k_e * dr * dr + xi * dr_dot);
+  if (!memory.active) {
+    memory.active = true;
+    memory.anchor_O = g.p_OC;
+    memory.twist_rad = 0.0;
+  }
+  const Eigen::Vector3d anchor_W = X_WO * memory.anchor_O;
+  Eigen::Vector3d s = out.p_WC - anchor_W;
+  s -= s.dot(n) * n;
+  const Eigen::Vector3d v_t = v_rel_W - v_rel_W.dot(n) * n;
+  Eigen::Vector3d F_t = p.stick_stiffness * s + p.stick_damping * v_t;
+  // The twist: the fingertip turning about n relative to the object winds the anchor up.
+  const double w_n = w_rel_W.dot(n);
+  memory.twist_rad += w_n * dt;
+  const double k_th = twist_stiffness(p, dr);
+  const double c_th = p.stick_stiffness > 0 ? p.stick_damping * k_th / p.stick_stiffness : 0.0;
+  double M = k_th * memory.twist_rad + c_th * w_n;
+  const double e = mechanics::torsion_lever_m(p.radius_m, dr);
+  out.lever_m = e;
+  const double cap = p.friction * out.normal_n;
+  const double t_mag = F_t.norm();
+  // Without a lever (dr -> 0) the disc has no area to twist on: no moment, anchor reset.
+  const double m_scaled = e > 0 ? M / e : 0.0;
+  if (!(e > 0)) M = memory.twist_rad = 0.0;
+  const double use = std::sqrt(t_mag * t_mag + m_scaled * m_scaled);
+  out.mode = ContactMode::kStick;
+  if (use > cap) {
+    out.mode = ContactMode::kSlip;
+    const double scale = use > 0 ? cap / use : 0.0;
+    F_t *= scale;
+    M *= scale;
+    const Eigen::Vector3d new_anchor_W =
+        p.stick_stiffness > 0 ? Eigen::Vector3d(out.p_WC - F_t / p.stick_stiffness) : out.p_WC;
+    memory.slip_m += (new_anchor_W - anchor_W).norm();
+    memory.anchor_O = X_WO.inverse() * new_anchor_W;
+    // The twist anchor follows so that the twist spring alone carries the capped moment.
+    const double new_twist = k_th > 0 ? M / k_th : 0.0;
+    memory.twist_slip_rad += std::abs(new_twist - memory.twist_rad);
+    memory.twist_rad = new_twist;
+  }
+  out.friction_use = cap > 0 ? std::min(use, cap) / cap : (use > 0 ? 1.0 : 0.0);
+  out.moment_nm = M;
+  out.torsion_use = cap > 0 && e > 0 ? std::abs(M) / (cap * e) : 0.0;
+  out.tangential_W = F_t;
+  out.force_on_object_W = -out.normal_n * n + F_t;
+  return out;
+}
+
+}  // namespace
+
+double twist_stiffness(const SoftContactParams& p, double dr) {
+  if (!(dr > 0)) return 0.0;
+  const double d = std::min(dr, p.radius_m);
+  return p.twist_ratio * p.stick_stiffness * d * (2 * p.radius_m - d);
+}
 
 ContactForce soft_contact_force(const SoftContactParams& p, const SurfaceContact& g,
                                 const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& v_rel_W,
-                                ContactMemory& memory) {
+                                ContactMemory& memory, const Eigen::Vector3d& w_rel_W, double dt) {
   ContactForce out;
   if (!g.touching) {
     memory.active = false;
     return out;
   }
+  if (p.torsion) return soft_contact_force_twist(p, g, X_WO, v_rel_W, w_rel_W, dt, memory);
   const double dr = g.depth_m;
   out.depth_m = dr;
   out.n_out_W = X_WO.linear() * g.n_out_O;
@@ -42,6 +117,7 @@ ContactForce soft_contact_force(const SoftContactParams& p, const SurfaceContact
     memory.slip_m += (new_anchor_W - anchor_W).norm();
     memory.anchor_O = X_WO.inverse() * new_anchor_W;
   }
+  out.friction_use = cap > 0 ? std::min(mag, cap) / cap : 0.0;
   out.tangential_W = F_t;
   out.force_on_object_W = -out.normal_n * n + F_t;
   return out;

@@ -1,7 +1,7 @@
 # The simulator (core/simulation) and the host side of execution (core/execution/src/execution.cpp).
 # Through libgraspkit, which holds the simulation, kinematics and execution objects.
 graspkit_add_gtest(simulation_physics_test
-  SOURCES mass_properties_test.cpp contact_geometry_test.cpp dynamics_test.cpp
+  SOURCES mass_properties_test.cpp contact_geometry_test.cpp dynamics_test.cpp torsion_test.cpp
   LIBS graspkit::core)
 graspkit_add_gtest(simulation_grasp_test
   SOURCES paper_grasp_test.cpp spatial_execution_test.cpp closing_test.cpp

@@ -7,7 +7,10 @@
 // velocity is the finite difference of the last two steps); contact forces from the current
 // object state; then one semi-implicit Euler step of the object. With the default contact
 // parameters the stiffest mode (stick springs, ~3e3 rad/s) gives omega dt ~ 0.6 at dt = 2e-4 s,
-// inside the method's stability limit omega dt < 2.
+// inside the method's stability limit omega dt < 2. With torsion (spatial grasps) the twist springs
+// add a mode sqrt(sum k_theta / I_n) about each normal: k_theta = (2/3) k_t a^2 ~ 9.6 N m/rad at
+// a = 8.5 mm (dr = 3.4 mm); against the lightest scan's inertia about its long axis (banana,
+// ~1.4e-5 kg m^2, three contacts) ~1.4e3 rad/s, omega dt ~ 0.3 (docs/simulation.md).
 #include <memory>
 #include <vector>
 
@@ -69,10 +72,11 @@ class GraspWorld final : public SimWorld {
   // damping and friction are zero and the fingers still.
   double energy() const;
   double torque_ratio() const override;
+  bool torsional_friction() const override { return params_.contact.torsion; }
 
  private:
   void update_fingertips(double dt);
-  void contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau);
+  void contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau, double dt);
   void support_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau, double dt) const;
 
   std::shared_ptr<const HandModel> hand_;
@@ -88,6 +92,9 @@ class GraspWorld final : public SimWorld {
       mesh_tree_;                         // a mesh object's contact queries; shared by copies
   std::vector<std::int32_t> mesh_hints_;  // per finger: the last nearest triangle
   std::vector<Eigen::Vector3d> tips_W_, tips_v_W_;
+  // Torsion only: each fingertip's orientation (its last link's) and angular velocity, in W.
+  std::vector<Eigen::Matrix3d> tips_R_W_;
+  std::vector<Eigen::Vector3d> tips_w_W_;
   std::vector<ContactForce> forces_;
   std::vector<ContactMemory> memory_;
   double t_ = 0.0;

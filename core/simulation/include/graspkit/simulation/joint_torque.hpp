@@ -1,5 +1,6 @@
 #pragma once
-// The joint torques the fingertip contact forces demand from the servos (tau = J^T f per finger),
+// The joint torques the fingertip contact forces demand from the servos (tau = J^T f per finger,
+// plus z_k . m for a contact's moment about its normal with torsional friction),
 // as a ratio to the stall torque: > 1 means a real servo would give way.
 #include <Eigen/Geometry>
 #include <vector>

@@ -64,6 +64,12 @@ struct SimSummary {
   double touch_spread_s = 0.0;  // last first touch - first first touch (when closed)
   double closing_slide_m = 0.0;
   double closing_rotation_rad = 0.0;
+  // Torsional friction (SimWorld::torsional_friction) only, per finger, from the hold's start
+  // (the servos arrived) to the end: the largest |M| about the normal, the largest
+  // |M| / (mu f_n e) (the share of the pure-torsion limit), and the largest friction use
+  // ||(|F_t|, |M| / e)|| / (mu f_n) (1: on the limit surface, sliding).
+  bool torsion = false;
+  std::vector<double> max_moment_nm, max_torsion_use, max_friction_use;
   std::string approach;  // the start posture (GraspSimulation's, "" when not reported)
   std::string reason;    // why not converged / lost / dropped; "" when all is well
 };
@@ -84,7 +90,7 @@ class Scenario {
   const std::vector<Sample>& samples() const { return samples_; }
   SimSummary summary(const SimWorld& world) const;
   std::string csv(const SimWorld& world) const {
-    return samples_csv(samples_, world.contacts().size());
+    return samples_csv(samples_, world.contacts().size(), world.torsional_friction());
   }
 
  private:
@@ -113,6 +119,7 @@ class Scenario {
   Eigen::Isometry3d X_WO_command_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_WO_closed_ = Eigen::Isometry3d::Identity();
   std::vector<Sample> samples_;
+  std::vector<double> max_moment_, max_torsion_use_, max_friction_use_;  // SimSummary's
 };
 
 // Fingers touching now.

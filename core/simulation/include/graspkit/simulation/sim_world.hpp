@@ -29,6 +29,8 @@ class SimWorld {
   virtual double hand_lift() const = 0;
   // Largest |joint torque| / stall torque the current contact forces demand (J^T f).
   virtual double torque_ratio() const = 0;
+  // True when the contacts carry torsional friction (ContactForce::moment_nm is then reported).
+  virtual bool torsional_friction() const { return false; }
 
  protected:
   SimWorld() = default;
