@@ -103,7 +103,7 @@ graspkit::MeshShape split_until(graspkit::MeshShape mesh, std::size_t min_triang
 }
 
 // 0: the shipped rounded box; 1: the same box split to >= 16 384 triangles; 2: the shipped box
-// closed from open.
+// closed from open; 3: the shipped box on point contacts (torsional_friction false).
 void BM_SpatialLift(benchmark::State& state) {
   const graspkit::PlanResult& plan = spatial_plan();
   if (!plan.feasible) {
@@ -115,6 +115,9 @@ void BM_SpatialLift(benchmark::State& state) {
   gs::SimOptions o;  // the plugin's defaults and the config's actuator stage
   o.approach = true;
   if (state.range(0) == 2) o.approach_posture = gs::ApproachPosture::kOpen;
+  // The same plan on point contacts (the simulator before torsional friction): the twist
+  // springs' cost is /0 against /3.
+  if (state.range(0) == 3) o.torsional_friction = false;
   o.world.support.enabled = true;
   o.scenario.lift_height_m = 0.05;
   double simulated = 0.0;
@@ -130,7 +133,7 @@ void BM_SpatialLift(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(setup.problem.mesh.triangles.size());
   state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SpatialLift)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SpatialLift)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
 // The nearest-surface query on the mustard bottle scan (16 384 triangles) at random centres
 // within 5 mm of its surface: 0 = the box tree (with the simulation's hint, the last answer),

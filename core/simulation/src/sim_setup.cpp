@@ -203,8 +203,8 @@ SimInputs sim_inputs(const ActuatorSetup& setup, const SimOptions& o, const char
   world.support.friction = world.contact.friction;
   // Torsional friction where the plan counted on it (a soft-finger spatial plan); planar and
   // point-contact problems keep the point contact unchanged.
-  world.contact.torsion =
-      setup.problem.model == GraspModel::kSpatial && setup.problem.torsion == TorsionModel::kSoft;
+  world.contact.torsion = o.torsional_friction && setup.problem.model == GraspModel::kSpatial &&
+                          setup.problem.torsion == TorsionModel::kSoft;
   // The table under the object where it stands: a mesh's lowest vertex (z = 0 of O for a base at
   // the plan's support plane; the YCB scans dip 0.5 to 3.2 mm below it, their base's noise), so
   // the object starts resting on it rather than sunk into it.

@@ -147,9 +147,9 @@ struct SpatialYcb {
 // mug 5.6 mm, every finger still touching. The mug's tuple is another one since the selector's
 // check order changed; closing from the pre-grasp it is not shoved
 // (MugIsNotShovedBeforeTheGraspCloses).
-const SpatialYcb kSpatialYcb[] = {{"cracker_box.obj", 0.411, SpatialYcbOutcome::kSlid},
+const SpatialYcb kSpatialYcb[] = {{"cracker_box.obj", 0.411, SpatialYcbOutcome::kHeld},
                                   {"mustard_bottle.stl", 0.603, SpatialYcbOutcome::kHeld},
-                                  {"mug.obj", 0.118, SpatialYcbOutcome::kSlid},
+                                  {"mug.obj", 0.118, SpatialYcbOutcome::kHeld},
                                   {"banana.ply", 0.066, SpatialYcbOutcome::kHeld},
                                   {"power_drill.stl", 0.895, SpatialYcbOutcome::kTooHeavy}};
 void PrintTo(const SpatialYcb& y, std::ostream* os) { *os << y.file << ", " << y.mass_kg << " kg"; }

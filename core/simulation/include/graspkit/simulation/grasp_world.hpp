@@ -8,9 +8,10 @@
 // object state; then one semi-implicit Euler step of the object. With the default contact
 // parameters the stiffest mode (stick springs, ~3e3 rad/s) gives omega dt ~ 0.6 at dt = 2e-4 s,
 // inside the method's stability limit omega dt < 2. With torsion (spatial grasps) the twist springs
-// add a mode sqrt(sum k_theta / I_n) about each normal: k_theta = (2/3) k_t a^2 ~ 9.6 N m/rad at
-// a = 8.5 mm (dr = 3.4 mm); against the lightest scan's inertia about its long axis (banana,
-// ~1.4e-5 kg m^2, three contacts) ~1.4e3 rad/s, omega dt ~ 0.3 (docs/simulation.md).
+// add a mode sqrt(sum k_theta / I_n) about the normals: k_theta = (2/3) k_t a^2 ~ 9.6 N m/rad at
+// dr = 3.5 mm; against the smallest principal inertia of the shipped objects (the rounded box's
+// 1.2e-5 kg m^2) with all three contacts on that axis, ~1.5e3 rad/s, omega dt ~ 0.31 (0.44 at the
+// largest disc, dr = r); the twist dampers' rate is 240 /s (docs/simulation.md, "Torsion").
 #include <memory>
 #include <vector>
 

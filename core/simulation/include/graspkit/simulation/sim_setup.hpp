@@ -30,12 +30,15 @@ struct SimOptions {
   double approach_standoff_m = 0.005;  // kPregrasp: the deepest-pressing fingertip's gap
   double object_mass_kg = 0.0;         // 0: the problem's
   double friction = -1.0;              // < 0: the problem's mu_0
-  WorldParams world;                   // contact radius and k_e are taken from the problem
+  // Twist friction at the contacts (SoftContactParams::torsion) where the plan counted on it:
+  // a spatial problem with grasp.torsion soft. False: point contacts for every plan.
+  bool torsional_friction = true;
+  WorldParams world;  // contact radius and k_e are taken from the problem
   ScenarioParams scenario;
 };
 
 // What any simulator builds its world from: the object with its mass properties, the contact,
-// servo and support parameters with the problem's radius, k_e and friction filled in, the
+// servo and support parameters with the problem's radius, k_e, friction and torsion filled in, the
 // joints' start and the object's start pose X_WO. The palm is at setup.X_OH (W = O).
 struct SimInputs {
   ObjectModel object;
