@@ -131,28 +131,39 @@ void GraspWorld::update_fingertips(double dt) {
   std::size_t k = 0;
   for (std::size_t i = 0; i < hand_->fingers.size(); ++i) {
     const FingerModel& f = hand_->fingers[i];
-    const Eigen::Vector3d p = X_WH * kinematics::fingertip_position(
-                                         f, std::span<const double>(q.data() + k, f.joints.size()));
+    const std::span<const double> qf(q.data() + k, f.joints.size());
     k += f.joints.size();
-    tips_v_W_[i] =
-        tips_valid_ && dt > 0 ? Eigen::Vector3d((p - tips_W_[i]) / dt) : Eigen::Vector3d::Zero();
+    Eigen::Vector3d p;
     if (params_.contact.torsion) {
-      // The last link's orientation by the chain's convention (kinematics/forward.hpp); its
-      // angular velocity from the rotation since the last step (the palm only translates).
-      Eigen::Matrix3d R = X_WH.linear();
+      // The fingertip centre and its last link's orientation in one walk down the chain: the
+      // same operations in the same order as kinematics::fingertip_position (forward.cpp), so the
+      // centre is the same, at one walk's cost instead of two. The angular velocity from the
+      // rotation since the last step (the palm only translates).
+      Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+      Eigen::Vector3d t = Eigen::Vector3d::Zero();
       for (std::size_t j = 0; j < f.joints.size(); ++j) {
         const JointModel& jm = f.joints[j];
-        R = R * jm.X_PJ.linear() *
-            Eigen::AngleAxisd(q[k - f.joints.size() + j], jm.axis_J).toRotationMatrix();
+        t += R * jm.X_PJ.translation();
+        R = R * jm.X_PJ.linear() * Eigen::AngleAxisd(qf[j], jm.axis_J).toRotationMatrix();
       }
+      p = X_WH * Eigen::Vector3d(t + R * f.p_LF);
+      R = X_WH.linear() * R;
       if (tips_valid_ && dt > 0) {
-        const Eigen::AngleAxisd d(R * tips_R_W_[i].transpose());
-        tips_w_W_[i] = d.axis() * (d.angle() / dt);
+        // The step's rotation D = R R_prev^T is small (~1e-4 rad): its skew part
+        // (D - D^T) / 2 is sin(angle) [axis]x, within angle^2 / 6 ~ 1e-9 of the exact log and
+        // cheaper than a full angle-axis conversion per finger and step.
+        const Eigen::Matrix3d D = R * tips_R_W_[i].transpose();
+        tips_w_W_[i] =
+            Eigen::Vector3d(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1)) / (2 * dt);
       } else {
         tips_w_W_[i].setZero();
       }
       tips_R_W_[i] = R;
+    } else {
+      p = X_WH * kinematics::fingertip_position(f, qf);
     }
+    tips_v_W_[i] =
+        tips_valid_ && dt > 0 ? Eigen::Vector3d((p - tips_W_[i]) / dt) : Eigen::Vector3d::Zero();
     tips_W_[i] = p;
   }
   tips_valid_ = true;

@@ -71,7 +71,13 @@ void Scenario::step_once(SimWorld& world) {
   world.step(p_.dt_s);
   ++steps_;
   if (!closed_ && (phase_ == Phase::kMoving || phase_ == Phase::kHold)) track_closing(world);
-  if (world.torsional_friction() && phase_ != Phase::kMoving && phase_ != Phase::kIdle) {
+  // Over the lift and its hold (the hold without a lift): what carrying the weight takes from
+  // the limit surfaces, not the closing's twist (docs/simulation.md, "Torsion").
+  const bool carrying = p_.lift_height_m > 0
+                            ? phase_ == Phase::kLift || phase_ == Phase::kLiftHold ||
+                                  (phase_ == Phase::kDone && hold_done_)
+                            : phase_ == Phase::kHold;
+  if (world.torsional_friction() && carrying) {
     const std::vector<ContactForce>& contacts = world.contacts();
     if (max_moment_.size() != contacts.size()) {
       max_moment_.assign(contacts.size(), 0.0);

@@ -64,8 +64,8 @@ struct SimSummary {
   double touch_spread_s = 0.0;  // last first touch - first first touch (when closed)
   double closing_slide_m = 0.0;
   double closing_rotation_rad = 0.0;
-  // Torsional friction (SimWorld::torsional_friction) only, per finger, from the hold's start
-  // (the servos arrived) to the end: the largest |M| about the normal, the largest
+  // Torsional friction (SimWorld::torsional_friction) only, per finger, over the lift and the
+  // lift hold (over the hold without a lift): the largest |M| about the normal, the largest
   // |M| / (mu f_n e) (the share of the pure-torsion limit), and the largest friction use
   // ||(|F_t|, |M| / e)|| / (mu f_n) (1: on the limit surface, sliding).
   bool torsion = false;
