@@ -24,13 +24,21 @@ ContactForce soft_contact_force_twist(const SoftContactParams& p, const SurfaceC
   const double dr_dot = -v_rel_W.dot(n);
   const double xi = p.c_xi * std::numbers::pi * dr * (2 * p.radius_m - dr);
   out.normal_n = std::max(0.0, p.k_e * dr * dr + xi * dr_dot);
+  // The tangential anchor is the fingertip centre's place in O when it stuck, not the surface
+  // point: on a faceted concave scan (the mug's inner wall) the nearest surface point jumps
+  // between two facets (0.19 mm, 1.4 deg) as the centre crosses their bisector, and a spring on
+  // the surface point then slides the contact every other step (the anchor moved 0.5 m in the
+  // mug's 1.5 s lift, a chatter at the cone's edge). The centre moves smoothly; on a flat face
+  // its tangential motion is the contact point's.
+  const Eigen::Vector3d p_OS = g.p_OC + (p.radius_m - dr) * g.n_out_O;
+  const Eigen::Vector3d p_WS = X_WO * p_OS;
   if (!memory.active) {
     memory.active = true;
-    memory.anchor_O = g.p_OC;
+    memory.anchor_O = p_OS;
     memory.twist_rad = 0.0;
   }
   const Eigen::Vector3d anchor_W = X_WO * memory.anchor_O;
-  Eigen::Vector3d s = out.p_WC - anchor_W;
+  Eigen::Vector3d s = p_WS - anchor_W;
   s -= s.dot(n) * n;
   const Eigen::Vector3d v_t = v_rel_W - v_rel_W.dot(n) * n;
   Eigen::Vector3d F_t = p.stick_stiffness * s + p.stick_damping * v_t;
@@ -54,9 +62,12 @@ ContactForce soft_contact_force_twist(const SoftContactParams& p, const SurfaceC
     const double scale = use > 0 ? cap / use : 0.0;
     F_t *= scale;
     M *= scale;
-    const Eigen::Vector3d new_anchor_W =
-        p.stick_stiffness > 0 ? Eigen::Vector3d(out.p_WC - F_t / p.stick_stiffness) : out.p_WC;
-    memory.slip_m += (new_anchor_W - anchor_W).norm();
+    // Moved in the tangent plane only (the centre's normal offset from it is the squeeze, not
+    // slip), so that the spring alone carries the sliding force.
+    const Eigen::Vector3d move =
+        p.stick_stiffness > 0 ? Eigen::Vector3d(s - F_t / p.stick_stiffness) : s;
+    const Eigen::Vector3d new_anchor_W = anchor_W + move;
+    memory.slip_m += move.norm();
     memory.anchor_O = X_WO.inverse() * new_anchor_W;
     // The twist anchor follows so that the twist spring alone carries the capped moment.
     const double new_twist = k_th > 0 ? M / k_th : 0.0;

@@ -51,8 +51,10 @@ enum class ContactMode { kNone = 0, kStick = 1, kSlip = 2 };
 
 struct ContactMemory {
   bool active = false;
-  Eigen::Vector3d anchor_O = Eigen::Vector3d::Zero();  // on the object surface, in O
-  double slip_m = 0.0;                                 // total slip so far
+  // On the object surface, in O; with torsion the fingertip centre's place in O instead (a
+  // faceted surface's nearest point jumps between facets, the centre does not; soft_contact.cpp).
+  Eigen::Vector3d anchor_O = Eigen::Vector3d::Zero();
+  double slip_m = 0.0;          // total slip so far
   double twist_rad = 0.0;       // torsion: relative rotation about n since the twist anchor
   double twist_slip_rad = 0.0;  // torsion: total twist slip so far
 };
