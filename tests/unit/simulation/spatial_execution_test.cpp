@@ -141,12 +141,13 @@ struct SpatialYcb {
 };
 // The cracker box and the mustard bottle are reached since the selector checks two-against-one
 // tuples first, away from samples of unreachable ones, and scores further batches while none is
-// reachable (docs/spatial.md, "Reaching"): both pinched across their thin sides. The mustard
-// bottle is held (3.5 mm below the hand's path at the top of the lift); the cracker box slides
-// 14 mm down the fingers during the lift (contact 1 planned on its friction cone's edge) and the
-// mug 5.6 mm, every finger still touching. The mug's tuple is another one since the selector's
-// check order changed; closing from the pre-grasp it is not shoved
-// (MugIsNotShovedBeforeTheGraspCloses).
+// reachable (docs/spatial.md, "Reaching"): both pinched across their thin sides. The plans are
+// soft-finger plans (torsion about the contact normals), and the simulator's contacts carry the
+// same torsional friction (docs/simulation.md, "Torsion"): all four light scans are held. On point
+// contacts (`torsional_friction: false`, the simulator before) the cracker box slid 14 mm down the
+// fingers in the lift and the mug 5.6 mm. The mustard bottle, the heaviest one held, is ~3.5 mm
+// below the hand's path at the top of the lift, inside the 5 mm tolerance; the drill is too
+// heavy. The mug's closing from the pre-grasp is not shoved (MugIsNotShovedBeforeTheGraspCloses).
 const SpatialYcb kSpatialYcb[] = {{"cracker_box.obj", 0.411, SpatialYcbOutcome::kHeld},
                                   {"mustard_bottle.stl", 0.603, SpatialYcbOutcome::kHeld},
                                   {"mug.obj", 0.118, SpatialYcbOutcome::kHeld},
@@ -180,6 +181,11 @@ TEST_P(SpatialYcbExecution, HeldThroughTheLiftOrTheLimitNamed) {
               : r.exec.executed && spatial_exec_flag(r.exec.report, "held") ? "held"
                                                                             : "not held",
               r.plan_s, r.exec_s, r.plan.feasible ? "" : ": ", r.plan.reason.c_str());
+  if (r.plan.feasible && r.exec.executed) {
+    std::printf("[ ycb exec ] %-18s lift error %.3g m, max slip %.3g m\n", o.file,
+                spatial_exec_field(r.exec.report, "lift_error_m"),
+                spatial_exec_field(r.exec.report, "max_slip_m"));
+  }
   switch (o.expected) {
     case SpatialYcbOutcome::kTooHeavy:
       ASSERT_FALSE(r.plan.feasible);
@@ -235,7 +241,7 @@ TEST(SpatialExecution, MugIsNotShovedBeforeTheGraspCloses) {
       spatial_exec_field(pre.exec.report, "lift_error_m"));
   expect_closed_together(pre);
   // Closed where it stood, and still in all three fingers at the end (the lift itself: the
-  // Scans row, where it slides 5.6 mm).
+  // Scans row, held).
   EXPECT_FALSE(spatial_exec_flag(pre.exec.report, "lost"));
   EXPECT_EQ(spatial_exec_field(pre.exec.report, "contacts_at_end"), 3.0);
 }

@@ -90,6 +90,46 @@ TEST(Torsion, TwistSpringIsMindlinsAndSlidesOnTheLimitSurface) {
   EXPECT_EQ(off.moment_nm, 0.0);
 }
 
+// A fingertip held still in a faceted concave crease (the mug scan's inner wall: two facets whose
+// normals differ by 1.4 deg), its centre on their bisector, so that the nearest surface point
+// alternates between the two facets from step to step (0.2 mm apart: (r - dr) * 0.0244). The
+// point contact's anchor is that surface point, so every flip stretches its spring by 0.2 mm
+// (40 N against mu f_n = 2.4 N) and it slides; with torsion on, the anchor is the centre, which
+// does not move, and nothing slides.
+TEST(Torsion, FacetFlipsInAConcaveCreaseDoNotSlideTheCentreAnchoredContact) {
+  const double half = 0.0122;  // rad: half the facets' 1.4 deg
+  const Eigen::Vector3d centre(0, 0, kRadius - kDepth);
+  auto facet = [&](double sign) {
+    SurfaceContact g;
+    g.touching = true;
+    g.depth_m = kDepth;
+    g.n_out_O = Eigen::Vector3d(sign * std::sin(half), 0, std::cos(half));
+    g.p_OC = centre - (kRadius - kDepth) * g.n_out_O;
+    return g;
+  };
+  const Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  for (const bool torsion : {false, true}) {
+    ContactMemory mem;
+    int slips = 0;
+    for (int i = 0; i < 100; ++i) {
+      const ContactForce f = soft_contact_force(contact_params(torsion), facet(i % 2 ? 1 : -1), X,
+                                                zero, mem, zero, 2e-4);
+      slips += f.mode == ContactMode::kSlip;
+    }
+    std::printf("[ torsion  ] crease flips, torsion %s: %d of 100 steps slide, slip %.3g m\n",
+                torsion ? "on" : "off", slips, mem.slip_m);
+    if (torsion) {
+      EXPECT_EQ(slips, 0);
+      EXPECT_EQ(mem.slip_m, 0.0);
+    } else {
+      // 99 flips, each moving the anchor by 0.2 mm less the spring's mu f_n / k_t = 12 um.
+      EXPECT_EQ(slips, 99);
+      EXPECT_GT(mem.slip_m, 99 * 0.15e-3);
+    }
+  }
+}
+
 // Two one-joint fingers pressing a 40 mm cube (50 g) from -x and +x, dr = 3.4 mm each, at
 // y = d = 10 mm off the centre of mass, held still (no command: the servos keep q0). No support,
 // gravity -z. Returns the largest rotation over `seconds` and the final moments.
