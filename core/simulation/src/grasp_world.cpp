@@ -182,7 +182,7 @@ void GraspWorld::contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau, double
     if (cp.torsion) {
       forces_[i] = soft_contact_force(cp, g, X_WO, tips_v_W_[i] - v_obj, memory_[i],
                                       tips_w_W_[i] - body_.w_WB, dt);
-      tau += forces_[i].moment_nm * forces_[i].n_out_W;
+      tau -= forces_[i].moment_nm * forces_[i].n_out_W;  // about n_hat = -n_out
     } else {
       forces_[i] = soft_contact_force(cp, g, X_WO, tips_v_W_[i] - v_obj, memory_[i]);
     }

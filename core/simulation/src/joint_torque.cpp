@@ -23,10 +23,11 @@ double joint_torque_ratio(const HandModel& hand, const Eigen::Isometry3d& X_WH,
     Eigen::VectorXd torque = J.transpose() * f_H;
     if (contacts[i].moment_nm != 0.0) {
       // The moment about the normal (torsional friction) loads joint k through its axis z_k:
-      // the rotational Jacobian's column. The fingertip feels -M n.
+      // the rotational Jacobian's column. The object gets m n_hat (n_hat = -n_out), the fingertip
+      // -m n_hat = m n_out.
       const kinematics::FingerPose pose = kinematics::forward_kinematics(f, qi);
       const Eigen::Vector3d m_H =
-          X_WH.linear().transpose() * (-contacts[i].moment_nm * contacts[i].n_out_W);
+          X_WH.linear().transpose() * (contacts[i].moment_nm * contacts[i].n_out_W);
       for (std::size_t k2 = 0; k2 < f.joints.size(); ++k2) {
         torque(static_cast<Eigen::Index>(k2)) +=
             (pose.X_HJ[k2].linear() * f.joints[k2].axis_J).dot(m_H);

@@ -75,7 +75,7 @@ ContactForce soft_contact_force_twist(const SoftContactParams& p, const SurfaceC
     memory.twist_rad = new_twist;
   }
   out.friction_use = cap > 0 ? std::min(use, cap) / cap : (use > 0 ? 1.0 : 0.0);
-  out.moment_nm = M;
+  out.moment_nm = -M;  // reported about the inward normal, as the plan's torsion_nm
   out.torsion_use = cap > 0 && e > 0 ? std::abs(M) / (cap * e) : 0.0;
   out.tangential_W = F_t;
   out.force_on_object_W = -out.normal_n * n + F_t;

@@ -56,7 +56,8 @@ TEST(Torsion, TwistSpringIsMindlinsAndSlidesOnTheLimitSurface) {
   const double c_theta = 20.0 / 2e5 * k_theta;
   EXPECT_EQ(f.mode, ContactMode::kStick);
   EXPECT_NEAR(f.normal_n, fn, 1e-12);
-  EXPECT_NEAR(f.moment_nm, k_theta * w * dt + c_theta * w, 1e-12);
+  // Reported about the inward normal (-z here), as the plan's torsion_nm: the sign flips.
+  EXPECT_NEAR(f.moment_nm, -(k_theta * w * dt + c_theta * w), 1e-12);
   // Keep twisting: the moment saturates at the pure-torsion limit mu f_n e (0.0120 N m), it
   // slides, and the anchor keeps the spring at that moment.
   for (int i = 0; i < 2000; ++i) {
@@ -64,7 +65,7 @@ TEST(Torsion, TwistSpringIsMindlinsAndSlidesOnTheLimitSurface) {
                            Eigen::Vector3d(0, 0, w), dt);
   }
   EXPECT_EQ(f.mode, ContactMode::kSlip);
-  EXPECT_NEAR(f.moment_nm, kMu * fn * e, 1e-9);
+  EXPECT_NEAR(f.moment_nm, -kMu * fn * e, 1e-9);
   EXPECT_NEAR(f.friction_use, 1.0, 1e-12);
   EXPECT_GT(mem.twist_slip_rad, 0.0);
   // With a tangential load too (the fingertip 5 um off its anchor along x: k_t s = 1 N) the
@@ -80,7 +81,7 @@ TEST(Torsion, TwistSpringIsMindlinsAndSlidesOnTheLimitSurface) {
   const double t_trial = 2e5 * 5e-6, m_trial = k_theta * 0.01;
   const double scale = kMu * fn / std::hypot(t_trial, m_trial / e);
   EXPECT_NEAR(f.tangential_W.x(), t_trial * scale, 1e-9);
-  EXPECT_NEAR(f.moment_nm, m_trial * scale, 1e-12);
+  EXPECT_NEAR(f.moment_nm, -m_trial * scale, 1e-12);
   EXPECT_NEAR(std::hypot(f.tangential_W.norm(), f.moment_nm / e), kMu * fn, 1e-9);
   // Off, the same calls give no moment.
   ContactMemory off_mem;

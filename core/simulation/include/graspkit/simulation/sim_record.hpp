@@ -12,7 +12,7 @@ struct FingerSample {
   double depth_m = 0.0;       // dr
   double slip_m = 0.0;        // total slip so far
   int mode = 0;               // 0 no contact, 1 stick, 2 slip
-  double moment_nm = 0.0;     // torsion: the moment about the normal on the object
+  double moment_nm = 0.0;     // torsion: the moment on the object about the inward normal
   double friction_use = 0.0;  // ||(|F_t|, |M| / e)|| / (mu f_n)
 };
 
@@ -27,8 +27,9 @@ struct Sample {
 // Header: t_s, x_m, y_m, z_m, roll_rad, pitch_rad, yaw_rad, hand_lift_m, then per finger i
 // (1-based): fn_i_N, ft_i_N, dr_i_m, slip_i_m, contact_i (0 none, 1 stick, 2 slip). Numbers are
 // printed with 10 significant digits, so equal runs give equal bytes. With `torsion` (the world's
-// contacts carry torsional friction) the row ends with, per finger, m_i_Nm (the moment about the
-// normal on the object) and then use_i (||(|F_t|, |M| / e)|| / (mu f_n), 1 on the limit surface).
+// contacts carry torsional friction) the row ends with, per finger, m_i_Nm (the moment on the
+// object about the inward normal, the plan's torsion_nm convention) and then use_i (||(|F_t|, |M| /
+// e)|| / (mu f_n), 1 on the limit surface).
 [[nodiscard]] std::string samples_csv(const std::vector<Sample>& samples, std::size_t fingers,
                                       bool torsion = false);
 

@@ -67,7 +67,8 @@ struct ContactForce {
   Eigen::Vector3d p_WC = Eigen::Vector3d::Zero();  // where it acts
   Eigen::Vector3d n_out_W = Eigen::Vector3d::UnitX();
   double depth_m = 0.0;
-  // Torsion only (zero without): the moment on the object about n_out_W (N m, signed), the
+  // Torsion only (zero without): the moment on the object about the inward normal -n_out_W
+  // (N m, signed; the plan's n_hat_i and PlanResult::torsion_nm's convention), the
   // lever e (m), and the friction use ||(|F_t|, |M| / e)|| / (mu f_n) (without torsion
   // |F_t| / (mu f_n)).
   double moment_nm = 0.0;
