@@ -83,6 +83,15 @@ TEST(SpatialExecution, RoundedBoxIsHeldThroughTheLift) {
   const SpatialRun r = run_spatial_auto({});
   ASSERT_TRUE(r.plan.feasible) << r.plan.reason;
   expect_held_through_the_lift(r);
+  // A soft-finger plan runs on contacts with torsional friction: every contact carries a moment
+  // in the lift, within its limit surface (the closing twists every contact onto it: the friction
+  // use reaches 1, docs/simulation.md "Torsion").
+  for (int i = 1; i <= 3; ++i) {
+    const std::string k = std::to_string(i);
+    EXPECT_GT(spatial_exec_field(r.exec.report, "max_torsion_nm_" + k), 1e-3);
+    EXPECT_LE(spatial_exec_field(r.exec.report, "max_torsion_use_" + k), 1.0 + 1e-9);
+    EXPECT_LE(spatial_exec_field(r.exec.report, "max_friction_use_" + k), 1.0 + 1e-9);
+  }
   std::printf("[ spatial  ] rounded box: plan %.2f s, sim %.2f s; %s\n", r.plan_s, r.exec_s,
               r.exec.report.reason.c_str());
 }
