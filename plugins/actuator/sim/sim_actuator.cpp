@@ -8,11 +8,11 @@
 #include <memory>
 #include <optional>
 
+#include "graspkit/util/atomic_file.hpp"
 #include "graspkit/plugin.hpp"
 #include "graspkit/simulation/sim_params.hpp"
 #include "graspkit/simulation/sim_report.hpp"
 #include "graspkit/simulation/sim_setup.hpp"
-#include "graspkit/util/atomic_file.hpp"
 
 namespace graspkit::plugins {
 namespace {
@@ -43,12 +43,6 @@ class SimActuator final : public Actuator {
        .min = 0.0,
        .max = 1e4,
        .doc = "tangential damping of a sticking contact"},
-      {.name = "torsional_friction",
-       .type = ParamType::kBool,
-       .default_yaml = "true",
-       .doc = "twist friction about the contact normals (elliptic limit surface with the "
-              "tangential force) where the plan is spatial with grasp.torsion: soft; false: "
-              "point contacts"},
   };
   static constexpr ParamDecl kOwnSupportParams[] = {
       {.name = "support_stiffness",
@@ -77,7 +71,6 @@ class SimActuator final : public Actuator {
     w.contact.c_xi = p.get_double("c_xi");
     w.contact.stick_stiffness = p.get_double("stick_stiffness");
     w.contact.stick_damping = p.get_double("stick_damping");
-    o_.torsional_friction = p.get_bool("torsional_friction");
     w.support.stiffness = p.get_double("support_stiffness");
     w.support.damping = p.get_double("support_damping");
   }

@@ -153,9 +153,9 @@ struct SpatialYcb {
 // reachable (docs/spatial.md, "Reaching"): both pinched across their thin sides. The plans are
 // soft-finger plans (torsion about the contact normals), and the simulator's contacts carry the
 // same torsional friction (docs/simulation.md, "Torsion"): all four light scans are held. On point
-// contacts (`torsional_friction: false`, the simulator before) the cracker box slid 14 mm down the
-// fingers in the lift and the mug 5.6 mm. The mustard bottle, the heaviest one held, is ~3.5 mm
-// below the hand's path at the top of the lift, inside the 5 mm tolerance; the drill is too
+// contacts (SimOptions::torsional_friction false, the simulator before) the cracker box slid 14 mm
+// down the fingers in the lift and the mug 5.6 mm. The mustard bottle, the heaviest one held, is
+// ~3.5 mm below the hand's path at the top of the lift, inside the 5 mm tolerance; the drill is too
 // heavy. The mug's closing from the pre-grasp is not shoved (MugIsNotShovedBeforeTheGraspCloses).
 const SpatialYcb kSpatialYcb[] = {{"cracker_box.obj", 0.411, SpatialYcbOutcome::kHeld},
                                   {"mustard_bottle.stl", 0.603, SpatialYcbOutcome::kHeld},
