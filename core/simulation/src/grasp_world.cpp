@@ -73,6 +73,10 @@ GraspWorld::GraspWorld(std::shared_ptr<const HandModel> hand, ObjectModel object
   const std::size_t n = hand_->fingers.size();
   tips_W_.assign(n, Eigen::Vector3d::Zero());
   tips_v_W_.assign(n, Eigen::Vector3d::Zero());
+  if (params_.contact.torsion) {
+    tips_R_W_.assign(n, Eigen::Matrix3d::Identity());
+    tips_w_W_.assign(n, Eigen::Vector3d::Zero());
+  }
   forces_.assign(n, {});
   memory_.assign(n, {});
   support_points_O_ = lowest_points(object_);
@@ -127,9 +131,37 @@ void GraspWorld::update_fingertips(double dt) {
   std::size_t k = 0;
   for (std::size_t i = 0; i < hand_->fingers.size(); ++i) {
     const FingerModel& f = hand_->fingers[i];
-    const Eigen::Vector3d p = X_WH * kinematics::fingertip_position(
-                                         f, std::span<const double>(q.data() + k, f.joints.size()));
+    const std::span<const double> qf(q.data() + k, f.joints.size());
     k += f.joints.size();
+    Eigen::Vector3d p;
+    if (params_.contact.torsion) {
+      // The fingertip centre and its last link's orientation in one walk down the chain: the
+      // same operations in the same order as kinematics::fingertip_position (forward.cpp), so the
+      // centre is the same, at one walk's cost instead of two. The angular velocity from the
+      // rotation since the last step (the palm only translates).
+      Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+      Eigen::Vector3d t = Eigen::Vector3d::Zero();
+      for (std::size_t j = 0; j < f.joints.size(); ++j) {
+        const JointModel& jm = f.joints[j];
+        t += R * jm.X_PJ.translation();
+        R = R * jm.X_PJ.linear() * Eigen::AngleAxisd(qf[j], jm.axis_J).toRotationMatrix();
+      }
+      p = X_WH * Eigen::Vector3d(t + R * f.p_LF);
+      R = X_WH.linear() * R;
+      if (tips_valid_ && dt > 0) {
+        // The step's rotation D = R R_prev^T is small (~1e-4 rad): its skew part
+        // (D - D^T) / 2 is sin(angle) [axis]x, within angle^2 / 6 ~ 1e-9 of the exact log and
+        // cheaper than a full angle-axis conversion per finger and step.
+        const Eigen::Matrix3d D = R * tips_R_W_[i].transpose();
+        tips_w_W_[i] =
+            Eigen::Vector3d(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1)) / (2 * dt);
+      } else {
+        tips_w_W_[i].setZero();
+      }
+      tips_R_W_[i] = R;
+    } else {
+      p = X_WH * kinematics::fingertip_position(f, qf);
+    }
     tips_v_W_[i] =
         tips_valid_ && dt > 0 ? Eigen::Vector3d((p - tips_W_[i]) / dt) : Eigen::Vector3d::Zero();
     tips_W_[i] = p;
@@ -137,7 +169,7 @@ void GraspWorld::update_fingertips(double dt) {
   tips_valid_ = true;
 }
 
-void GraspWorld::contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau) {
+void GraspWorld::contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau, double dt) {
   const Eigen::Isometry3d X_WO = this->X_WO();
   const Eigen::Isometry3d X_OW = X_WO.inverse();
   const SoftContactParams& cp = params_.contact;
@@ -147,7 +179,13 @@ void GraspWorld::contact_forces(Eigen::Vector3d& F, Eigen::Vector3d& tau) {
                                  ? sphere_mesh(*mesh_tree_, p_OS, cp.radius_m, &mesh_hints_[i])
                                  : sphere_prism(object_.prism, p_OS, cp.radius_m);
     const Eigen::Vector3d v_obj = point_velocity(body_, X_WO * g.p_OC);
-    forces_[i] = soft_contact_force(cp, g, X_WO, tips_v_W_[i] - v_obj, memory_[i]);
+    if (cp.torsion) {
+      forces_[i] = soft_contact_force(cp, g, X_WO, tips_v_W_[i] - v_obj, memory_[i],
+                                      tips_w_W_[i] - body_.w_WB, dt);
+      tau -= forces_[i].moment_nm * forces_[i].n_out_W;  // about n_hat = -n_out
+    } else {
+      forces_[i] = soft_contact_force(cp, g, X_WO, tips_v_W_[i] - v_obj, memory_[i]);
+    }
     F += forces_[i].force_on_object_W;
     tau += (forces_[i].p_WC - body_.p_WBcm).cross(forces_[i].force_on_object_W);
   }
@@ -190,7 +228,7 @@ void GraspWorld::step(double dt) {
   update_fingertips(dt);
   Eigen::Vector3d F = object_.mass.mass_kg * params_.gravity_W;
   Eigen::Vector3d tau = Eigen::Vector3d::Zero();
-  contact_forces(F, tau);
+  contact_forces(F, tau, dt);
   support_forces(F, tau, dt);
   step_semi_implicit(body_, object_.mass, F, tau, dt);
   // Time from the step count: a running sum of dt drifts by ulps per step.
