@@ -12,6 +12,7 @@ set(GRASPKIT_KINEMATICS_LIBRARIES ${urdfdom_LIBRARIES} PARENT_SCOPE)
 add_library(graspkit_kinematics OBJECT
   src/bounded_yaml.cpp
   src/forward.cpp
+  src/reach_shell.cpp
   src/hand_loader.cpp)
 # The objects land in libgraspkit, whose API is exported whole; visibility is decided when the
 # objects are compiled, so a hidden preset at the top level must not apply here.

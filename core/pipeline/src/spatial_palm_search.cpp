@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "graspkit/kinematics/forward.hpp"
+#include "graspkit/kinematics/reach_shell.hpp"
 #include "graspkit/pipeline/palm_placement.hpp"
 #include "graspkit/pipeline/palm_spatial.hpp"
 
@@ -61,6 +62,9 @@ class SpatialPalmSearch {
       finger_requests_.push_back(std::move(request));
     }
     finger_ik_.resize(hand->fingers.size() * t.size());
+    if (options.reach_shell) {
+      for (const FingerModel& f : hand->fingers) shells_.emplace_back(f);
+    }
   }
 
   [[nodiscard]] const Eigen::Vector3d& centroid() const { return centroid_; }
@@ -128,7 +132,7 @@ class SpatialPalmSearch {
         bool outward = true;
         for (std::size_t f = 0; f < reach_.size() && outward; ++f) {
           const auto j = static_cast<std::size_t>(perm[f]);
-          const Eigen::Vector3d u_O = X_OH.linear() * finger_ik(f, j).u_H;
+          const Eigen::Vector3d u_O = X_OH.linear() * distal_direction(f, j);
           outward = u_O.dot(-normals_[j]) >= options_.outward_min_cos;
         }
         if (!outward) {
@@ -209,10 +213,20 @@ class SpatialPalmSearch {
     std::vector<double> q_rad;
     double residual_m = 0.0;
     Eigen::Vector3d u_H = Eigen::Vector3d::Zero();  // tip centre -> distal joint, unit (outward)
+    bool u_known = false;                           // u_H computed for this solve
   };
   const FingerIk& finger_ik(std::size_t finger, std::size_t target) {
     FingerIk& m = finger_ik_[finger * targets_.size() + target];
     if (m.state != 0) return m;
+    // Outside the finger's workspace shell (kinematics::FingerReachShell: no joint values within
+    // the limits come within the IK tolerance of the target), IK would fail: counted as it would
+    // be, without the solve. On the mustard bottle most IK failures end here.
+    if (finger < shells_.size() &&
+        !shells_[finger].may_reach(p_H_[target], options_.reach_slack_m)) {
+      m.ok = false;
+      m.state = -1;
+      return m;
+    }
     IkRequest& request = finger_requests_[finger];
     request.p_HF_targets.assign(1, p_H_[target]);
     IkResult r = ik_.solve(request);
@@ -220,15 +234,23 @@ class SpatialPalmSearch {
     m.state = m.ok ? 1 : -1;
     m.q_rad = std::move(r.q_rad);
     m.residual_m = r.residual_m.empty() ? 0.0 : r.residual_m.front();
-    if (m.ok && outward_test_) {
-      // The distal link's direction from the fingertip centre: the last joint's frame maps the
-      // tip's offset p_LF, so u = -R p_LF / |p_LF|.
+    m.u_known = false;
+    return m;
+  }
+
+  // The distal link's direction from the fingertip centre for a solved (finger, target) pair,
+  // computed when the outward test first asks (most solved pairs end at another finger's IK or
+  // the margin): the last joint's frame maps the tip's offset p_LF, so u = -R p_LF / |p_LF|.
+  const Eigen::Vector3d& distal_direction(std::size_t finger, std::size_t target) {
+    FingerIk& m = finger_ik_[finger * targets_.size() + target];
+    if (!m.u_known) {
       const FingerModel& model = hand_->fingers[finger];
       const kinematics::FingerPose pose = kinematics::forward_kinematics(model, m.q_rad);
       const Eigen::Vector3d tip = pose.X_HJ.back().linear() * model.p_LF;
       m.u_H = tip.norm() > 0.0 ? Eigen::Vector3d(-tip / tip.norm()) : Eigen::Vector3d::Zero();
+      m.u_known = true;
     }
-    return m;
+    return m.u_H;
   }
 
   std::shared_ptr<const HandModel> hand_;
@@ -244,8 +266,9 @@ class SpatialPalmSearch {
   std::vector<FingerReach> reach_;
   std::vector<std::vector<int>> permutations_;
   Eigen::Vector3d centroid_;
-  std::vector<IkRequest> finger_requests_;  // per finger: a one-finger hand
-  std::vector<FingerIk> finger_ik_;         // fingers x targets, for the current pose
+  std::vector<IkRequest> finger_requests_;            // per finger: a one-finger hand
+  std::vector<FingerIk> finger_ik_;                   // fingers x targets, for the current pose
+  std::vector<kinematics::FingerReachShell> shells_;  // per finger; empty: no shell test
   std::vector<Eigen::Vector3d> p_H_;
   std::size_t evaluated_ = 0;
   bool out_of_time_ = false;
@@ -363,9 +386,12 @@ PalmSearchResult search_spatial_palm_pose(const std::shared_ptr<const HandModel>
     if (search.out_of_time()) break;
     for (int ir = 0; ir < rolls && !search.out_of_time(); ++ir) {
       const double roll = 2 * std::numbers::pi * ir / rolls;
+      // The stand-off moves the origin only: one rotation for the whole column.
+      Eigen::Isometry3d X = approach_pose(a, roll, Eigen::Vector3d::Zero());
       for (int is = 0; is < standoffs; ++is) {
         const double s = options.standoff_min_m + is * options.standoff_step_m;
-        search.evaluate(approach_pose(a, roll, search.centroid() - s * a), coarse);
+        X.translation() = search.centroid() - s * a;
+        search.evaluate(X, coarse);
       }
     }
     // Reachability only: the first direction with a collision-free pose ends the search (its

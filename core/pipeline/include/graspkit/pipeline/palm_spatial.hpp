@@ -60,6 +60,11 @@ struct SpatialPalmOptions {
   // (a surface curving away can leave such a link free), so the selector's reachability checks
   // use it and the final search does not (-2: off).
   double outward_min_cos = -2.0;
+  // A (finger, target) pair outside the finger's workspace shell (kinematics::FingerReachShell,
+  // within reach_slack_m) is counted as IK failed without asking the IK stage. Exact (it drops
+  // only what IK cannot reach), so the search's answer and counts are the same either way; false
+  // for the tests that show it.
+  bool reach_shell = true;
 };
 
 // The palm-search budget shared by every search of one plan (the candidates the selector checks
