@@ -75,11 +75,12 @@ bool FingerReachShell::may_reach(const Eigen::Vector3d& p_H, double tol) const n
   if (!valid_) return true;
   const Eigen::Vector3d p = X_AH_ * p_H;
   const double X = x_.dot(p), Y = y_.dot(p), Z = z_.dot(p);
-  const double r = std::hypot(X, Y);
+  // sqrt, not hypot (several times slower, and these lengths are far from overflow).
+  const double r = std::sqrt(X * X + Y * Y);
   const double dz = Z - height_;
   // Nearest and farthest distance from T to the circle of Q(q1), any q1.
-  if (std::hypot(r - rho_, dz) > w_max_ + tol + kSlack) return false;
-  if (std::hypot(r + rho_, dz) < w_min_ - tol - kSlack) return false;
+  if (std::sqrt((r - rho_) * (r - rho_) + dz * dz) > w_max_ + tol + kSlack) return false;
+  if (std::sqrt((r + rho_) * (r + rho_) + dz * dz) < w_min_ - tol - kSlack) return false;
   if (!azimuth_test_) return true;
   // A tip within tol of T is within asin(tol / r) of T's azimuth (r > tol), at a radial distance
   // of at least r - tol from z; its azimuth is q1 + atan2(e, v), v = +-sqrt(r_P^2 - e^2), so at

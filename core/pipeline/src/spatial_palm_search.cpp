@@ -86,7 +86,7 @@ class SpatialPalmSearch {
     const Eigen::Isometry3d X_HO = X_OH.inverse();
     p_H_.clear();
     for (const Eigen::Vector3d& p : targets_) p_H_.push_back(X_HO * p);
-    for (FingerIk& m : finger_ik_) m.state = 0;
+    for (FingerIk& m : finger_ik_) m.state = m.shell = 0;
     for (std::size_t k = 0; k < permutations_.size(); ++k) {
       if (only != std::numeric_limits<std::size_t>::max() && k != only) continue;
       ++evaluated_;
@@ -108,7 +108,12 @@ class SpatialPalmSearch {
       // assignments (6 assignments of 3 targets need at most 9 one-finger solves, not 18): the
       // IK stage solves each finger for its own target alone, so the joint values are those of
       // the whole-hand request.
+      // The shell test of every finger before any solve: a pose fails IK when one finger does,
+      // so a pair outside its shell makes the other fingers' solves moot.
       bool solved_all = true;
+      for (std::size_t f = 0; f < reach_.size() && solved_all; ++f) {
+        solved_all = in_shell(f, static_cast<std::size_t>(perm[f]));
+      }
       for (std::size_t f = 0; f < reach_.size() && solved_all; ++f) {
         solved_all = finger_ik(f, static_cast<std::size_t>(perm[f])).ok;
       }
@@ -214,15 +219,12 @@ class SpatialPalmSearch {
     double residual_m = 0.0;
     Eigen::Vector3d u_H = Eigen::Vector3d::Zero();  // tip centre -> distal joint, unit (outward)
     bool u_known = false;                           // u_H computed for this solve
+    int shell = 0;  // 0 not tested yet, 1 in the finger's shell, -1 outside (IK fails)
   };
   const FingerIk& finger_ik(std::size_t finger, std::size_t target) {
     FingerIk& m = finger_ik_[finger * targets_.size() + target];
     if (m.state != 0) return m;
-    // Outside the finger's workspace shell (kinematics::FingerReachShell: no joint values within
-    // the limits come within the IK tolerance of the target), IK would fail: counted as it would
-    // be, without the solve. On the mustard bottle most IK failures end here.
-    if (finger < shells_.size() &&
-        !shells_[finger].may_reach(p_H_[target], options_.reach_slack_m)) {
+    if (!in_shell(finger, target)) {
       m.ok = false;
       m.state = -1;
       return m;
@@ -236,6 +238,20 @@ class SpatialPalmSearch {
     m.residual_m = r.residual_m.empty() ? 0.0 : r.residual_m.front();
     m.u_known = false;
     return m;
+  }
+
+  // Outside the finger's workspace shell (kinematics::FingerReachShell: no joint values within
+  // the limits come within the IK tolerance of the target), IK would fail: the pair is counted as
+  // it would be, without the solve. Once per pair and pose.
+  bool in_shell(std::size_t finger, std::size_t target) {
+    FingerIk& m = finger_ik_[finger * targets_.size() + target];
+    if (m.shell == 0) {
+      m.shell = finger >= shells_.size() ||
+                        shells_[finger].may_reach(p_H_[target], options_.reach_slack_m)
+                    ? 1
+                    : -1;
+    }
+    return m.shell > 0;
   }
 
   // The distal link's direction from the fingertip centre for a solved (finger, target) pair,
