@@ -9,8 +9,10 @@ add_dependencies(kinematics_ik_test graspkit_actuator_sim graspkit_ik_analytic g
 graspkit_add_gtest(kinematics_palm_test SOURCES palm_placement_test.cpp LIBS graspkit::core)
 add_dependencies(kinematics_palm_test graspkit_ik_analytic graspkit_ik_nlopt graspkit_fixed
                  graspkit_pinv_polygon graspkit_contact_margin graspkit_actuator_sim)
-# The spatial palm search (any side, any finger assignment) and configs/spatial_auto.yaml.
-graspkit_add_gtest(kinematics_spatial_palm_test SOURCES spatial_palm_test.cpp LIBS graspkit::core)
+# The spatial palm search (any side, any finger assignment), its reach shell, and
+# configs/spatial_auto.yaml.
+graspkit_add_gtest(kinematics_spatial_palm_test SOURCES spatial_palm_test.cpp reach_shell_test.cpp
+                   LIBS graspkit::core)
 add_dependencies(kinematics_spatial_palm_test graspkit_ik_analytic graspkit_surface_sampler
                  graspkit_min_force graspkit_ferrari_canny graspkit_spatial_max_psi
                  graspkit_spatial_margin)
