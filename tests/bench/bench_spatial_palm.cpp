@@ -5,7 +5,8 @@
 // final palm search alone on the box plan's targets, against the baseline run in the same
 // process: the same search with palm-down only (one direction); and the hand's collision test on
 // the mug: the full report (check, every shape exact: the baseline) against the search's boolean
-// test with early exit (first_hit), on the same seeded poses.
+// test with early exit (first_hit), on the same seeded poses; and one (finger, target) pair's
+// reach shell test against the one-finger IK it spares (the IK the baseline).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include <string>
 
 #include "../support/plugin_defaults.hpp"
+#include "graspkit/kinematics/reach_shell.hpp"
 #include "graspkit/pipeline/palm_spatial.hpp"
 #include "graspkit/pipeline/pipeline.hpp"
 
@@ -154,8 +156,9 @@ void BM_HandCollision(benchmark::State& state) {
 }
 BENCHMARK(BM_HandCollision)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-// The final palm search alone, on the box plan's targets: every direction (0) or palm-down only
-// (1, the baseline).
+// The final palm search alone, on the box plan's targets: every direction (0), palm-down only
+// (1, the baseline), or every direction without the reach shell before IK (2: each (finger,
+// target) pair goes to the IK stage, as before the shell).
 void BM_SpatialPalmSearch(benchmark::State& state) {
   SpatialPalmBenchSetup& setup = spatial_palm_setup(0);
   static const gk::PlanResult plan = setup.pipeline.plan();
@@ -173,17 +176,83 @@ void BM_SpatialPalmSearch(benchmark::State& state) {
   gk::SpatialPalmOptions options;  // as the pipeline's final search: every FCL check allowed
   options.max_collision_checks = std::numeric_limits<std::size_t>::max();
   if (state.range(0) == 1) options.directions = 1;
+  if (state.range(0) == 2) options.reach_shell = false;
   gk::PalmSearchResult found;
   for (auto _ : state) {
     found = gk::search_spatial_palm_pose(hand, *ik, checker, plan.fingertip_targets_O,
                                          plan.deformation_m, options);
     benchmark::DoNotOptimize(found.found);
   }
-  state.SetLabel(state.range(0) == 1 ? "baseline: palm-down only" : "whole sphere");
+  state.SetLabel(state.range(0) == 1   ? "baseline: palm-down only"
+                 : state.range(0) == 2 ? "whole sphere, no reach shell"
+                                       : "whole sphere");
   state.counters["poses"] = static_cast<double>(found.poses + found.refined_poses);
   state.counters["found"] = found.found ? 1 : 0;
 }
-BENCHMARK(BM_SpatialPalmSearch)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SpatialPalmSearch)->Arg(1)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// One (finger, target) pair: the one-finger IK the search asks (0, the baseline) against the
+// reach shell's test (1), on the pairs of the box plan's coarse grid (48 x 12 x 16 poses, 3
+// fingers x 3 targets: 82 944 pairs). Counters: the share of pairs the IK reaches, and the share
+// the shell rejects (all of them among those the IK misses).
+void BM_FingerReachTest(benchmark::State& state) {
+  SpatialPalmBenchSetup& setup = spatial_palm_setup(0);
+  static const gk::PlanResult plan = setup.pipeline.plan();
+  if (!plan.feasible) {
+    state.SkipWithError(plan.reason.c_str());
+    return;
+  }
+  const gk::kinematics::HandLoadResult loaded =
+      gk::kinematics::load_hand(kSpatialPalmBenchRepo + "/configs/hands/reference_hand.yaml");
+  const auto ik = gk::test::make_plugin<gk::IkSolver>(setup.loader, "analytic");
+  const gk::SpatialPalmOptions o;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& t : plan.fingertip_targets_O) c += t;
+  c /= static_cast<double>(plan.fingertip_targets_O.size());
+  std::vector<std::pair<std::size_t, Eigen::Vector3d>> pairs;  // finger, target in H
+  for (const Eigen::Vector3d& a : gk::fibonacci_directions(o.directions)) {
+    for (int ir = 0; ir < o.rolls; ++ir) {
+      for (int is = 0; is < 16; ++is) {
+        const Eigen::Isometry3d X_HO =
+            gk::approach_pose(a, 2 * std::numbers::pi * ir / o.rolls, c - is * 0.01 * a).inverse();
+        for (std::size_t f = 0; f < loaded.hand.fingers.size(); ++f) {
+          for (const Eigen::Vector3d& t : plan.fingertip_targets_O) pairs.emplace_back(f, X_HO * t);
+        }
+      }
+    }
+  }
+  std::vector<gk::kinematics::FingerReachShell> shells;
+  std::vector<gk::IkRequest> requests;
+  for (const gk::FingerModel& f : loaded.hand.fingers) {
+    shells.emplace_back(f);
+    auto one = std::make_shared<gk::HandModel>();
+    one->fingers = {f};
+    gk::IkRequest request;
+    request.hand = std::move(one);
+    request.stop_at_unreachable = true;
+    requests.push_back(std::move(request));
+  }
+  std::size_t yes = 0;
+  for (auto _ : state) {
+    yes = 0;
+    for (const auto& [f, p] : pairs) {
+      if (state.range(0) == 0) {
+        requests[f].p_HF_targets.assign(1, p);
+        const gk::IkResult r = ik->solve(requests[f]);
+        yes += r.status == gk::StageStatus::kOk && r.reachable.front() ? 1 : 0;
+      } else {
+        yes += shells[f].may_reach(p, o.reach_slack_m) ? 1 : 0;
+      }
+    }
+    benchmark::DoNotOptimize(yes);
+  }
+  const double n = static_cast<double>(pairs.size());
+  state.SetLabel(state.range(0) == 0 ? "baseline: one-finger IK" : "reach shell");
+  state.counters[state.range(0) == 0 ? "reached" : "in_shell"] = static_cast<double>(yes) / n;
+  state.counters["per_pair_ns"] = benchmark::Counter(
+      n * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FingerReachTest)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
