@@ -1,8 +1,9 @@
-// kinematics::FingerReachShell (reach_shell.hpp), the spatial palm search's test before IK: it
-// must never reject a target the IK stage reaches. Shown on tips placed by forward kinematics
-// (the reference hand and a finger with every offset the structure allows), against the analytic
-// IK on random targets, and on the palm search's whole grid for configs/spatial_auto.yaml and the
-// YCB scans' planned targets; the search with and without it gives the same answer and counts.
+// kinematics::FingerReachShell (reach_shell.hpp; tests PalmReachShell.*), the spatial palm search's
+// test before IK: it must never reject a target the IK stage reaches. Shown on tips placed by
+// forward kinematics (the reference hand and a finger with every offset the structure allows),
+// against the analytic IK on random targets, and on the palm search's whole grid for
+// configs/spatial_auto.yaml and the YCB scans' planned targets; the search with and without it
+// gives the same answer and counts.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -74,7 +75,7 @@ std::vector<double> reach_shell_random_q(const FingerModel& f, std::mt19937& rng
 // origin, the flexion plane's pivot) to the tip over joint 3's range, here by forward kinematics
 // on 20 001 values of q3 (the extremes of the reference hand's elbow lie inside the range or at
 // its ends; the grid is fine enough for 1e-6 m either way).
-TEST(ReachShell, RadiiAreTheElbowsExtremes) {
+TEST(PalmReachShell, RadiiAreTheElbowsExtremes) {
   for (const FingerModel& f : {reach_shell_hand().fingers[0], reach_shell_offset_finger()}) {
     const kinematics::FingerReachShell shell(f);
     ASSERT_TRUE(shell.valid()) << f.name;
@@ -101,7 +102,7 @@ TEST(ReachShell, RadiiAreTheElbowsExtremes) {
 // Tips placed by forward kinematics within the limits, moved by less than the tolerance in a
 // random direction, are never rejected; and the test rejects something (points 1 m away, and the
 // abduction axis' far side when the abduction range is below pi).
-TEST(ReachShell, NeverRejectsATipWithinTheLimits) {
+TEST(PalmReachShell, NeverRejectsATipWithinTheLimits) {
   std::mt19937 rng(7);
   std::normal_distribution<double> n(0.0, 1.0);
   for (const FingerModel& f : {reach_shell_hand().fingers[1], reach_shell_offset_finger()}) {
@@ -124,7 +125,7 @@ TEST(ReachShell, NeverRejectsATipWithinTheLimits) {
 // Against the analytic IK (one finger, stop_at_unreachable, as the palm search asks) on random
 // targets around the finger: every target it reaches is in the shell, at the IK's own tolerance
 // (1e-6 m) and at the search's (1e-3 m); and the shell rejects a good share of those it misses.
-TEST(ReachShell, NeverRejectsWhatTheIkReaches) {
+TEST(PalmReachShell, NeverRejectsWhatTheIkReaches) {
   const auto ik = reach_shell_ik();
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-0.16, 0.16);
@@ -164,7 +165,7 @@ TEST(ReachShell, NeverRejectsWhatTheIkReaches) {
   }
 }
 
-TEST(ReachShell, OtherStructuresAreNeverRejected) {
+TEST(PalmReachShell, OtherStructuresAreNeverRejected) {
   FingerModel f = reach_shell_offset_finger();
   f.joints[2].axis_J = Eigen::Vector3d::UnitX();  // not parallel to the first flexion
   const kinematics::FingerReachShell shell(f);
@@ -285,12 +286,12 @@ void reach_shell_check_plan(const PlanResult& r, const std::string& label) {
   reach_shell_same_search(r, label);
 }
 
-TEST(ReachShell, NeverRejectsWhatTheIkReachesOnTheBoxGrid) {
+TEST(PalmReachShell, NeverRejectsWhatTheIkReachesOnTheBoxGrid) {
   reach_shell_check_plan(reach_shell_plan({}), "spatial_auto box");
 }
 
 // The YCB scans the search reaches (the drill is too heavy to get there), their planned targets.
-TEST(ReachShell, NeverRejectsWhatTheIkReachesOnTheScansGrids) {
+TEST(PalmReachShell, NeverRejectsWhatTheIkReachesOnTheScansGrids) {
   const std::filesystem::path dir = kReachShellRepo.parent_path() / "shared" / "objects";
   if (!std::filesystem::is_directory(dir))
     GTEST_SKIP() << "no YCB scans at " << dir << " (../shared/objects)";
