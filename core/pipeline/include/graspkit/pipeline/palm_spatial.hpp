@@ -61,9 +61,10 @@ struct SpatialPalmOptions {
   // use it and the final search does not (-2: off).
   double outward_min_cos = -2.0;
   // A (finger, target) pair outside the finger's workspace shell (kinematics::FingerReachShell,
-  // within reach_slack_m) is counted as IK failed without asking the IK stage. Exact (it drops
-  // only what IK cannot reach), so the search's answer and counts are the same either way; false
-  // for the tests that show it.
+  // within reach_slack_m, which like the reach spheres' must be at least the IK's tolerance: the
+  // pipeline sees to it) is counted as IK failed without asking the IK stage. Conservative (it
+  // drops only what no joint values within the limits reach), so the search's answer and counts
+  // are the same either way; false for the tests that show it.
   bool reach_shell = true;
 };
 
