@@ -102,6 +102,16 @@ BENCHMARK(BM_SpatialPlan)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
+// The rounded box's plan (planned once) and the reference hand, for the benches below.
+const gk::PlanResult& box_plan(SpatialPalmBenchSetup& setup) {
+  static const gk::PlanResult plan = setup.pipeline.plan();
+  return plan;
+}
+
+gk::kinematics::HandLoadResult reference_hand() {
+  return gk::kinematics::load_hand(kSpatialPalmBenchRepo + "/configs/hands/reference_hand.yaml");
+}
+
 // The hand against the mug: 256 seeded palm poses around it (approach over the lower
 // hemisphere, stand-off 30..150 mm from a point inside it) with joint values drawn within the
 // limits; 0: check (every shape's exact clearance, the baseline), 1: first_hit. The counter
@@ -112,8 +122,7 @@ void BM_HandCollision(benchmark::State& state) {
     static const gk::PlanResult r = spatial_palm_setup(1).pipeline.plan();
     return r;
   }();
-  const gk::kinematics::HandLoadResult loaded =
-      gk::kinematics::load_hand(kSpatialPalmBenchRepo + "/configs/hands/reference_hand.yaml");
+  const gk::kinematics::HandLoadResult loaded = reference_hand();
   const gk::geometry::TriangleMesh mesh{plan.problem.mesh.vertices_O_m,
                                         plan.problem.mesh.triangles};
   const gk::HandCollisionChecker checker(loaded, mesh);
@@ -161,13 +170,12 @@ BENCHMARK(BM_HandCollision)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 // target) pair goes to the IK stage, as before the shell).
 void BM_SpatialPalmSearch(benchmark::State& state) {
   SpatialPalmBenchSetup& setup = spatial_palm_setup(0);
-  static const gk::PlanResult plan = setup.pipeline.plan();
+  const gk::PlanResult& plan = box_plan(setup);
   if (!plan.feasible) {
     state.SkipWithError(plan.reason.c_str());
     return;
   }
-  const gk::kinematics::HandLoadResult loaded =
-      gk::kinematics::load_hand(kSpatialPalmBenchRepo + "/configs/hands/reference_hand.yaml");
+  const gk::kinematics::HandLoadResult loaded = reference_hand();
   const gk::geometry::TriangleMesh mesh{plan.problem.mesh.vertices_O_m,
                                         plan.problem.mesh.triangles};
   const gk::HandCollisionChecker checker(loaded, mesh);
@@ -197,13 +205,12 @@ BENCHMARK(BM_SpatialPalmSearch)->Arg(1)->Arg(0)->Arg(2)->Unit(benchmark::kMillis
 // the shell rejects (all of them among those the IK misses).
 void BM_FingerReachTest(benchmark::State& state) {
   SpatialPalmBenchSetup& setup = spatial_palm_setup(0);
-  static const gk::PlanResult plan = setup.pipeline.plan();
+  const gk::PlanResult& plan = box_plan(setup);
   if (!plan.feasible) {
     state.SkipWithError(plan.reason.c_str());
     return;
   }
-  const gk::kinematics::HandLoadResult loaded =
-      gk::kinematics::load_hand(kSpatialPalmBenchRepo + "/configs/hands/reference_hand.yaml");
+  const gk::kinematics::HandLoadResult loaded = reference_hand();
   const auto ik = gk::test::make_plugin<gk::IkSolver>(setup.loader, "analytic");
   const gk::SpatialPalmOptions o;
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
