@@ -31,6 +31,27 @@ struct BarrierTypes {
   using LocalJacobian = Eigen::Matrix<double, 5, Dim, 0, 5, kCap>;
 };
 
+// F(n) = mu n e(n)^2 with its first two derivatives in n: the true lever's cone row is
+// a - |t|^2 / a - m^2 / F(n) > 0 (a = mu n). e^2 = (3 pi / 16)^2 dr (2r - dr), dr = sqrt(n / k)
+// while dr < r (torsion_lever_m's cap: e^2 = (3 pi / 16)^2 r^2 beyond).
+struct LeverTerm {
+  double F, dF, d2F;
+};
+
+LeverTerm lever_term(const SpatialForceLimits& l, double n) {
+  constexpr double kCoef2 =
+      (3.0 * 3.14159265358979323846 / 16.0) * (3.0 * 3.14159265358979323846 / 16.0);
+  const double k = l.stiffness_N_per_m2, r = l.radius_m, c = l.mu * kCoef2;
+  if (n < k * r * r) {
+    const double root = std::sqrt(n / k);  // dr
+    const double s = 2.0 * r * root - n / k;
+    const double ds = r / (k * root) - 1.0 / k;
+    const double d2s = -r / (2.0 * k * k * root * root * root);
+    return {c * n * s, c * (s + n * ds), c * (2.0 * ds + n * d2s)};
+  }
+  return {c * n * r * r, c * r * r, 0.0};
+}
+
 constexpr double kBarrierGrowth = 50.0;  // t multiplies by this between centrings
 
 template <int D>
@@ -102,9 +123,87 @@ struct Barrier {
     return 0.0;
   }
 
+  // Contact i's terms with the true lever (main stages only, no shift): the cone split as
+  // -log(c0) - log(a), c0 = a - |t|^2 / a - m^2 / F(n), a = mu n (the same -log h), the bounds
+  // and the Psi row. Adds to phi (and grad, hess, concave); false outside the strict interior.
+  bool exact_terms(int i, const Eigen::Matrix<double, 4, 1>& x, const Vec& z, Vec* grad, Mat* hess,
+                   Mat* concave, double& phi) const {
+    const double k = p.limits.stiffness_N_per_m2, mu = p.limits.mu;
+    const double n = x(0), t1 = x(1), t2 = x(2), m = x(3);
+    const double a = mu * n;
+    const double upper = p.limits.f_max - n, lower = n - p.n_lo[i];
+    if (!(a > 0.0 && upper > 0.0 && lower > 0.0)) return false;
+    const LeverTerm L = lever_term(p.limits, n);
+    const double tt = t1 * t1 + t2 * t2;
+    const double iF = 1.0 / L.F;
+    const double c0 = a - tt / a - m * m * iF;
+    const bool psi_constraint =
+        stage == Stage::kMaxPsi || (stage == Stage::kMinForce && std::isfinite(p.psi_floor));
+    double psi_c = 1.0;
+    if (psi_constraint) {
+      const double floor = stage == Stage::kMaxPsi ? z(d) : p.psi_floor;
+      psi_c = p.margin[i].gain * std::sqrt(n / k) + p.margin[i].offset - floor;
+      if (!(psi_c > 0.0)) return false;
+    }
+    if (!(c0 > 0.0)) return false;
+    phi -= std::log(c0) + std::log(a) + std::log(upper) + std::log(lower) +
+           (psi_constraint ? std::log(psi_c) : 0.0);
+    if (!grad) return true;
+    // Over (n, t1, t2, m, s): grad(c0) and the Hessian of q = |t|^2 / a + m^2 / F (c0 = a - q).
+    Eigen::Matrix<double, 5, 1> gc;
+    gc << mu + tt / (mu * n * n) + m * m * L.dF * iF * iF, -2.0 * t1 / a, -2.0 * t2 / a,
+        -2.0 * m * iF, 0.0;
+    Eigen::Matrix<double, 5, 5> Hq = Eigen::Matrix<double, 5, 5>::Zero();
+    Hq(0, 0) = 2.0 * tt / (mu * n * n * n) + 2.0 * m * m * L.dF * L.dF * iF * iF * iF;
+    Hq(0, 1) = Hq(1, 0) = -2.0 * t1 / (mu * n * n);
+    Hq(0, 2) = Hq(2, 0) = -2.0 * t2 / (mu * n * n);
+    Hq(1, 1) = Hq(2, 2) = 2.0 / a;
+    Hq(0, 3) = Hq(3, 0) = -2.0 * m * L.dF * iF * iF;
+    Hq(3, 3) = 2.0 * iF;
+    // m^2 F'' / F^2 is the lever's curvature: with F'' > 0 (dr < 3r/4) it makes q non-convex;
+    // leaving it out of Hq keeps Hq positive semidefinite (its determinant in (n, m) is then 0).
+    const double curvature = -m * m * L.d2F * iF * iF;
+    if (curvature > 0.0) {
+      Hq(0, 0) += curvature;
+    }
+    const double ic = 1.0 / c0;
+    Eigen::Matrix<double, 5, 1> g_sum = -gc * ic;
+    Eigen::Matrix<double, 5, 5> H_sum = gc * gc.transpose() * (ic * ic) + Hq * ic;
+    const double ia = 1.0 / a, iu = 1.0 / upper, il = 1.0 / lower;
+    g_sum(0) += -mu * ia + iu - il;
+    H_sum(0, 0) += mu * mu * ia * ia + iu * iu + il * il;
+    if (psi_constraint) {
+      const double dpsi = p.margin[i].gain / (2.0 * std::sqrt(k * n));
+      const double d2psi = -p.margin[i].gain / (4.0 * std::sqrt(k) * n * std::sqrt(n));
+      const double es = stage == Stage::kMaxPsi ? -1.0 : 0.0;
+      const double ip = 1.0 / psi_c, ip2 = ip * ip;
+      g_sum(0) -= dpsi * ip;
+      g_sum(4) -= es * ip;
+      H_sum(0, 0) += dpsi * dpsi * ip2 - d2psi * ip;
+      H_sum(0, 4) += dpsi * es * ip2;
+      H_sum(4, 0) += dpsi * es * ip2;
+      H_sum(4, 4) += es * es * ip2;
+    }
+    grad->noalias() += J[i].transpose() * g_sum;
+    const LocalJacobian HJ = H_sum * J[i];
+    hess->noalias() += J[i].transpose() * HJ;
+    if (concave && curvature < 0.0) {
+      // F'' > 0: the true Hessian is the convex part less this on (n, n).
+      concave->noalias() += (-curvature * ic) * J[i].row(0).transpose() * J[i].row(0);
+    }
+    return true;
+  }
+
+  // The main stages' cones use the true lever (SpatialForceProblem::exact_lever).
+  [[nodiscard]] bool exact() const noexcept {
+    return p.exact_lever && p.grasp.torsion() && stage != Stage::kPhaseOne;
+  }
+
   // -sum log c_j, and (when grad is non-null) its gradient and Hessian in z. Returns +inf
-  // outside the strict interior.
-  double value(const Vec& z, Vec* grad, Mat* hess) const {
+  // outside the strict interior. With the exact lever `hess` is the Hessian's convex part and
+  // `concave` (when non-null) what the lever's curvature adds to it: the true Hessian is
+  // hess - concave.
+  double value(const Vec& z, Vec* grad, Mat* hess, Mat* concave = nullptr) const {
     const double shift = stage == Stage::kPhaseOne ? z(d) : 0.0;
     const double k = p.limits.stiffness_N_per_m2;
     const double mu = p.limits.mu;
@@ -112,14 +211,20 @@ struct Barrier {
     const bool shifted = stage == Stage::kPhaseOne;
     const bool psi_constraint =
         stage == Stage::kMaxPsi || (stage == Stage::kMinForce && std::isfinite(p.psi_floor));
+    const bool exact_lever = exact();
     if (grad) {
       grad->setZero(dim);
       hess->setZero(dim, dim);
+      if (concave) concave->setZero(dim, dim);
     }
     double phi = 0.0;
     for (int i = 0; i < p.grasp.contact_count; ++i) {
       const Eigen::Matrix<double, 4, 1> x = x_local[i] + J[i].template topRows<4>() * z;
       const double n = x(0), t1 = x(1), t2 = x(2), m = x(3);
+      if (exact_lever) {
+        if (!exact_terms(i, x, z, grad, hess, concave, phi)) return HUGE_VAL;
+        continue;
+      }
       const double inv_e2 = torsion ? 1.0 / (p.lever_m[i] * p.lever_m[i]) : 0.0;
       const double a = mu * n + shift;
       const double h = a * a - t1 * t1 - t2 * t2 - m * m * inv_e2;
@@ -197,16 +302,27 @@ CentreResult<Dim> centre(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec 
   using Mat = typename BarrierTypes<Dim>::Mat;
   CentreResult<Dim> out;
   Vec g0(b.dim), gb(b.dim);
-  Mat H(b.dim, b.dim);
+  Mat H(b.dim, b.dim), Hc(b.dim, b.dim);
   for (;;) {
     if (out.steps >= max_steps) {
       out.ok = false;
       break;
     }
-    const double f = t * b.objective(z, &g0) + b.value(z, &gb, &H);
+    const bool exact = b.exact();
+    const double f = t * b.objective(z, &g0) + b.value(z, &gb, &H, exact ? &Hc : nullptr);
     const Vec grad = t * g0 + gb;
-    const Eigen::LDLT<Mat> ldlt(H);
-    Vec step = -ldlt.solve(grad);
+    Vec step;
+    bool stepped = false;
+    if (exact) {
+      // The true Hessian where it is positive definite (Newton's local convergence on the
+      // non-convex barrier), else its convex part below (a descent direction all the same).
+      const Eigen::LDLT<Mat> ldlt_true(H - Hc);
+      if (ldlt_true.info() == Eigen::Success && ldlt_true.vectorD().minCoeff() > 0.0) {
+        step = -ldlt_true.solve(grad);
+        stepped = step.allFinite() && grad.dot(step) < 0.0;
+      }
+    }
+    if (!stepped) step = -Eigen::LDLT<Mat>(H).solve(grad);
     if (!step.allFinite()) step = -grad;  // a singular Hessian: fall back to steepest descent
     const double decrement = -grad.dot(step);
     ++out.steps;
@@ -552,7 +668,7 @@ SpatialSolveResult finish_barrier(const SpatialForceProblem& p, Stage stage, con
   // The barrier's last t: the first of 1, 50, 50^2, ... whose gap degree / t is below gap_rel.
   double t_final = 1.0;
   while (!(b.degree() / t_final < options.gap_rel)) t_final *= kBarrierGrowth;
-  if (stage == Stage::kMinForce && !std::isfinite(p.psi_floor)) {
+  if (stage == Stage::kMinForce && !std::isfinite(p.psi_floor) && !b.exact()) {
     typename BarrierTypes<Dim>::Vec zp = z;
     // A primal-dual run that needs more than kPrimalDualSteps (seen: a start on a bound's edge
     // whose steps stall) gives way to the centrings from the same start.
@@ -612,9 +728,13 @@ SpatialSolveResult solve_barrier_sized(const SpatialForceProblem& p, SpatialObje
   bool have_start = false;
   if (start && start->size() == p.grasp.var_count()) {
     y = p.Z.transpose() * (*start - p.x_p);
-    const Barrier<kSpatialPlusOne<D>> check(p, Stage::kPhaseOne, d, d + 1, psi_ref);
     VecZ z(d + 1);
     z << y, 0.0;
+    // With the exact lever the start must be strictly inside the true cones (and the Psi floor):
+    // the main stage's own test (phase I's levers at n_lo are stricter).
+    // (Its last coordinate, phase I's shift, is 0 and unused by the min-force rows.)
+    const Barrier<kSpatialPlusOne<D>> check(p, p.exact_lever ? Stage::kMinForce : Stage::kPhaseOne,
+                                            d, d + 1, psi_ref);
     // Any strictly feasible start is kept. The torsion rounds' starts sit 1e-6 n_i above their
     // raised lower bounds; from there the main stage costs fewer Newton steps than phase I from
     // scratch plus the main stage (over the benchmark's prisms, 280 against 360 a max-Psi plan),

@@ -128,4 +128,25 @@ SpatialSolveResult solve_spatial_forces(SpatialForceProblem p, SpatialObjective 
   return best;
 }
 
+SpatialSolveResult solve_spatial_true_lever(SpatialForceProblem p, SpatialObjective objective,
+                                            bool least_force_tie_break) {
+  const SpatialInnerSolver barrier = [](const SpatialForceProblem& q, SpatialObjective o,
+                                        const SpatialForces* start) {
+    return solve_spatial_barrier(q, o, start);
+  };
+  if (!p.grasp.torsion()) return solve_spatial_forces(p, objective, least_force_tie_break, barrier);
+  SpatialForceProblem exact = p;
+  exact.exact_lever = true;
+  SpatialSolveResult best = solve_spatial_barrier(exact, objective);
+  if (!best.feasible || !best.converged || !meets_true_limit(exact, best.x)) {
+    SpatialSolveResult rounds = solve_spatial_forces(p, objective, least_force_tie_break, barrier);
+    rounds.newton_steps += best.newton_steps;
+    return rounds;
+  }
+  if (objective == SpatialObjective::kMaxPsi && least_force_tie_break) {
+    best = tie_break(exact, best, barrier);
+  }
+  return best;
+}
+
 }  // namespace graspkit::mechanics

@@ -48,6 +48,10 @@ struct SpatialForceProblem {
   std::array<double, kMaxSpatialContacts> lever_m{};             // e_i of the cones (torsion only)
   std::array<double, kMaxSpatialContacts> n_lo{};                // lower bounds, >= n_min
   double psi_floor = -std::numeric_limits<double>::infinity();   // kMinForce only
+  // With torsion: the main stage's cones use the true lever e(n_i) of each iterate's own depth
+  // (lever_m then only serves phase I, where e(n_lo_i) is a valid lower bound); the problem is
+  // then not convex (see solve_spatial_true_lever).
+  bool exact_lever = false;
   // From the grasp map, by make_spatial_force_problem:
   SpatialForces x_p;
   NullSpaceBasis Z;
@@ -89,6 +93,21 @@ struct SpatialSolveResult {
                                                        SpatialObjective objective,
                                                        const SpatialForces* start = nullptr,
                                                        const SpatialSolveOptions& options = {});
+
+// The true soft-torsion problem in one barrier solve (spatial_max_psi's and min_force's path):
+// exact_lever set, so every iterate's cones use e(n_i) at its own depth. The barrier
+// -log(mu^2 n^2 - |t|^2 - m^2 / e(n)^2) is not convex there (m^2 / (n e(n)^2) is not, for
+// dr < 3r/4); the Newton steps use its exact Hessian where that is positive definite, else its
+// convex part (the lever's curvature term dropped), with the line search on the true barrier, so
+// the answer is a local optimum of the true problem (a KKT point within the barrier's gap).
+// Phase I keeps the levers at n_lo (a strictly feasible start for the true problem). With
+// least_force_tie_break, a max-Psi answer is followed by the least total force with
+// Psi >= Psi* (1 - 1e-9) on the same exact cones. Without torsion it is solve_spatial_barrier.
+// When the one solve finds no feasible point or does not converge (phase I's levers at n_min
+// are conservative), the torsion rounds (solve_spatial_forces with the barrier) decide.
+[[nodiscard]] SpatialSolveResult solve_spatial_true_lever(SpatialForceProblem p,
+                                                          SpatialObjective objective,
+                                                          bool least_force_tie_break);
 
 }  // namespace graspkit::mechanics
 
