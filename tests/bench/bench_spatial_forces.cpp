@@ -58,38 +58,50 @@ void BM_Baseline_GraspMap(benchmark::State& state) {
 }
 BENCHMARK(BM_Baseline_GraspMap);
 
-// arg 0: torsion (1 soft, 0 none); arg 1: least-force tie-break.
+// The planners' solve: solve_spatial_true_lever (what spatial_max_psi and min_force run) or,
+// rounds = true, the torsion rounds (solve_spatial_forces with the barrier; they ran before).
+gm::SpatialSolveResult solve(const gm::SpatialForceProblem& p, gm::SpatialObjective objective,
+                             bool tie_break, bool rounds) {
+  return rounds ? gm::solve_spatial_forces(p, objective, tie_break, barrier())
+                : gm::solve_spatial_true_lever(p, objective, tie_break);
+}
+
+// arg 0: torsion (1 soft, 0 none); arg 1: least-force tie-break; arg 2: the torsion rounds (1)
+// or the true-lever solve (0). Without torsion the two are the same one convex solve.
 void BM_SpatialMaxPsi(benchmark::State& state) {
   const auto& set = problems(state.range(0) != 0);
   std::size_t k = 0;
   double steps = 0.0;
   for (auto _ : state) {
-    const gm::SpatialSolveResult r = gm::solve_spatial_forces(
-        set[k++ % set.size()], gm::SpatialObjective::kMaxPsi, state.range(1) != 0, barrier());
+    const gm::SpatialSolveResult r = solve(set[k++ % set.size()], gm::SpatialObjective::kMaxPsi,
+                                           state.range(1) != 0, state.range(2) != 0);
     steps += r.newton_steps;
     benchmark::DoNotOptimize(r);
   }
   state.counters["newton_steps"] = benchmark::Counter(steps, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_SpatialMaxPsi)
-    ->Args({1, 1})
-    ->Args({1, 0})
-    ->Args({0, 0})
+    ->Args({1, 1, 0})
+    ->Args({1, 0, 0})
+    ->Args({0, 0, 0})
+    ->Args({1, 1, 1})
+    ->Args({1, 0, 1})
     ->Unit(benchmark::kMicrosecond);
 
+// arg 0: torsion; arg 1: the torsion rounds (1) or the true-lever solve (0).
 void BM_MinForce(benchmark::State& state) {
   const auto& set = problems(state.range(0) != 0);
   std::size_t k = 0;
   double steps = 0.0;
   for (auto _ : state) {
-    const gm::SpatialSolveResult r = gm::solve_spatial_forces(
-        set[k++ % set.size()], gm::SpatialObjective::kMinForce, false, barrier());
+    const gm::SpatialSolveResult r =
+        solve(set[k++ % set.size()], gm::SpatialObjective::kMinForce, false, state.range(1) != 0);
     steps += r.newton_steps;
     benchmark::DoNotOptimize(r);
   }
   state.counters["newton_steps"] = benchmark::Counter(steps, benchmark::Counter::kAvgIterations);
 }
-BENCHMARK(BM_MinForce)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MinForce)->Args({1, 0})->Args({0, 0})->Args({1, 1})->Unit(benchmark::kMicrosecond);
 
 struct PlannerCase {
   graspkit::GraspProblem problem;

@@ -350,9 +350,12 @@ CentreResult<Dim> centre(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec 
 // steps move t by a factor ~10 a step instead of 50 a centring, with the multipliers lambda_j
 // carrying what the centring would otherwise rebuild. It stops near the central point of the
 // barrier's last t, where `centre` finishes: the answer is the central point the barrier's
-// centrings end at. Used for min-force without a Psi floor only (a unique optimum): on max-Psi
-// the answers moved within the non-unique maximisers beyond the regression table's tolerances,
-// and the tie-break's thin set stalled it (docs/spatial.md, "Tried and not kept").
+// centrings end at. Used for min-force without a Psi floor (a unique optimum) and for max-Psi
+// with the true lever (solve_spatial_true_lever, whose answer no regression table pins): on the
+// convex max-Psi problems the answers moved within the non-unique maximisers beyond the
+// regression table's tolerances, and the tie-break's thin set stalled it (docs/spatial.md,
+// "Tried and not kept"). With the true lever its M uses the convex part of the cone row's
+// Hessian (Barrier::exact_terms); `centre` finishes with the true one.
 constexpr int kRowsPerContact = 5;  // cone, a > 0, upper, lower, Psi
 constexpr int kPrimalDualSteps = 100;
 constexpr int kPhaseOneSteps = 40;
@@ -400,7 +403,12 @@ struct PrimalDual {
     const double a = mu * n + u;
     if (!(a > 0.0)) return false;
     const double q = t1 * t1 + t2 * t2 + m * m * inv_e2;
-    c(0) = (a - q / a) * f_scale;
+    // With the true lever (main stages only, so no shift) q / a = |t|^2 / a + m^2 / F(n).
+    const bool exact = b.exact();
+    const LeverTerm L = exact ? lever_term(p.limits, n) : LeverTerm{1.0, 0.0, 0.0};
+    const double tt = t1 * t1 + t2 * t2;
+    const double q_a = exact ? tt / a + m * m / L.F : q / a;
+    c(0) = (a - q_a) * f_scale;
     c(1) = a * f_scale;
     c(2) = (p.limits.f_max - n + u) * f_scale;
     c(3) = (n - p.n_lo[i] + u) * f_scale;
@@ -419,6 +427,11 @@ struct PrimalDual {
     G(0, 1) = mu * f_scale;
     G(0, 2) = -f_scale;
     G(0, 3) = f_scale;
+    if (exact) {
+      const double iF = 1.0 / L.F;
+      G(0, 0) = (mu + tt * ia / n + m * m * L.dF * iF * iF) * f_scale;
+      G(3, 0) = -2.0 * m * iF * f_scale;
+    }
     if (shifted) {
       G(4, 0) = (1.0 + q * ia * ia) * f_scale;
       G(4, 1) = G(4, 2) = G(4, 3) = f_scale;
@@ -428,7 +441,23 @@ struct PrimalDual {
       G(0, 4) = dpsi * psi_scale;
       G(4, 4) = b.stage == Stage::kMaxPsi ? -psi_scale : 0.0;
     }
-    if (hess) {
+    if (hess && exact) {
+      // The convex part of the Hessian of q / a (as Barrier::exact_terms): the lever's
+      // curvature -m^2 F'' / F^2 only where it is positive.
+      const double l0 = lambda[0] * f_scale, iF = 1.0 / L.F;
+      hess->setZero();
+      (*hess)(0, 0) = l0 * (2.0 * tt * ia / (n * n) + 2.0 * m * m * L.dF * L.dF * iF * iF * iF +
+                            std::max(0.0, -m * m * L.d2F * iF * iF));
+      (*hess)(0, 1) = (*hess)(1, 0) = -l0 * 2.0 * t1 * ia / n;
+      (*hess)(0, 2) = (*hess)(2, 0) = -l0 * 2.0 * t2 * ia / n;
+      (*hess)(1, 1) = (*hess)(2, 2) = l0 * 2.0 * ia;
+      (*hess)(0, 3) = (*hess)(3, 0) = -l0 * 2.0 * m * L.dF * iF * iF;
+      (*hess)(3, 3) = l0 * 2.0 * iF;
+      if (rows == 5) {
+        (*hess)(0, 0) +=
+            lambda[4] * psi_scale * p.margin[i].gain / (4.0 * std::sqrt(k) * n * root_n);
+      }
+    } else if (hess) {
       // -Hessian of the cone row: the Hessian of q / a over (n, t1, t2, m, u), a = mu n + u
       // (da = w . dx with w = (mu, 0, 0, 0, 1 in phase I else 0)).
       const double l0 = lambda[0] * f_scale;
@@ -668,7 +697,8 @@ SpatialSolveResult finish_barrier(const SpatialForceProblem& p, Stage stage, con
   // The barrier's last t: the first of 1, 50, 50^2, ... whose gap degree / t is below gap_rel.
   double t_final = 1.0;
   while (!(b.degree() / t_final < options.gap_rel)) t_final *= kBarrierGrowth;
-  if (stage == Stage::kMinForce && !std::isfinite(p.psi_floor) && !b.exact()) {
+  if ((stage == Stage::kMinForce && !std::isfinite(p.psi_floor)) ||
+      (stage == Stage::kMaxPsi && b.exact())) {
     typename BarrierTypes<Dim>::Vec zp = z;
     // A primal-dual run that needs more than kPrimalDualSteps (seen: a start on a bound's edge
     // whose steps stall) gives way to the centrings from the same start.
