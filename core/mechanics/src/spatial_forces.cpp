@@ -146,8 +146,8 @@ struct Barrier {
       if (!(psi_c > 0.0)) return false;
     }
     if (!(c0 > 0.0)) return false;
-    phi -= std::log(c0) + std::log(a) + std::log(upper) + std::log(lower) +
-           (psi_constraint ? std::log(psi_c) : 0.0);
+    // One log of the product (each factor is O(f_max) or O(Psi): no under- or overflow).
+    phi -= std::log(c0 * a * upper * lower * psi_c);
     if (!grad) return true;
     // Over (n, t1, t2, m, s): grad(c0) and the Hessian of q = |t|^2 / a + m^2 / F (c0 = a - q).
     Eigen::Matrix<double, 5, 1> gc;
@@ -542,7 +542,12 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
       Vec5 r = Vec5::Zero();
       for (int j = 0; j < rows; ++j) {
         const double l = lambda[rows * i + j], cj = c[i](j);
-        H.noalias() += (l / cj) * G[i].col(j) * G[i].col(j).transpose();
+        // H += (l / cj) g g^T by hand: Eigen's rank-1 product was not inlined here (10 % of a
+        // min-force plan's time); the same products in the same order.
+        const double w = l / cj;
+        for (int col = 0; col < 5; ++col) {
+          for (int row = 0; row < 5; ++row) H(row, col) += (w * G[i](row, j)) * G[i](col, j);
+        }
         r += G[i].col(j) / (t * cj);
       }
       rhs.noalias() += b.J[i].transpose() * r;
@@ -787,9 +792,11 @@ SpatialSolveResult solve_barrier_sized(const SpatialForceProblem& p, SpatialObje
     }
     z(d) = u + f_max;
     bool feasible = false;
-    if (objective == SpatialObjective::kMinForce && !std::isfinite(p.psi_floor)) {
-      // Phase I by primal-dual steps too (min-force only: its answer does not depend on the
-      // start; max-Psi's may, within its non-unique maximisers: not tried there). A point it
+    if ((objective == SpatialObjective::kMinForce && !std::isfinite(p.psi_floor)) ||
+        p.exact_lever) {
+      // Phase I by primal-dual steps too (min-force, and max-Psi with the true lever: the convex
+      // max-Psi answer may depend on the start within its non-unique maximisers, which the
+      // regression table pins; the true-lever one is held to its Psi only). A point it
       // finds is strictly feasible, the same test the centrings stop on; when it finds none in
       // kPhaseOneSteps the centrings decide from the same start.
       double t_last = 1.0;
