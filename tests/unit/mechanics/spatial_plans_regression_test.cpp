@@ -201,6 +201,70 @@ TEST(SpatialPlansRegression, PlansEqualTheReferenceTableToSolverTolerance) {
       worst_psi, worst_force[0], worst_force[1], worst_force[2]);
 }
 
+// solve_spatial_true_lever (spatial_max_psi's and min_force's solve since the true-lever work of
+// issue #18) on the same cases with soft torsion, against the torsion rounds above (the table's
+// solver). Its forces are not pinned: with torsion the maximisers are not unique and the rounds'
+// are not the true problem's. What is unique and checked instead:
+// - feasibility: the same verdict as the rounds (its phase I and theirs start alike);
+// - every answer inside the true cones at its own depths (cone_violation_n <= 0, not a
+//   tolerance: the barrier keeps every iterate strictly inside), the bounds and equilibrium
+//   (1e-12: x = x_p + Z y);
+// - max-Psi: Psi no lower than the rounds' (their answer is feasible for the true problem) by
+//   more than 1e-8 of it (each solve's gap is 1e-9 of the Psi scale), and above it on some cases
+//   (the rounds are conservative: counted, and more than none);
+// - min-force: total normal force no larger than the rounds' + 1e-7 f_max (theirs is feasible).
+TEST(SpatialPlansRegression, TrueLeverIsNoWorseThanTheRoundsAndFeasible) {
+  static const std::vector<Eigen::Vector3d> xyz = {
+      Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  const SpatialInnerSolver inner = [](const SpatialForceProblem& q, SpatialObjective o,
+                                      const SpatialForces* s) {
+    return solve_spatial_barrier(q, o, s);
+  };
+  int higher = 0, solved = 0;
+  for (int set = 0; set < 2; ++set) {
+    const SpatialForceLimits l = regression_limits(set);
+    const std::vector<RandomSpatialGrasp> draws = regression_draws(set);
+    for (int k = 0; k < static_cast<int>(draws.size()); ++k) {
+      const RandomSpatialGrasp& g = draws[k];
+      const SpatialGraspResult grasp =
+          make_spatial_grasp(g.p_OC, g.n_hat, true, g.mass_kg, g.p_OBcm_m, {0, 0, -9.81});
+      if (!grasp.ok) continue;
+      const SpatialForceProblemResult p = make_spatial_force_problem(grasp.grasp, l, 0.25, xyz);
+      if (!p.ok) continue;
+      for (const SpatialObjective o : {SpatialObjective::kMaxPsi, SpatialObjective::kMinForce}) {
+        SCOPED_TRACE(testing::Message() << "set " << set << ", draw " << k << ", "
+                                        << (o == SpatialObjective::kMaxPsi ? "max-Psi" : "min"));
+        const SpatialSolveResult rounds = solve_spatial_forces(p.problem, o, false, inner);
+        const SpatialSolveResult exact = solve_spatial_true_lever(p.problem, o, false);
+        ASSERT_EQ(exact.feasible, rounds.feasible) << exact.reason << " / " << rounds.reason;
+        if (!exact.feasible) continue;
+        ++solved;
+        double total_exact = 0.0, total_rounds = 0.0;
+        for (int i = 0; i < grasp.grasp.contact_count; ++i) {
+          const int v = grasp.grasp.normal_var(i);
+          EXPECT_LE(
+              cone_violation_n(grasp.grasp, exact.x, i, l.mu, l.stiffness_N_per_m2, l.radius_m),
+              0.0);
+          EXPECT_GE(exact.x(v), l.n_min);
+          EXPECT_LE(exact.x(v), l.f_max);
+          total_exact += exact.x(v);
+          total_rounds += rounds.x(v);
+        }
+        EXPECT_LE(spatial_equilibrium_residual(grasp.grasp, exact.x), 1e-12);
+        if (o == SpatialObjective::kMaxPsi) {
+          EXPECT_GE(exact.psi_m_rad, rounds.psi_m_rad - 1e-8 * std::abs(rounds.psi_m_rad));
+          if (exact.psi_m_rad > rounds.psi_m_rad + 1e-6 * std::abs(rounds.psi_m_rad)) ++higher;
+        } else {
+          EXPECT_LE(total_exact, total_rounds + 1e-7 * l.f_max);
+        }
+      }
+    }
+  }
+  EXPECT_GT(higher, 0);
+  std::printf("true lever: %d feasible plans, max-Psi above the rounds by > 1e-6 on %d\n", solved,
+              higher);
+}
+
 // The min-force stage (primal-dual since issue #18) against a closed form: three contacts 120
 // degrees apart around a vertical cylinder of radius 30 mm, normals towards the axis, the centre
 // of mass on the axis at the contacts' height, gravity along -z. By symmetry each finger carries
@@ -235,18 +299,24 @@ TEST(SpatialPlansRegression, MinForceOnASymmetricGraspIsWeightOverMu) {
       const SpatialForceProblemResult problem =
           make_spatial_force_problem(grasp.grasp, limits, 0.25, xyz);
       ASSERT_TRUE(problem.ok) << problem.reason;
-      const SpatialSolveResult r =
-          solve_spatial_forces(problem.problem, SpatialObjective::kMinForce, false, inner);
-      ASSERT_TRUE(r.feasible) << r.reason;
-      EXPECT_TRUE(r.converged);
-      const double expected = std::max(n_min, weight / (3.0 * mu));  // 1.308 N, or n_min
-      for (int i = 0; i < 3; ++i) {
-        EXPECT_NEAR(r.x(grasp.grasp.normal_var(i)), expected, 1e-7 * limits.f_max);
-        EXPECT_LE(
-            cone_violation_n(grasp.grasp, r.x, i, mu, limits.stiffness_N_per_m2, limits.radius_m),
-            1e-9);
+      // The torsion rounds and (with torsion) the true-lever solve: no torsion is needed here,
+      // so both reach the same closed form.
+      for (const bool true_lever : {false, true}) {
+        const SpatialSolveResult r =
+            true_lever
+                ? solve_spatial_true_lever(problem.problem, SpatialObjective::kMinForce, false)
+                : solve_spatial_forces(problem.problem, SpatialObjective::kMinForce, false, inner);
+        ASSERT_TRUE(r.feasible) << r.reason;
+        EXPECT_TRUE(r.converged);
+        const double expected = std::max(n_min, weight / (3.0 * mu));  // 1.308 N, or n_min
+        for (int i = 0; i < 3; ++i) {
+          EXPECT_NEAR(r.x(grasp.grasp.normal_var(i)), expected, 1e-7 * limits.f_max);
+          EXPECT_LE(
+              cone_violation_n(grasp.grasp, r.x, i, mu, limits.stiffness_N_per_m2, limits.radius_m),
+              1e-9);
+        }
+        EXPECT_LE(spatial_equilibrium_residual(grasp.grasp, r.x), 1e-12);
       }
-      EXPECT_LE(spatial_equilibrium_residual(grasp.grasp, r.x), 1e-12);
     }
   }
 }
