@@ -511,7 +511,10 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
     if (!pd.rows_at(i, pd.local(i, z), c[i], G[i], nullptr, nullptr)) return out;
     for (int j = 0; j < rows; ++j) lambda[rows * i + j] = 1.0 / c[i](j);
   }
-  constexpr double kGrowth = 10.0;
+  // t's growth a step. Max-Psi (true lever only) fails over to the centrings on some of the
+  // benchmark's plans above ~5 (steps a plan with torsion: 4: 31, 5: 30, 6: 40, 10: 38, 20: 56),
+  // min-force is best near 10 (25-28).
+  const double kGrowth = b.stage == Stage::kMaxPsi ? 4.0 : 10.0;
   constexpr double kSafe = 10.0;
   constexpr double kCentred = 1.5;  // mu of B&V: t = kGrowth m / (surrogate gap)
   Vec g0(b.dim), rhs(b.dim);
