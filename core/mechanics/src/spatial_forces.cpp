@@ -519,6 +519,7 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
   constexpr double kCentred = 1.5;  // mu of B&V: t = kGrowth m / (surrogate gap)
   Vec g0(b.dim), rhs(b.dim);
   Mat M(b.dim, b.dim);
+  double value_z = HUGE_VAL;
   while (out.steps < max_steps) {
     double gap = 0.0, lc_min = HUGE_VAL, lc_max = 0.0;
     for (int i = 0; i < nc; ++i) {
@@ -574,14 +575,20 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
     }
     // Armijo on the barrier function at this t: dz is its descent direction (M is positive
     // definite and the right-hand side is -grad / t), and it needs values only.
-    const double f0 = t * b.objective(z, nullptr) + b.value(z, nullptr, nullptr);
+    // The barrier's value at z is the last accepted trial's (computed once at the start).
+    if (!std::isfinite(value_z)) value_z = b.value(z, nullptr, nullptr);
+    const double f0 = t * b.objective(z, nullptr) + value_z;
     const double slope = -t * rhs.dot(dz);
     double s = 0.99 * s_max;
     Vec trial;
     for (;;) {
       trial = z + s * dz;
-      const double ft = t * b.objective(trial, nullptr) + b.value(trial, nullptr, nullptr);
-      if (ft <= f0 + 0.01 * s * slope) break;
+      const double value_trial = b.value(trial, nullptr, nullptr);
+      const double ft = t * b.objective(trial, nullptr) + value_trial;
+      if (ft <= f0 + 0.01 * s * slope) {
+        value_z = value_trial;
+        break;
+      }
       s *= 0.5;
       if (s < 1e-12) return out;  // no progress: the caller falls back to the centrings
     }
