@@ -6,21 +6,22 @@
 // - ipopt_max_psi and spatial_max_psi (the barrier method): without torsion the problem is
 //   convex and solved once, so their Psi agree to 1e-6 relative (the bound; each is
 //   within ~1e-9 of the optimum: the barrier's gap, Ipopt's tolerance and cone margin);
-// - with soft torsion the lever follows the force and the true problem is not convex.
-//   spatial_max_psi runs the torsion rounds (mechanics/spatial_forces.hpp): convex solves whose
-//   lower bounds n_lo only rise, so the first round (levers at n_min, little torsion) fixes how
-//   hard each finger presses at least. ipopt_max_psi with `warm_start: barrier` runs the same
-//   rounds, and the two agree to 1e-5 (the worst of 200 was 6.9e-6 when Ipopt ran the rounds
-//   from its own start; several force sets are optimal in a round and each solver returns its
-//   own). By default ipopt_max_psi solves the true problem in one solve, the lever following
-//   the force, so it is no longer held to the rounds' answer: it must not be below it (which is
-//   feasible for it), and on 28 of these 100 grasps it is above it by more than 1e-5, by up to
-//   68 % (grasp 90: the rounds keep finger 1 at round 1's 4.30 N and finger 2 gets 0.47 N; with
-//   finger 3's torsion at its true lever finger 1 needs only 3.03 N and finger 2 gets 1.58 N).
-//   Its value is checked independently instead: the barrier's optimum of the convex restriction
-//   at Ipopt's depths (n_i >= Ipopt's n_i (1 - 1e-6), the lever fixed there, every point of which
-//   is feasible for the true problem) equals Ipopt's Psi to 1e-6: the barrier reaches that Psi
-//   and finds nothing above it among force sets pressing at least as hard;
+// - with soft torsion the lever follows the force and the true problem is not convex. Both
+//   solve it in one solve with the lever exact in the cone (ipopt_max_psi: its exact-lever NLP;
+//   spatial_max_psi: solve_spatial_true_lever, the barrier on the true cones), so they too must
+//   agree to 1e-6 relative on these 100 grasps. Each is a local method; the checks that they
+//   reach the same, best answer: (1) spatial_max_psi is not below the torsion rounds
+//   (solve_spatial_forces with the barrier: convex solves whose lower bounds only rise, every
+//   answer feasible for the true problem) by more than 1e-8 (each within 1e-9 of the Psi scale);
+//   on many grasps it is far above them (grasp 90: 1.085e-3 against the rounds' 6.45e-4: the
+//   rounds keep finger 1 at round 1's 4.30 N); (2) for each of the two answers, the barrier's
+//   optimum of the convex restriction at its depths (n_i >= n_i (1 - 1e-6), the lever fixed at
+//   that bound, every point of which is feasible for the true problem) equals its Psi to 1e-6:
+//   nothing above it among force sets pressing at least as hard;
+// - ipopt_max_psi with `warm_start: barrier` runs the torsion rounds, each convex solve from the
+//   barrier's answer: held to the barrier's rounds to 1e-5 (several force sets are optimal in a
+//   round and each solver returns its own; the worst of 200 was 6.9e-6 when Ipopt ran the rounds
+//   from its own start) and to at most spatial_max_psi's true optimum (+1e-6);
 // - every plan holds equilibrium with gravity (residual <= 1e-9), every cone at its own depth and
 //   the force bounds (1e-9 N);
 // - min_force's Psi is not above either max-Psi planner's, and its total normal force is not
@@ -121,9 +122,9 @@ double rounds_psi(const GraspProblem& problem, const ContactSet& contacts) {
   return r.psi_m_rad;
 }
 
-// exact_lever: ipopt solves soft torsion with the exact lever (no barrier start), so it is held
-// to be no lower than the barrier's rounds and to the restriction check instead of the agreement
-// (see the top).
+// exact_lever: both max-Psi planners solve soft torsion's true problem (ipopt without a barrier
+// start), so besides the agreement spatial_max_psi is held to be no lower than the torsion
+// rounds, and both answers to the restriction check (see the top).
 void planners_agree(TorsionModel torsion, double psi_rel, int count,
                     const std::vector<std::pair<std::string, std::string>>& ipopt_params = {},
                     bool exact_lever = false) {
@@ -185,14 +186,14 @@ void planners_agree(TorsionModel torsion, double psi_rel, int count,
     EXPECT_LE(total(c), std::min(total(a), total(b)) + 1e-9) << "grasp " << k;
   }
   ::testing::Test::RecordProperty("worst_psi_rel_difference", std::to_string(worst_rel));
-  if (exact_lever) ::testing::Test::RecordProperty("ipopt_above_the_rounds", above);
+  if (exact_lever) ::testing::Test::RecordProperty("barrier_above_the_rounds", above);
 }
 
 TEST(SpatialPlanners, WithoutTorsionIpoptAndTheBarrierAgreeTo1e6) {
   planners_agree(TorsionModel::kNone, 1e-6, 200);
 }
 
-TEST(SpatialPlanners, WithSoftTorsionTheExactLeverIsNoLowerItsPsiIsTheBarriersAndMinForceLeast) {
+TEST(SpatialPlanners, WithSoftTorsionIpoptAndTheBarrierAgreeTo1e6AndMinForceIsLeast) {
   planners_agree(TorsionModel::kSoft, 1e-6, 100, {}, true);
 }
 
