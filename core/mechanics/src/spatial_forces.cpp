@@ -52,6 +52,75 @@ LeverTerm lever_term(const SpatialForceLimits& l, double n) {
   return {c * n * r * r, c * r * r, 0.0};
 }
 
+// Contact i's barrier terms with the true lever (main stages only, no shift), outside the
+// Barrier template so that they are compiled once: the cone split as -log(c0) - log(a),
+// c0 = a - |t|^2 / a - m^2 / F(n), a = mu n (the same -log h), the bounds and, when
+// floor > -inf, the Psi row Phi_i(n) - floor (max_psi: floor is the variable s, the fifth local
+// coordinate). Adds to phi; with g non-null also the gradient and the convex part of the Hessian
+// over (n, t1, t2, m, s), and in concave_nn what the lever's curvature takes off H(0, 0) in the
+// true Hessian. False outside the strict interior.
+bool exact_local_terms(const SpatialForceProblem& p, int i, const Eigen::Matrix<double, 4, 1>& x,
+                       bool max_psi, double floor, double& phi, Eigen::Matrix<double, 5, 1>* g,
+                       Eigen::Matrix<double, 5, 5>* H, double* concave_nn) {
+  const double k = p.limits.stiffness_N_per_m2, mu = p.limits.mu;
+  const double n = x(0), t1 = x(1), t2 = x(2), m = x(3);
+  const double a = mu * n;
+  const double upper = p.limits.f_max - n, lower = n - p.n_lo[i];
+  if (!(a > 0.0 && upper > 0.0 && lower > 0.0)) return false;
+  const LeverTerm L = lever_term(p.limits, n);
+  const double tt = t1 * t1 + t2 * t2;
+  const double iF = 1.0 / L.F;
+  const double c0 = a - tt / a - m * m * iF;
+  const bool psi_constraint = std::isfinite(floor);
+  double psi_c = 1.0;
+  if (psi_constraint) {
+    psi_c = p.margin[i].gain * std::sqrt(n / k) + p.margin[i].offset - floor;
+    if (!(psi_c > 0.0)) return false;
+  }
+  if (!(c0 > 0.0)) return false;
+  // One log of the product (each factor is O(f_max) or O(Psi): no under- or overflow).
+  phi -= std::log(c0 * a * upper * lower * psi_c);
+  if (!g) return true;
+  // grad(c0) and the Hessian of q = |t|^2 / a + m^2 / F (c0 = a - q).
+  Eigen::Matrix<double, 5, 1> gc;
+  gc << mu + tt / (mu * n * n) + m * m * L.dF * iF * iF, -2.0 * t1 / a, -2.0 * t2 / a,
+      -2.0 * m * iF, 0.0;
+  Eigen::Matrix<double, 5, 5> Hq = Eigen::Matrix<double, 5, 5>::Zero();
+  Hq(0, 0) = 2.0 * tt / (mu * n * n * n) + 2.0 * m * m * L.dF * L.dF * iF * iF * iF;
+  Hq(0, 1) = Hq(1, 0) = -2.0 * t1 / (mu * n * n);
+  Hq(0, 2) = Hq(2, 0) = -2.0 * t2 / (mu * n * n);
+  Hq(1, 1) = Hq(2, 2) = 2.0 / a;
+  Hq(0, 3) = Hq(3, 0) = -2.0 * m * L.dF * iF * iF;
+  Hq(3, 3) = 2.0 * iF;
+  // -m^2 F'' / F^2 is the lever's curvature: with F'' > 0 (dr < 3r/4) it makes q non-convex;
+  // leaving it out of Hq keeps Hq positive semidefinite (its determinant in (n, m) is then 0).
+  const double curvature = -m * m * L.d2F * iF * iF;
+  const double ic = 1.0 / c0;
+  if (curvature > 0.0) {
+    Hq(0, 0) += curvature;
+  } else {
+    *concave_nn = -curvature * ic;
+  }
+  *g = -gc * ic;
+  *H = gc * gc.transpose() * (ic * ic) + Hq * ic;
+  const double ia = 1.0 / a, iu = 1.0 / upper, il = 1.0 / lower;
+  (*g)(0) += -mu * ia + iu - il;
+  (*H)(0, 0) += mu * mu * ia * ia + iu * iu + il * il;
+  if (psi_constraint) {
+    const double dpsi = p.margin[i].gain / (2.0 * std::sqrt(k * n));
+    const double d2psi = -p.margin[i].gain / (4.0 * std::sqrt(k) * n * std::sqrt(n));
+    const double es = max_psi ? -1.0 : 0.0;
+    const double ip = 1.0 / psi_c, ip2 = ip * ip;
+    (*g)(0) -= dpsi * ip;
+    (*g)(4) -= es * ip;
+    (*H)(0, 0) += dpsi * dpsi * ip2 - d2psi * ip;
+    (*H)(0, 4) += dpsi * es * ip2;
+    (*H)(4, 0) += dpsi * es * ip2;
+    (*H)(4, 4) += es * es * ip2;
+  }
+  return true;
+}
+
 constexpr double kBarrierGrowth = 50.0;  // t multiplies by this between centrings
 
 template <int D>
@@ -123,73 +192,23 @@ struct Barrier {
     return 0.0;
   }
 
-  // Contact i's terms with the true lever (main stages only, no shift): the cone split as
-  // -log(c0) - log(a), c0 = a - |t|^2 / a - m^2 / F(n), a = mu n (the same -log h), the bounds
-  // and the Psi row. Adds to phi (and grad, hess, concave); false outside the strict interior.
+  // Contact i's terms with the true lever (exact_local_terms), mapped into z.
   bool exact_terms(int i, const Eigen::Matrix<double, 4, 1>& x, const Vec& z, Vec* grad, Mat* hess,
                    Mat* concave, double& phi) const {
-    const double k = p.limits.stiffness_N_per_m2, mu = p.limits.mu;
-    const double n = x(0), t1 = x(1), t2 = x(2), m = x(3);
-    const double a = mu * n;
-    const double upper = p.limits.f_max - n, lower = n - p.n_lo[i];
-    if (!(a > 0.0 && upper > 0.0 && lower > 0.0)) return false;
-    const LeverTerm L = lever_term(p.limits, n);
-    const double tt = t1 * t1 + t2 * t2;
-    const double iF = 1.0 / L.F;
-    const double c0 = a - tt / a - m * m * iF;
-    const bool psi_constraint =
-        stage == Stage::kMaxPsi || (stage == Stage::kMinForce && std::isfinite(p.psi_floor));
-    double psi_c = 1.0;
-    if (psi_constraint) {
-      const double floor = stage == Stage::kMaxPsi ? z(d) : p.psi_floor;
-      psi_c = p.margin[i].gain * std::sqrt(n / k) + p.margin[i].offset - floor;
-      if (!(psi_c > 0.0)) return false;
+    Eigen::Matrix<double, 5, 1> g_sum;
+    Eigen::Matrix<double, 5, 5> H_sum;
+    double concave_nn = 0.0;
+    const double floor = stage == Stage::kMaxPsi ? z(d) : p.psi_floor;
+    if (!exact_local_terms(p, i, x, stage == Stage::kMaxPsi, floor, phi, grad ? &g_sum : nullptr,
+                           &H_sum, &concave_nn)) {
+      return false;
     }
-    if (!(c0 > 0.0)) return false;
-    // One log of the product (each factor is O(f_max) or O(Psi): no under- or overflow).
-    phi -= std::log(c0 * a * upper * lower * psi_c);
     if (!grad) return true;
-    // Over (n, t1, t2, m, s): grad(c0) and the Hessian of q = |t|^2 / a + m^2 / F (c0 = a - q).
-    Eigen::Matrix<double, 5, 1> gc;
-    gc << mu + tt / (mu * n * n) + m * m * L.dF * iF * iF, -2.0 * t1 / a, -2.0 * t2 / a,
-        -2.0 * m * iF, 0.0;
-    Eigen::Matrix<double, 5, 5> Hq = Eigen::Matrix<double, 5, 5>::Zero();
-    Hq(0, 0) = 2.0 * tt / (mu * n * n * n) + 2.0 * m * m * L.dF * L.dF * iF * iF * iF;
-    Hq(0, 1) = Hq(1, 0) = -2.0 * t1 / (mu * n * n);
-    Hq(0, 2) = Hq(2, 0) = -2.0 * t2 / (mu * n * n);
-    Hq(1, 1) = Hq(2, 2) = 2.0 / a;
-    Hq(0, 3) = Hq(3, 0) = -2.0 * m * L.dF * iF * iF;
-    Hq(3, 3) = 2.0 * iF;
-    // m^2 F'' / F^2 is the lever's curvature: with F'' > 0 (dr < 3r/4) it makes q non-convex;
-    // leaving it out of Hq keeps Hq positive semidefinite (its determinant in (n, m) is then 0).
-    const double curvature = -m * m * L.d2F * iF * iF;
-    if (curvature > 0.0) {
-      Hq(0, 0) += curvature;
-    }
-    const double ic = 1.0 / c0;
-    Eigen::Matrix<double, 5, 1> g_sum = -gc * ic;
-    Eigen::Matrix<double, 5, 5> H_sum = gc * gc.transpose() * (ic * ic) + Hq * ic;
-    const double ia = 1.0 / a, iu = 1.0 / upper, il = 1.0 / lower;
-    g_sum(0) += -mu * ia + iu - il;
-    H_sum(0, 0) += mu * mu * ia * ia + iu * iu + il * il;
-    if (psi_constraint) {
-      const double dpsi = p.margin[i].gain / (2.0 * std::sqrt(k * n));
-      const double d2psi = -p.margin[i].gain / (4.0 * std::sqrt(k) * n * std::sqrt(n));
-      const double es = stage == Stage::kMaxPsi ? -1.0 : 0.0;
-      const double ip = 1.0 / psi_c, ip2 = ip * ip;
-      g_sum(0) -= dpsi * ip;
-      g_sum(4) -= es * ip;
-      H_sum(0, 0) += dpsi * dpsi * ip2 - d2psi * ip;
-      H_sum(0, 4) += dpsi * es * ip2;
-      H_sum(4, 0) += dpsi * es * ip2;
-      H_sum(4, 4) += es * es * ip2;
-    }
     grad->noalias() += J[i].transpose() * g_sum;
     const LocalJacobian HJ = H_sum * J[i];
     hess->noalias() += J[i].transpose() * HJ;
-    if (concave && curvature < 0.0) {
-      // F'' > 0: the true Hessian is the convex part less this on (n, n).
-      concave->noalias() += (-curvature * ic) * J[i].row(0).transpose() * J[i].row(0);
+    if (concave && concave_nn > 0.0) {
+      concave->noalias() += concave_nn * J[i].row(0).transpose() * J[i].row(0);
     }
     return true;
   }
