@@ -138,6 +138,9 @@ SpatialSolveResult solve_spatial_true_lever(SpatialForceProblem p, SpatialObject
   SpatialForceProblem exact = p;
   exact.exact_lever = true;
   SpatialSolveResult best = solve_spatial_barrier(exact, objective);
+  // Max-Psi's rounds begin with the same phase I (levers at n_min), so their verdict on
+  // feasibility is this one's; min-force's begin with the relaxation (levers at f_max).
+  if (!best.feasible && objective == SpatialObjective::kMaxPsi) return best;
   if (!best.feasible || !best.converged || !meets_true_limit(exact, best.x)) {
     SpatialSolveResult rounds = solve_spatial_forces(p, objective, least_force_tie_break, barrier);
     rounds.newton_steps += best.newton_steps;

@@ -103,8 +103,9 @@ struct SpatialSolveResult {
 // Phase I keeps the levers at n_lo (a strictly feasible start for the true problem). With
 // least_force_tie_break, a max-Psi answer is followed by the least total force with
 // Psi >= Psi* (1 - 1e-9) on the same exact cones. Without torsion it is solve_spatial_barrier.
-// When the one solve finds no feasible point or does not converge (phase I's levers at n_min
-// are conservative), the torsion rounds (solve_spatial_forces with the barrier) decide.
+// When the one solve does not converge, or (min-force) finds no feasible point (phase I's
+// levers at n_lo are conservative; the min-force rounds start from the relaxation with the
+// levers at f_max), the torsion rounds (solve_spatial_forces with the barrier) decide.
 [[nodiscard]] SpatialSolveResult solve_spatial_true_lever(SpatialForceProblem p,
                                                           SpatialObjective objective,
                                                           bool least_force_tie_break);
