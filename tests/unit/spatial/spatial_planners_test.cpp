@@ -185,7 +185,8 @@ void planners_agree(TorsionModel torsion, double psi_rel, int count,
     EXPECT_LE(psi_c, std::max(psi_a, psi_b) + 1e-12) << "grasp " << k;
     EXPECT_LE(total(c), std::min(total(a), total(b)) + 1e-9) << "grasp " << k;
   }
-  ::testing::Test::RecordProperty("worst_psi_rel_difference", std::to_string(worst_rel));
+  ::testing::Test::RecordProperty("worst_psi_rel_difference",
+                                  (::testing::Message() << worst_rel).GetString());
   if (exact_lever) ::testing::Test::RecordProperty("barrier_above_the_rounds", above);
 }
 
