@@ -31,6 +31,96 @@ struct BarrierTypes {
   using LocalJacobian = Eigen::Matrix<double, 5, Dim, 0, 5, kCap>;
 };
 
+// F(n) = mu n e(n)^2 with its first two derivatives in n: the true lever's cone row is
+// a - |t|^2 / a - m^2 / F(n) > 0 (a = mu n). e^2 = (3 pi / 16)^2 dr (2r - dr), dr = sqrt(n / k)
+// while dr < r (torsion_lever_m's cap: e^2 = (3 pi / 16)^2 r^2 beyond).
+struct LeverTerm {
+  double F, dF, d2F;
+};
+
+LeverTerm lever_term(const SpatialForceLimits& l, double n) {
+  constexpr double kCoef2 =
+      (3.0 * 3.14159265358979323846 / 16.0) * (3.0 * 3.14159265358979323846 / 16.0);
+  const double k = l.stiffness_N_per_m2, r = l.radius_m, c = l.mu * kCoef2;
+  if (n < k * r * r) {
+    const double root = std::sqrt(n / k);  // dr
+    const double s = 2.0 * r * root - n / k;
+    const double ds = r / (k * root) - 1.0 / k;
+    const double d2s = -r / (2.0 * k * k * root * root * root);
+    return {c * n * s, c * (s + n * ds), c * (2.0 * ds + n * d2s)};
+  }
+  return {c * n * r * r, c * r * r, 0.0};
+}
+
+// Contact i's barrier terms with the true lever (main stages only, no shift), outside the
+// Barrier template so that they are compiled once: the cone split as -log(c0) - log(a),
+// c0 = a - |t|^2 / a - m^2 / F(n), a = mu n (the same -log h), the bounds and, when
+// floor > -inf, the Psi row Phi_i(n) - floor (max_psi: floor is the variable s, the fifth local
+// coordinate). Adds to phi; with g non-null also the gradient and the convex part of the Hessian
+// over (n, t1, t2, m, s), and in concave_nn what the lever's curvature takes off H(0, 0) in the
+// true Hessian. False outside the strict interior.
+bool exact_local_terms(const SpatialForceProblem& p, int i, const Eigen::Matrix<double, 4, 1>& x,
+                       bool max_psi, double floor, double& phi, Eigen::Matrix<double, 5, 1>* g,
+                       Eigen::Matrix<double, 5, 5>* H, double* concave_nn) {
+  const double k = p.limits.stiffness_N_per_m2, mu = p.limits.mu;
+  const double n = x(0), t1 = x(1), t2 = x(2), m = x(3);
+  const double a = mu * n;
+  const double upper = p.limits.f_max - n, lower = n - p.n_lo[i];
+  if (!(a > 0.0 && upper > 0.0 && lower > 0.0)) return false;
+  const LeverTerm L = lever_term(p.limits, n);
+  const double tt = t1 * t1 + t2 * t2;
+  const double iF = 1.0 / L.F;
+  const double c0 = a - tt / a - m * m * iF;
+  const bool psi_constraint = std::isfinite(floor);
+  double psi_c = 1.0;
+  if (psi_constraint) {
+    psi_c = p.margin[i].gain * std::sqrt(n / k) + p.margin[i].offset - floor;
+    if (!(psi_c > 0.0)) return false;
+  }
+  if (!(c0 > 0.0)) return false;
+  // One log of the product (each factor is O(f_max) or O(Psi): no under- or overflow).
+  phi -= std::log(c0 * a * upper * lower * psi_c);
+  if (!g) return true;
+  // grad(c0) and the Hessian of q = |t|^2 / a + m^2 / F (c0 = a - q).
+  Eigen::Matrix<double, 5, 1> gc;
+  gc << mu + tt / (mu * n * n) + m * m * L.dF * iF * iF, -2.0 * t1 / a, -2.0 * t2 / a,
+      -2.0 * m * iF, 0.0;
+  Eigen::Matrix<double, 5, 5> Hq = Eigen::Matrix<double, 5, 5>::Zero();
+  Hq(0, 0) = 2.0 * tt / (mu * n * n * n) + 2.0 * m * m * L.dF * L.dF * iF * iF * iF;
+  Hq(0, 1) = Hq(1, 0) = -2.0 * t1 / (mu * n * n);
+  Hq(0, 2) = Hq(2, 0) = -2.0 * t2 / (mu * n * n);
+  Hq(1, 1) = Hq(2, 2) = 2.0 / a;
+  Hq(0, 3) = Hq(3, 0) = -2.0 * m * L.dF * iF * iF;
+  Hq(3, 3) = 2.0 * iF;
+  // -m^2 F'' / F^2 is the lever's curvature: with F'' > 0 (dr < 3r/4) it makes q non-convex;
+  // leaving it out of Hq keeps Hq positive semidefinite (its determinant in (n, m) is then 0).
+  const double curvature = -m * m * L.d2F * iF * iF;
+  const double ic = 1.0 / c0;
+  if (curvature > 0.0) {
+    Hq(0, 0) += curvature;
+  } else {
+    *concave_nn = -curvature * ic;
+  }
+  *g = -gc * ic;
+  *H = gc * gc.transpose() * (ic * ic) + Hq * ic;
+  const double ia = 1.0 / a, iu = 1.0 / upper, il = 1.0 / lower;
+  (*g)(0) += -mu * ia + iu - il;
+  (*H)(0, 0) += mu * mu * ia * ia + iu * iu + il * il;
+  if (psi_constraint) {
+    const double dpsi = p.margin[i].gain / (2.0 * std::sqrt(k * n));
+    const double d2psi = -p.margin[i].gain / (4.0 * std::sqrt(k) * n * std::sqrt(n));
+    const double es = max_psi ? -1.0 : 0.0;
+    const double ip = 1.0 / psi_c, ip2 = ip * ip;
+    (*g)(0) -= dpsi * ip;
+    (*g)(4) -= es * ip;
+    (*H)(0, 0) += dpsi * dpsi * ip2 - d2psi * ip;
+    (*H)(0, 4) += dpsi * es * ip2;
+    (*H)(4, 0) += dpsi * es * ip2;
+    (*H)(4, 4) += es * es * ip2;
+  }
+  return true;
+}
+
 constexpr double kBarrierGrowth = 50.0;  // t multiplies by this between centrings
 
 template <int D>
@@ -102,9 +192,37 @@ struct Barrier {
     return 0.0;
   }
 
+  // Contact i's terms with the true lever (exact_local_terms), mapped into z.
+  bool exact_terms(int i, const Eigen::Matrix<double, 4, 1>& x, const Vec& z, Vec* grad, Mat* hess,
+                   Mat* concave, double& phi) const {
+    Eigen::Matrix<double, 5, 1> g_sum;
+    Eigen::Matrix<double, 5, 5> H_sum;
+    double concave_nn = 0.0;
+    const double floor = stage == Stage::kMaxPsi ? z(d) : p.psi_floor;
+    if (!exact_local_terms(p, i, x, stage == Stage::kMaxPsi, floor, phi, grad ? &g_sum : nullptr,
+                           &H_sum, &concave_nn)) {
+      return false;
+    }
+    if (!grad) return true;
+    grad->noalias() += J[i].transpose() * g_sum;
+    const LocalJacobian HJ = H_sum * J[i];
+    hess->noalias() += J[i].transpose() * HJ;
+    if (concave && concave_nn > 0.0) {
+      concave->noalias() += concave_nn * J[i].row(0).transpose() * J[i].row(0);
+    }
+    return true;
+  }
+
+  // The main stages' cones use the true lever (SpatialForceProblem::exact_lever).
+  [[nodiscard]] bool exact() const noexcept {
+    return p.exact_lever && p.grasp.torsion() && stage != Stage::kPhaseOne;
+  }
+
   // -sum log c_j, and (when grad is non-null) its gradient and Hessian in z. Returns +inf
-  // outside the strict interior.
-  double value(const Vec& z, Vec* grad, Mat* hess) const {
+  // outside the strict interior. With the exact lever `hess` is the Hessian's convex part and
+  // `concave` (when non-null) what the lever's curvature adds to it: the true Hessian is
+  // hess - concave.
+  double value(const Vec& z, Vec* grad, Mat* hess, Mat* concave = nullptr) const {
     const double shift = stage == Stage::kPhaseOne ? z(d) : 0.0;
     const double k = p.limits.stiffness_N_per_m2;
     const double mu = p.limits.mu;
@@ -112,14 +230,20 @@ struct Barrier {
     const bool shifted = stage == Stage::kPhaseOne;
     const bool psi_constraint =
         stage == Stage::kMaxPsi || (stage == Stage::kMinForce && std::isfinite(p.psi_floor));
+    const bool exact_lever = exact();
     if (grad) {
       grad->setZero(dim);
       hess->setZero(dim, dim);
+      if (concave) concave->setZero(dim, dim);
     }
     double phi = 0.0;
     for (int i = 0; i < p.grasp.contact_count; ++i) {
       const Eigen::Matrix<double, 4, 1> x = x_local[i] + J[i].template topRows<4>() * z;
       const double n = x(0), t1 = x(1), t2 = x(2), m = x(3);
+      if (exact_lever) {
+        if (!exact_terms(i, x, z, grad, hess, concave, phi)) return HUGE_VAL;
+        continue;
+      }
       const double inv_e2 = torsion ? 1.0 / (p.lever_m[i] * p.lever_m[i]) : 0.0;
       const double a = mu * n + shift;
       const double h = a * a - t1 * t1 - t2 * t2 - m * m * inv_e2;
@@ -197,16 +321,27 @@ CentreResult<Dim> centre(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec 
   using Mat = typename BarrierTypes<Dim>::Mat;
   CentreResult<Dim> out;
   Vec g0(b.dim), gb(b.dim);
-  Mat H(b.dim, b.dim);
+  Mat H(b.dim, b.dim), Hc(b.dim, b.dim);
   for (;;) {
     if (out.steps >= max_steps) {
       out.ok = false;
       break;
     }
-    const double f = t * b.objective(z, &g0) + b.value(z, &gb, &H);
+    const bool exact = b.exact();
+    const double f = t * b.objective(z, &g0) + b.value(z, &gb, &H, exact ? &Hc : nullptr);
     const Vec grad = t * g0 + gb;
-    const Eigen::LDLT<Mat> ldlt(H);
-    Vec step = -ldlt.solve(grad);
+    Vec step;
+    bool stepped = false;
+    if (exact) {
+      // The true Hessian where it is positive definite (Newton's local convergence on the
+      // non-convex barrier), else its convex part below (a descent direction all the same).
+      const Eigen::LDLT<Mat> ldlt_true(H - Hc);
+      if (ldlt_true.info() == Eigen::Success && ldlt_true.vectorD().minCoeff() > 0.0) {
+        step = -ldlt_true.solve(grad);
+        stepped = step.allFinite() && grad.dot(step) < 0.0;
+      }
+    }
+    if (!stepped) step = -Eigen::LDLT<Mat>(H).solve(grad);
     if (!step.allFinite()) step = -grad;  // a singular Hessian: fall back to steepest descent
     const double decrement = -grad.dot(step);
     ++out.steps;
@@ -234,9 +369,12 @@ CentreResult<Dim> centre(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec 
 // steps move t by a factor ~10 a step instead of 50 a centring, with the multipliers lambda_j
 // carrying what the centring would otherwise rebuild. It stops near the central point of the
 // barrier's last t, where `centre` finishes: the answer is the central point the barrier's
-// centrings end at. Used for min-force without a Psi floor only (a unique optimum): on max-Psi
-// the answers moved within the non-unique maximisers beyond the regression table's tolerances,
-// and the tie-break's thin set stalled it (docs/spatial.md, "Tried and not kept").
+// centrings end at. Used for min-force without a Psi floor (a unique optimum) and for max-Psi
+// with the true lever (solve_spatial_true_lever, whose answer no regression table pins): on the
+// convex max-Psi problems the answers moved within the non-unique maximisers beyond the
+// regression table's tolerances, and the tie-break's thin set stalled it (docs/spatial.md,
+// "Tried and not kept"). With the true lever its M uses the convex part of the cone row's
+// Hessian (Barrier::exact_terms); `centre` finishes with the true one.
 constexpr int kRowsPerContact = 5;  // cone, a > 0, upper, lower, Psi
 constexpr int kPrimalDualSteps = 100;
 constexpr int kPhaseOneSteps = 40;
@@ -284,7 +422,12 @@ struct PrimalDual {
     const double a = mu * n + u;
     if (!(a > 0.0)) return false;
     const double q = t1 * t1 + t2 * t2 + m * m * inv_e2;
-    c(0) = (a - q / a) * f_scale;
+    // With the true lever (main stages only, so no shift) q / a = |t|^2 / a + m^2 / F(n).
+    const bool exact = b.exact();
+    const LeverTerm L = exact ? lever_term(p.limits, n) : LeverTerm{1.0, 0.0, 0.0};
+    const double tt = t1 * t1 + t2 * t2;
+    const double q_a = exact ? tt / a + m * m / L.F : q / a;
+    c(0) = (a - q_a) * f_scale;
     c(1) = a * f_scale;
     c(2) = (p.limits.f_max - n + u) * f_scale;
     c(3) = (n - p.n_lo[i] + u) * f_scale;
@@ -303,6 +446,11 @@ struct PrimalDual {
     G(0, 1) = mu * f_scale;
     G(0, 2) = -f_scale;
     G(0, 3) = f_scale;
+    if (exact) {
+      const double iF = 1.0 / L.F;
+      G(0, 0) = (mu + tt * ia / n + m * m * L.dF * iF * iF) * f_scale;
+      G(3, 0) = -2.0 * m * iF * f_scale;
+    }
     if (shifted) {
       G(4, 0) = (1.0 + q * ia * ia) * f_scale;
       G(4, 1) = G(4, 2) = G(4, 3) = f_scale;
@@ -312,7 +460,23 @@ struct PrimalDual {
       G(0, 4) = dpsi * psi_scale;
       G(4, 4) = b.stage == Stage::kMaxPsi ? -psi_scale : 0.0;
     }
-    if (hess) {
+    if (hess && exact) {
+      // The convex part of the Hessian of q / a (as Barrier::exact_terms): the lever's
+      // curvature -m^2 F'' / F^2 only where it is positive.
+      const double l0 = lambda[0] * f_scale, iF = 1.0 / L.F;
+      hess->setZero();
+      (*hess)(0, 0) = l0 * (2.0 * tt * ia / (n * n) + 2.0 * m * m * L.dF * L.dF * iF * iF * iF +
+                            std::max(0.0, -m * m * L.d2F * iF * iF));
+      (*hess)(0, 1) = (*hess)(1, 0) = -l0 * 2.0 * t1 * ia / n;
+      (*hess)(0, 2) = (*hess)(2, 0) = -l0 * 2.0 * t2 * ia / n;
+      (*hess)(1, 1) = (*hess)(2, 2) = l0 * 2.0 * ia;
+      (*hess)(0, 3) = (*hess)(3, 0) = -l0 * 2.0 * m * L.dF * iF * iF;
+      (*hess)(3, 3) = l0 * 2.0 * iF;
+      if (rows == 5) {
+        (*hess)(0, 0) +=
+            lambda[4] * psi_scale * p.margin[i].gain / (4.0 * std::sqrt(k) * n * root_n);
+      }
+    } else if (hess) {
       // -Hessian of the cone row: the Hessian of q / a over (n, t1, t2, m, u), a = mu n + u
       // (da = w . dx with w = (mu, 0, 0, 0, 1 in phase I else 0)).
       const double l0 = lambda[0] * f_scale;
@@ -366,11 +530,15 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
     if (!pd.rows_at(i, pd.local(i, z), c[i], G[i], nullptr, nullptr)) return out;
     for (int j = 0; j < rows; ++j) lambda[rows * i + j] = 1.0 / c[i](j);
   }
-  constexpr double kGrowth = 10.0;
+  // t's growth a step. Max-Psi (true lever only) fails over to the centrings on some of the
+  // benchmark's plans above ~5 (steps a plan with torsion: 4: 31, 5: 30, 6: 40, 10: 38, 20: 56),
+  // min-force is best near 10 (25-28).
+  const double kGrowth = b.stage == Stage::kMaxPsi ? 4.0 : 10.0;
   constexpr double kSafe = 10.0;
   constexpr double kCentred = 1.5;  // mu of B&V: t = kGrowth m / (surrogate gap)
   Vec g0(b.dim), rhs(b.dim);
   Mat M(b.dim, b.dim);
+  double value_z = HUGE_VAL;
   while (out.steps < max_steps) {
     double gap = 0.0, lc_min = HUGE_VAL, lc_max = 0.0;
     for (int i = 0; i < nc; ++i) {
@@ -397,7 +565,12 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
       Vec5 r = Vec5::Zero();
       for (int j = 0; j < rows; ++j) {
         const double l = lambda[rows * i + j], cj = c[i](j);
-        H.noalias() += (l / cj) * G[i].col(j) * G[i].col(j).transpose();
+        // H += (l / cj) g g^T by hand: Eigen's rank-1 product was not inlined here (10 % of a
+        // min-force plan's time); the same products in the same order.
+        const double w = l / cj;
+        for (int col = 0; col < 5; ++col) {
+          for (int row = 0; row < 5; ++row) H(row, col) += (w * G[i](row, j)) * G[i](col, j);
+        }
         r += G[i].col(j) / (t * cj);
       }
       rhs.noalias() += b.J[i].transpose() * r;
@@ -421,14 +594,20 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
     }
     // Armijo on the barrier function at this t: dz is its descent direction (M is positive
     // definite and the right-hand side is -grad / t), and it needs values only.
-    const double f0 = t * b.objective(z, nullptr) + b.value(z, nullptr, nullptr);
+    // The barrier's value at z is the last accepted trial's (computed once at the start).
+    if (!std::isfinite(value_z)) value_z = b.value(z, nullptr, nullptr);
+    const double f0 = t * b.objective(z, nullptr) + value_z;
     const double slope = -t * rhs.dot(dz);
     double s = 0.99 * s_max;
     Vec trial;
     for (;;) {
       trial = z + s * dz;
-      const double ft = t * b.objective(trial, nullptr) + b.value(trial, nullptr, nullptr);
-      if (ft <= f0 + 0.01 * s * slope) break;
+      const double value_trial = b.value(trial, nullptr, nullptr);
+      const double ft = t * b.objective(trial, nullptr) + value_trial;
+      if (ft <= f0 + 0.01 * s * slope) {
+        value_z = value_trial;
+        break;
+      }
       s *= 0.5;
       if (s < 1e-12) return out;  // no progress: the caller falls back to the centrings
     }
@@ -552,7 +731,8 @@ SpatialSolveResult finish_barrier(const SpatialForceProblem& p, Stage stage, con
   // The barrier's last t: the first of 1, 50, 50^2, ... whose gap degree / t is below gap_rel.
   double t_final = 1.0;
   while (!(b.degree() / t_final < options.gap_rel)) t_final *= kBarrierGrowth;
-  if (stage == Stage::kMinForce && !std::isfinite(p.psi_floor)) {
+  if ((stage == Stage::kMinForce && !std::isfinite(p.psi_floor)) ||
+      (stage == Stage::kMaxPsi && b.exact())) {
     typename BarrierTypes<Dim>::Vec zp = z;
     // A primal-dual run that needs more than kPrimalDualSteps (seen: a start on a bound's edge
     // whose steps stall) gives way to the centrings from the same start.
@@ -612,9 +792,13 @@ SpatialSolveResult solve_barrier_sized(const SpatialForceProblem& p, SpatialObje
   bool have_start = false;
   if (start && start->size() == p.grasp.var_count()) {
     y = p.Z.transpose() * (*start - p.x_p);
-    const Barrier<kSpatialPlusOne<D>> check(p, Stage::kPhaseOne, d, d + 1, psi_ref);
     VecZ z(d + 1);
     z << y, 0.0;
+    // With the exact lever the start must be strictly inside the true cones (and the Psi floor):
+    // the main stage's own test (phase I's levers at n_lo are stricter).
+    // (Its last coordinate, phase I's shift, is 0 and unused by the min-force rows.)
+    const Barrier<kSpatialPlusOne<D>> check(p, p.exact_lever ? Stage::kMinForce : Stage::kPhaseOne,
+                                            d, d + 1, psi_ref);
     // Any strictly feasible start is kept. The torsion rounds' starts sit 1e-6 n_i above their
     // raised lower bounds; from there the main stage costs fewer Newton steps than phase I from
     // scratch plus the main stage (over the benchmark's prisms, 280 against 360 a max-Psi plan),
@@ -637,9 +821,11 @@ SpatialSolveResult solve_barrier_sized(const SpatialForceProblem& p, SpatialObje
     }
     z(d) = u + f_max;
     bool feasible = false;
-    if (objective == SpatialObjective::kMinForce && !std::isfinite(p.psi_floor)) {
-      // Phase I by primal-dual steps too (min-force only: its answer does not depend on the
-      // start; max-Psi's may, within its non-unique maximisers: not tried there). A point it
+    if ((objective == SpatialObjective::kMinForce && !std::isfinite(p.psi_floor)) ||
+        p.exact_lever) {
+      // Phase I by primal-dual steps too (min-force, and max-Psi with the true lever: the convex
+      // max-Psi answer may depend on the start within its non-unique maximisers, which the
+      // regression table pins; the true-lever one is held to its Psi only). A point it
       // finds is strictly feasible, the same test the centrings stop on; when it finds none in
       // kPhaseOneSteps the centrings decide from the same start.
       double t_last = 1.0;
