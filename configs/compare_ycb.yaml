@@ -2,8 +2,8 @@
 # (docs/comparison.md, "Over a set of objects"): each object is configs/spatial_auto.yaml with
 # its mesh and its YCB mass (kg, from the YCB object list), contacts sampled on the scan, the
 # reference hand's palm searched from any side, standing on the table.
-#   graspkit compare configs/compare_ycb.yaml --output results/ycb   # ~5 s on 2 cores (2026-12-21)
-#   scripts/plot success results/ycb        # planned / reachable / feasible per object and variant
+#   graspkit compare configs/compare_ycb.yaml --output results/ycb   # ~9 s on 2 cores (2026-12-21)
+#   scripts/plot success results/ycb        # planned / reachable / feasible / held per object and variant
 # The palm search is the slow part (docs/spatial.md, "Numbers"): an unreachable candidate costs
 # the selector seconds on a 16k-triangle scan. So every cell has a budget: hand.search_time_limit
 # (30 s here, 10 s in spatial_auto.yaml) bounds the selector's palm checks, and top_k 1 stops the
@@ -34,6 +34,10 @@ problems:
   - {name: mug, mesh: ../../shared/objects/mug.obj, mass: 0.118, set: *budget}
   - {name: banana, mesh: ../../shared/objects/banana.ply, mass: 0.066, set: *budget}
   - {name: power_drill, mesh: ../../shared/objects/power_drill.stl, mass: 0.895, set: *budget}
+# Each reachable plan executed once in the `sim` actuator as `graspkit run` executes it (the
+# base config's actuator: the fingers close from a pre-grasp, the object on the table, a 5 cm
+# lift): no pose error, so `held` is the lift's verdict.
+simulate: {samples: 1, max_translation: 0, max_rotation: 0}
 measures:
   - {name: psi, plugin: spatial_margin}
   - {name: epsilon, plugin: ferrari_canny}
