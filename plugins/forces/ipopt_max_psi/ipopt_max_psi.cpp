@@ -35,6 +35,7 @@
 #include <string>
 
 #include "graspkit/mechanics/pinv_polygon.hpp"
+#include "graspkit/mechanics/spatial_contacts.hpp"
 #include "graspkit/planning/max_psi_plan.hpp"
 #include "graspkit/planning/planar.hpp"
 #include "graspkit/planning/spatial_plan.hpp"
@@ -291,27 +292,48 @@ class IpoptMaxPsi final : public ForceDistributor {
     }
     const mechanics::SpatialForceProblem& p = setup.problem;
     mechanics::SpatialSolveResult best =
-        solve_exact(p, mechanics::SpatialObjective::kMaxPsi, nullptr);
-    if (!best.converged) {
+        solve_exact(p, mechanics::SpatialObjective::kMaxPsi, nullptr, Start::kCold);
+    int retried = 0;
+    if (!usable(p, best)) {
+      // The cold solve did not converge (grasp 251 of the test's 400: its iterates left the
+      // cones at iteration 11 and restoration never recovered), or stopped at an acceptable
+      // point outside a true cone (grasp 397: Solved_To_Acceptable_Level 1.2e-8 outside, which
+      // the plan would carry into the torsion/friction limit). The true problem is not convex,
+      // so a different start can succeed: the barrier's true-lever answer (strictly inside every
+      // true cone, within its gap of a local optimum; ~40 us), which Ipopt then polishes from a
+      // small barrier parameter, as warm_start: barrier does for the convex solves.
+      const mechanics::SpatialSolveResult b =
+          mechanics::solve_spatial_true_lever(p, mechanics::SpatialObjective::kMaxPsi, false);
+      if (b.feasible) {
+        mechanics::SpatialSolveResult polished =
+            solve_exact(p, mechanics::SpatialObjective::kMaxPsi, &b.x, Start::kPrimal);
+        polished.newton_steps += best.newton_steps;
+        retried = 1;
+        if (usable(p, polished)) best = polished;
+      }
+    }
+    if (!usable(p, best)) {
       // Not solved (the problem is not convex, so Ipopt's infeasibility verdict is not final
       // either): the torsion loop's convex solves decide, with every iteration counted.
       ForcePlan rounds = distribute_rounds(problem, contacts);
       rounds.iterations += best.newton_steps;
       rounds.diagnostics["exact_lever"] = 0.0;
+      rounds.diagnostics["exact_lever_retried"] = retried;
       return rounds;
     }
     if (least_force_) {
       mechanics::SpatialForceProblem q = p;
       q.psi_floor = best.psi_m_rad - 1e-9 * std::max(std::abs(best.psi_m_rad), psi_scale(p));
       mechanics::SpatialSolveResult least =
-          solve_exact(q, mechanics::SpatialObjective::kMinForce, &best.x);
-      if (least.feasible && least.converged) {
+          solve_exact(q, mechanics::SpatialObjective::kMinForce, &best.x, Start::kCold);
+      if (usable(q, least)) {
         least.newton_steps += best.newton_steps;
         best = least;
       }
     }
     fill_spatial_force_plan(problem, p, best, "ipopt_max_psi", plan);
     plan.diagnostics["exact_lever"] = 1.0;
+    plan.diagnostics["exact_lever_retried"] = retried;
     plan.diagnostics["solve_time_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return plan;
@@ -325,12 +347,28 @@ class IpoptMaxPsi final : public ForceDistributor {
     return s;
   }
 
+  // An exact-lever answer the plan may carry: converged, and strictly inside every true cone
+  // (cone_violation_n < 0; a normal solve ends ~1e-9 N inside, by SpatialTnlp::kConeMargin).
+  static bool usable(const mechanics::SpatialForceProblem& p,
+                     const mechanics::SpatialSolveResult& r) {
+    if (!r.feasible || !r.converged) return false;
+    for (int i = 0; i < p.grasp.contact_count; ++i) {
+      if (!(mechanics::cone_violation_n(p.grasp, r.x, i, p.limits.mu, p.limits.stiffness_N_per_m2,
+                                        p.limits.radius_m) < 0.0))
+        return false;
+    }
+    return true;
+  }
+
+  // start_kind: kCold (from start, or Ipopt's default start), or kPrimal from a strictly
+  // feasible, near-optimal start.
   mechanics::SpatialSolveResult solve_exact(const mechanics::SpatialForceProblem& p,
                                             mechanics::SpatialObjective objective,
-                                            const mechanics::SpatialForces* start) {
+                                            const mechanics::SpatialForces* start,
+                                            Start start_kind) {
     Ipopt::SmartPtr<SpatialTnlp> nlp =
         new SpatialTnlp(p, objective, start, nullptr, SpatialTnlp::Lever::kExact);
-    const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, Start::kCold, true);
+    const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, start_kind, true);
     last_.valid = false;  // its variables are scaled by e_ref: no warm start for the rounds
     return spatial_result(p, status, *nlp, 0);
   }

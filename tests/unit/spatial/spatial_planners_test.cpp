@@ -137,8 +137,8 @@ void planners_agree(TorsionModel torsion, double psi_rel, int count,
   const auto grasps =
       mechanics::random_holdable_spatial_grasps(count, 7, limits, {0, 0, -9.81}, soft);
   ASSERT_EQ(static_cast<int>(grasps.size()), count);
-  double worst_rel = 0.0;
-  int above = 0;
+  double worst_rel = 0.0, worst_ipopt_cone = -HUGE_VAL;
+  int above = 0, retried = 0;
   for (std::size_t k = 0; k < grasps.size(); ++k) {
     const GraspProblem problem = problem_of(grasps[k], torsion);
     const ContactSet contacts = contacts_of(grasps[k]);
@@ -166,8 +166,10 @@ void planners_agree(TorsionModel torsion, double psi_rel, int count,
     if (ipopt_rounds) {
       EXPECT_LE(psi_a, psi_b + 1e-6 * std::abs(psi_b)) << "grasp " << k;
     }
+    worst_ipopt_cone = std::max(worst_ipopt_cone, a.diagnostics.at("cone_violation_n"));
     if (exact_lever) {
       EXPECT_EQ(a.diagnostics.at("exact_lever"), 1.0) << "grasp " << k;
+      if (a.diagnostics.at("exact_lever_retried") != 0.0) ++retried;
       const double rounds = rounds_psi(problem, contacts);
       EXPECT_GE(psi_b, rounds - 1e-8 * std::abs(rounds))
           << "grasp " << k << ": barrier " << psi_b << ", its rounds " << rounds;
@@ -187,7 +189,12 @@ void planners_agree(TorsionModel torsion, double psi_rel, int count,
   }
   ::testing::Test::RecordProperty("worst_psi_rel_difference",
                                   (::testing::Message() << worst_rel).GetString());
-  if (exact_lever) ::testing::Test::RecordProperty("barrier_above_the_rounds", above);
+  ::testing::Test::RecordProperty("worst_ipopt_cone_violation_n",
+                                  (::testing::Message() << worst_ipopt_cone).GetString());
+  if (exact_lever) {
+    ::testing::Test::RecordProperty("barrier_above_the_rounds", above);
+    ::testing::Test::RecordProperty("ipopt_exact_lever_retried", retried);
+  }
 }
 
 TEST(SpatialPlanners, WithoutTorsionIpoptAndTheBarrierAgreeTo1e6) {
@@ -196,6 +203,37 @@ TEST(SpatialPlanners, WithoutTorsionIpoptAndTheBarrierAgreeTo1e6) {
 
 TEST(SpatialPlanners, WithSoftTorsionIpoptAndTheBarrierAgreeTo1e6AndMinForceIsLeast) {
   planners_agree(TorsionModel::kSoft, 1e-6, 100, {}, true);
+}
+
+// Issue #18: two of the 400 seeded grasps (seed 7, as above) where ipopt_max_psi's exact-lever
+// solve failed the agreement test's checks. Grasp 251: Ipopt's solve did not converge
+// (max_iter), so the torsion rounds answered (exact_lever 0).
+// Grasp 397: Ipopt stopped at Solved_To_Acceptable_Level with its point 1.4e-8 N outside a
+// contact's true cone, which the plan carried (the test allows 1e-9 N). Both now take a second
+// exact-lever solve from the barrier's true-lever answer (exact_lever_retried). The
+// reference is spatial_max_psi (solve_spatial_true_lever, the barrier: strictly feasible
+// iterates), which the agreement test holds to the torsion rounds and its own restriction.
+TEST(SpatialPlanners, IpoptExactLeverConvergesAndStaysInTheConeOnIssue18Grasps) {
+  const auto ipopt = make("ipopt_max_psi");
+  const auto barrier = make("spatial_max_psi");
+  const mechanics::SpatialForceLimits limits;
+  const auto grasps =
+      mechanics::random_holdable_spatial_grasps(398, 7, limits, {0, 0, -9.81}, true);
+  ASSERT_EQ(grasps.size(), 398u);
+  for (const std::size_t k : {std::size_t{251}, std::size_t{397}}) {
+    SCOPED_TRACE("grasp " + std::to_string(k));
+    const GraspProblem problem = problem_of(grasps[k], TorsionModel::kSoft);
+    const ContactSet contacts = contacts_of(grasps[k]);
+    const ForcePlan a = ipopt->distribute(problem, contacts);
+    const ForcePlan b = barrier->distribute(problem, contacts);
+    ASSERT_EQ(a.status, StageStatus::kOk) << a.reason;
+    ASSERT_EQ(b.status, StageStatus::kOk) << b.reason;
+    EXPECT_EQ(a.diagnostics.at("exact_lever"), 1.0);
+    EXPECT_LE(a.diagnostics.at("cone_violation_n"), 1e-9);
+    EXPECT_LE(a.diagnostics.at("equilibrium_residual_rel"), 1e-9);
+    const double psi_a = a.diagnostics.at("psi_m_rad"), psi_b = b.diagnostics.at("psi_m_rad");
+    EXPECT_NEAR(psi_a, psi_b, 1e-6 * std::abs(psi_b)) << "ipopt " << psi_a << ", barrier " << psi_b;
+  }
 }
 
 // warm_start: barrier (the torsion rounds, Ipopt starting each convex solve at the barrier's
