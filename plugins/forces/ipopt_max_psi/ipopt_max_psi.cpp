@@ -360,6 +360,24 @@ class IpoptMaxPsi final : public ForceDistributor {
     return true;
   }
 
+  // A warm-started convex solve's answer is kept only strictly inside the round's own cones
+  // (levers p.lever_m): Solved_To_Acceptable_Level can end outside them (the agreement test's
+  // grasp 366 of 400 with warm_start: barrier: a round warm-started from the last round's duals
+  // stopped there, and the plan was 6.4e-7 N outside its true cone; the rounds' guarantee
+  // assumes each round's answer is inside that round's cones). Otherwise the cold solve
+  // decides, as for a warm solve that fails.
+  static bool inside_round_cones(const mechanics::SpatialForceProblem& p,
+                                 const mechanics::SpatialForces& x) {
+    const mechanics::SpatialGrasp& g = p.grasp;
+    for (int i = 0; i < g.contact_count; ++i) {
+      const int v = g.normal_var(i);
+      double sq = x(v + 1) * x(v + 1) + x(v + 2) * x(v + 2);
+      if (g.torsion()) sq += (x(v + 3) / p.lever_m[i]) * (x(v + 3) / p.lever_m[i]);
+      if (!(std::sqrt(sq) < p.limits.mu * x(v))) return false;
+    }
+    return true;
+  }
+
   // start_kind: kCold (from start, or Ipopt's default start), or kPrimal from a strictly
   // feasible, near-optimal start.
   mechanics::SpatialSolveResult solve_exact(const mechanics::SpatialForceProblem& p,
@@ -390,7 +408,7 @@ class IpoptMaxPsi final : public ForceDistributor {
       Ipopt::SmartPtr<SpatialTnlp> nlp = new SpatialTnlp(p, objective, start, &last_);
       const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, Start::kDuals);
       const double psi_start = mechanics::spatial_psi(p, *start);
-      if (solved(status) &&
+      if (solved(status) && inside_round_cones(p, nlp->forces()) &&
           mechanics::spatial_psi(p, nlp->forces()) >= psi_start - 1e-9 * std::abs(psi_start)) {
         return spatial_result(p, status, *nlp, 0);
       }
@@ -404,7 +422,8 @@ class IpoptMaxPsi final : public ForceDistributor {
       if (b.feasible) {
         Ipopt::SmartPtr<SpatialTnlp> nlp = new SpatialTnlp(p, objective, &b.x);
         const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, Start::kPrimal);
-        if (solved(status)) return spatial_result(p, status, *nlp, 0);
+        if (solved(status) && inside_round_cones(p, nlp->forces()))
+          return spatial_result(p, status, *nlp, 0);
         warm_iterations = nlp->iterations();
       }
     }

@@ -210,7 +210,8 @@ TEST(SpatialPlanners, WithSoftTorsionIpoptAndTheBarrierAgreeTo1e6AndMinForceIsLe
 // (max_iter), so the torsion rounds answered (exact_lever 0).
 // Grasp 397: Ipopt stopped at Solved_To_Acceptable_Level with its point 1.4e-8 N outside a
 // contact's true cone, which the plan carried (the test allows 1e-9 N). Both now take a second
-// exact-lever solve from the barrier's true-lever answer (exact_lever_retried). The
+// exact-lever solve from the barrier's true-lever answer (exact_lever_retried). Grasp 366: see
+// below. The
 // reference is spatial_max_psi (solve_spatial_true_lever, the barrier: strictly feasible
 // iterates), which the agreement test holds to the torsion rounds and its own restriction.
 TEST(SpatialPlanners, IpoptExactLeverConvergesAndStaysInTheConeOnIssue18Grasps) {
@@ -234,6 +235,19 @@ TEST(SpatialPlanners, IpoptExactLeverConvergesAndStaysInTheConeOnIssue18Grasps) 
     const double psi_a = a.diagnostics.at("psi_m_rad"), psi_b = b.diagnostics.at("psi_m_rad");
     EXPECT_NEAR(psi_a, psi_b, 1e-6 * std::abs(psi_b)) << "ipopt " << psi_a << ", barrier " << psi_b;
   }
+  // Grasp 366 with warm_start: barrier (the torsion rounds, each round after the first from the
+  // last round's duals): a round stopped at Solved_To_Acceptable_Level outside its own cones and
+  // the plan ended 6.4e-7 N outside its true cone. Held to the barrier's rounds to 1e-5 as in
+  // IpoptFromTheBarrierAnswerKeepsTheBounds.
+  const GraspProblem problem = problem_of(grasps[366], TorsionModel::kSoft);
+  const ContactSet contacts = contacts_of(grasps[366]);
+  const ForcePlan a =
+      make("ipopt_max_psi", {{"warm_start", "barrier"}})->distribute(problem, contacts);
+  ASSERT_EQ(a.status, StageStatus::kOk) << a.reason;
+  EXPECT_LE(a.diagnostics.at("cone_violation_n"), 1e-9);
+  EXPECT_LE(a.diagnostics.at("equilibrium_residual_rel"), 1e-9);
+  const double rounds = rounds_psi(problem, contacts);
+  EXPECT_NEAR(a.diagnostics.at("psi_m_rad"), rounds, 1e-5 * std::abs(rounds));
 }
 
 // warm_start: barrier (the torsion rounds, Ipopt starting each convex solve at the barrier's
