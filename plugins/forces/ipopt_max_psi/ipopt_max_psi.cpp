@@ -16,8 +16,9 @@
 // - soft torsion (without warm_start: barrier): one Ipopt solve of the true problem, the
 //   torsion limit with the lever as the function of n_i it is (SpatialTnlp::Lever::kExact). Its
 //   optimum is at least the torsion loop's (whose answers are feasible for it) and on some
-//   grasps well above it (docs/spatial.md). If that solve does not converge, the loop below
-//   decides. (No parameter selects the loop instead: a new parameter would show in the
+//   grasps well above it (docs/spatial.md). If that solve does not converge, or ends outside a
+//   true cone, Ipopt solves again from the barrier's true-lever answer; if that fails too, the
+//   loop below decides. (No parameter selects the loop instead: a new parameter would show in the
 //   parameters every plan echoes, planar ones included, which stay byte-identical.);
 // - no torsion, or warm_start: barrier: the same torsion-lever loop as
 //   spatial_max_psi (solve_spatial_forces) with Ipopt as its convex inner solver
