@@ -16,8 +16,9 @@
 // - soft torsion (without warm_start: barrier): one Ipopt solve of the true problem, the
 //   torsion limit with the lever as the function of n_i it is (SpatialTnlp::Lever::kExact). Its
 //   optimum is at least the torsion loop's (whose answers are feasible for it) and on some
-//   grasps well above it (docs/spatial.md). If that solve does not converge, the loop below
-//   decides. (No parameter selects the loop instead: a new parameter would show in the
+//   grasps well above it (docs/spatial.md). If that solve does not converge, or ends outside a
+//   true cone, Ipopt solves again from the barrier's true-lever answer; if that fails too, the
+//   loop below decides. (No parameter selects the loop instead: a new parameter would show in the
 //   parameters every plan echoes, planar ones included, which stay byte-identical.);
 // - no torsion, or warm_start: barrier: the same torsion-lever loop as
 //   spatial_max_psi (solve_spatial_forces) with Ipopt as its convex inner solver
@@ -35,6 +36,7 @@
 #include <string>
 
 #include "graspkit/mechanics/pinv_polygon.hpp"
+#include "graspkit/mechanics/spatial_contacts.hpp"
 #include "graspkit/planning/max_psi_plan.hpp"
 #include "graspkit/planning/planar.hpp"
 #include "graspkit/planning/spatial_plan.hpp"
@@ -291,27 +293,48 @@ class IpoptMaxPsi final : public ForceDistributor {
     }
     const mechanics::SpatialForceProblem& p = setup.problem;
     mechanics::SpatialSolveResult best =
-        solve_exact(p, mechanics::SpatialObjective::kMaxPsi, nullptr);
-    if (!best.converged) {
+        solve_exact(p, mechanics::SpatialObjective::kMaxPsi, nullptr, Start::kCold);
+    int retried = 0;
+    if (!usable(p, best)) {
+      // The cold solve did not converge (grasp 251 of the test's 400: its iterates left the
+      // cones at iteration 11 and restoration never recovered), or stopped at an acceptable
+      // point outside a true cone (grasp 397: Solved_To_Acceptable_Level 1.2e-8 outside, which
+      // the plan would carry into the torsion/friction limit). The true problem is not convex,
+      // so a different start can succeed: the barrier's true-lever answer (strictly inside every
+      // true cone, within its gap of a local optimum; ~40 us), which Ipopt then polishes from a
+      // small barrier parameter, as warm_start: barrier does for the convex solves.
+      const mechanics::SpatialSolveResult b =
+          mechanics::solve_spatial_true_lever(p, mechanics::SpatialObjective::kMaxPsi, false);
+      if (b.feasible) {
+        mechanics::SpatialSolveResult polished =
+            solve_exact(p, mechanics::SpatialObjective::kMaxPsi, &b.x, Start::kPrimal);
+        polished.newton_steps += best.newton_steps;
+        retried = 1;
+        if (usable(p, polished)) best = polished;
+      }
+    }
+    if (!usable(p, best)) {
       // Not solved (the problem is not convex, so Ipopt's infeasibility verdict is not final
       // either): the torsion loop's convex solves decide, with every iteration counted.
       ForcePlan rounds = distribute_rounds(problem, contacts);
       rounds.iterations += best.newton_steps;
       rounds.diagnostics["exact_lever"] = 0.0;
+      rounds.diagnostics["exact_lever_retried"] = retried;
       return rounds;
     }
     if (least_force_) {
       mechanics::SpatialForceProblem q = p;
       q.psi_floor = best.psi_m_rad - 1e-9 * std::max(std::abs(best.psi_m_rad), psi_scale(p));
       mechanics::SpatialSolveResult least =
-          solve_exact(q, mechanics::SpatialObjective::kMinForce, &best.x);
-      if (least.feasible && least.converged) {
+          solve_exact(q, mechanics::SpatialObjective::kMinForce, &best.x, Start::kCold);
+      if (usable(q, least)) {
         least.newton_steps += best.newton_steps;
         best = least;
       }
     }
     fill_spatial_force_plan(problem, p, best, "ipopt_max_psi", plan);
     plan.diagnostics["exact_lever"] = 1.0;
+    plan.diagnostics["exact_lever_retried"] = retried;
     plan.diagnostics["solve_time_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return plan;
@@ -325,12 +348,46 @@ class IpoptMaxPsi final : public ForceDistributor {
     return s;
   }
 
+  // An exact-lever answer the plan may carry: converged, and strictly inside every true cone
+  // (cone_violation_n < 0; a normal solve ends ~1e-9 N inside, by SpatialTnlp::kConeMargin).
+  static bool usable(const mechanics::SpatialForceProblem& p,
+                     const mechanics::SpatialSolveResult& r) {
+    if (!r.feasible || !r.converged) return false;
+    for (int i = 0; i < p.grasp.contact_count; ++i) {
+      if (!(mechanics::cone_violation_n(p.grasp, r.x, i, p.limits.mu, p.limits.stiffness_N_per_m2,
+                                        p.limits.radius_m) < 0.0))
+        return false;
+    }
+    return true;
+  }
+
+  // A warm-started convex solve's answer is kept only strictly inside the round's own cones
+  // (levers p.lever_m): Solved_To_Acceptable_Level can end outside them (the agreement test's
+  // grasp 366 of 400 with warm_start: barrier: a round warm-started from the last round's duals
+  // stopped there, and the plan was 6.4e-7 N outside its true cone; the rounds' guarantee
+  // assumes each round's answer is inside that round's cones). Otherwise the cold solve
+  // decides, as for a warm solve that fails.
+  static bool inside_round_cones(const mechanics::SpatialForceProblem& p,
+                                 const mechanics::SpatialForces& x) {
+    const mechanics::SpatialGrasp& g = p.grasp;
+    for (int i = 0; i < g.contact_count; ++i) {
+      const int v = g.normal_var(i);
+      double sq = x(v + 1) * x(v + 1) + x(v + 2) * x(v + 2);
+      if (g.torsion()) sq += (x(v + 3) / p.lever_m[i]) * (x(v + 3) / p.lever_m[i]);
+      if (!(std::sqrt(sq) < p.limits.mu * x(v))) return false;
+    }
+    return true;
+  }
+
+  // start_kind: kCold (from start, or Ipopt's default start), or kPrimal from a strictly
+  // feasible, near-optimal start.
   mechanics::SpatialSolveResult solve_exact(const mechanics::SpatialForceProblem& p,
                                             mechanics::SpatialObjective objective,
-                                            const mechanics::SpatialForces* start) {
+                                            const mechanics::SpatialForces* start,
+                                            Start start_kind) {
     Ipopt::SmartPtr<SpatialTnlp> nlp =
         new SpatialTnlp(p, objective, start, nullptr, SpatialTnlp::Lever::kExact);
-    const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, Start::kCold, true);
+    const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, start_kind, true);
     last_.valid = false;  // its variables are scaled by e_ref: no warm start for the rounds
     return spatial_result(p, status, *nlp, 0);
   }
@@ -352,7 +409,7 @@ class IpoptMaxPsi final : public ForceDistributor {
       Ipopt::SmartPtr<SpatialTnlp> nlp = new SpatialTnlp(p, objective, start, &last_);
       const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, Start::kDuals);
       const double psi_start = mechanics::spatial_psi(p, *start);
-      if (solved(status) &&
+      if (solved(status) && inside_round_cones(p, nlp->forces()) &&
           mechanics::spatial_psi(p, nlp->forces()) >= psi_start - 1e-9 * std::abs(psi_start)) {
         return spatial_result(p, status, *nlp, 0);
       }
@@ -366,7 +423,8 @@ class IpoptMaxPsi final : public ForceDistributor {
       if (b.feasible) {
         Ipopt::SmartPtr<SpatialTnlp> nlp = new SpatialTnlp(p, objective, &b.x);
         const Ipopt::ApplicationReturnStatus status = optimize_spatial(nlp, Start::kPrimal);
-        if (solved(status)) return spatial_result(p, status, *nlp, 0);
+        if (solved(status) && inside_round_cones(p, nlp->forces()))
+          return spatial_result(p, status, *nlp, 0);
         warm_iterations = nlp->iterations();
       }
     }
