@@ -13,6 +13,7 @@
 #include <random>
 
 #include "../../support/plugin_defaults.hpp"
+#include "../../support/sanitizer.hpp"
 #include "graspkit/geometry/mesh.hpp"
 #include "graspkit/kinematics/forward.hpp"
 #include "graspkit/kinematics/hand_loader.hpp"
@@ -295,6 +296,12 @@ TEST(PalmReachShell, NeverRejectsWhatTheIkReachesOnTheScansGrids) {
   const std::filesystem::path dir = kReachShellRepo.parent_path() / "shared" / "objects";
   if (!std::filesystem::is_directory(dir))
     GTEST_SKIP() << "no YCB scans at " << dir << " (../shared/objects)";
+  if (test::kSanitized) {
+    // Each scan's plan must finish its palm search inside the budget; under ASan the mustard
+    // bottle's (~1.3 s CPU at -O2) ran past 30 s of wall time in a full asan run.
+    GTEST_SKIP() << "the scans' palm searches can outrun their budget under ASan; the shell and "
+                    "the search run under ASan in NeverRejectsWhatTheIkReachesOnTheBoxGrid";
+  }
   const std::vector<std::pair<std::string, double>> scans = {{"cracker_box.obj", 0.411},
                                                              {"mustard_bottle.stl", 0.603},
                                                              {"mug.obj", 0.118},
