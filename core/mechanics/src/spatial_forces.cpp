@@ -316,7 +316,7 @@ struct CentreResult {
 // Damped Newton on t f0 + phi from a strictly feasible z. `stop` ends early (phase I: feasible).
 template <int Dim, class Stop>
 CentreResult<Dim> centre(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec z, double t,
-                         int max_steps, Stop stop) {
+                         int max_steps, Stop stop, double decrement_tol = 1e-9) {
   using Vec = typename BarrierTypes<Dim>::Vec;
   using Mat = typename BarrierTypes<Dim>::Mat;
   CentreResult<Dim> out;
@@ -345,7 +345,7 @@ CentreResult<Dim> centre(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec 
     if (!step.allFinite()) step = -grad;  // a singular Hessian: fall back to steepest descent
     const double decrement = -grad.dot(step);
     ++out.steps;
-    if (decrement < 1e-9 || stop(z)) break;
+    if (decrement < decrement_tol || stop(z)) break;
     double alpha = 1.0;
     Vec trial = z + step;
     double ft = t * b.objective(trial, nullptr) + b.value(trial, nullptr, nullptr);
@@ -752,11 +752,14 @@ SpatialSolveResult finish_barrier(const SpatialForceProblem& p, Stage stage, con
     }
   }
   for (double t = 1.0;; t *= kBarrierGrowth) {
-    const auto c = centre(b, z, t, budget, [](const auto&) { return false; });
+    const bool last = b.degree() / t < options.gap_rel;  // t is t_final
+    const auto c = centre(
+        b, z, t, budget, [](const auto&) { return false; },
+        last ? 1e-9 : options.intermediate_decrement);
     budget -= c.steps;
     out.newton_steps += c.steps;
     z = c.z;
-    if (b.degree() / t < options.gap_rel) {
+    if (last) {
       converged = c.ok;
       break;
     }

@@ -147,7 +147,19 @@ SpatialSolveResult solve_spatial_true_lever(SpatialForceProblem p, SpatialObject
     return rounds;
   }
   if (objective == SpatialObjective::kMaxPsi && least_force_tie_break) {
-    best = tie_break(exact, best, barrier);
+    // The centrings before the last need not be tight: they only lead to the central point at
+    // t_final, where the last one runs to 1e-9 as before. To a Newton decrement of 1e-2 the
+    // tie-break takes ~28 steps a plan instead of 39 (the benchmark's prisms), with the same
+    // total force to 3e-11 f_max (SpatialPlansRegression.TrueLeverTieBreak...). Starting at a
+    // larger t (the start is already the max-Psi answer) saved more but stalled on a start
+    // 1e-9 inside the Psi floor (set 1, draw 24 there): the first centrings move it inward.
+    const SpatialInnerSolver loose = [](const SpatialForceProblem& q, SpatialObjective o,
+                                        const SpatialForces* start) {
+      SpatialSolveOptions options;
+      options.intermediate_decrement = 1e-2;
+      return solve_spatial_barrier(q, o, start, options);
+    };
+    best = tie_break(exact, best, loose);
   }
   return best;
 }

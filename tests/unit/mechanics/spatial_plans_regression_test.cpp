@@ -265,6 +265,72 @@ TEST(SpatialPlansRegression, TrueLeverIsNoWorseThanTheRoundsAndFeasible) {
               higher);
 }
 
+// The true-lever tie-break's looser path (solve_spatial_true_lever: centrings before the last to
+// a Newton decrement of 1e-2) against the classic one computed here (every centring to 1e-9, the
+// default options) from the same max-Psi answer and floor, on the cases above with soft torsion:
+// both end at the central point of the same t_final, so Psi agrees to 1e-9 relative and the
+// total normal force to 1e-9 f_max (measured: 2.9e-11), every force to 1e-4 f_max (measured
+// 3.7e-5: the thin set leaves the forces less determined than the total, the table's comment
+// above). The floor is tie_break's: Psi* - 1e-9 max(|Psi*|, the Psi scale).
+TEST(SpatialPlansRegression, TrueLeverTieBreakEndsWhereTheClassicPathEnds) {
+  static const std::vector<Eigen::Vector3d> xyz = {
+      Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  int compared = 0;
+  double worst_total = 0.0, worst_force = 0.0;
+  for (int set = 0; set < 2; ++set) {
+    const SpatialForceLimits l = regression_limits(set);
+    const std::vector<RandomSpatialGrasp> draws = regression_draws(set);
+    for (int k = 0; k < static_cast<int>(draws.size()); ++k) {
+      const RandomSpatialGrasp& g = draws[k];
+      const SpatialGraspResult grasp =
+          make_spatial_grasp(g.p_OC, g.n_hat, true, g.mass_kg, g.p_OBcm_m, {0, 0, -9.81});
+      if (!grasp.ok) continue;
+      const SpatialForceProblemResult p = make_spatial_force_problem(grasp.grasp, l, 0.25, xyz);
+      if (!p.ok) continue;
+      SCOPED_TRACE(testing::Message() << "set " << set << ", draw " << k);
+      SpatialForceProblem exact = p.problem;
+      exact.exact_lever = true;
+      // Only where the one solve is the answer (else both run the torsion rounds' tie-break).
+      const SpatialSolveResult one = solve_spatial_barrier(exact, SpatialObjective::kMaxPsi);
+      if (!one.feasible || !one.converged) continue;
+      bool inside = true;
+      for (int i = 0; i < grasp.grasp.contact_count; ++i) {
+        inside = inside &&
+                 cone_violation_n(grasp.grasp, one.x, i, l.mu, l.stiffness_N_per_m2, l.radius_m) <=
+                     1e-12 * std::max(1.0, one.x(grasp.grasp.normal_var(i)));
+      }
+      if (!inside) continue;
+      const SpatialSolveResult fast =
+          solve_spatial_true_lever(p.problem, SpatialObjective::kMaxPsi, true);
+      double scale = 1e-12;
+      for (int i = 0; i < grasp.grasp.contact_count; ++i) {
+        scale = std::max(scale, exact.margin[i].gain * std::sqrt(l.f_max / l.stiffness_N_per_m2));
+      }
+      SpatialForceProblem q = exact;
+      q.psi_floor = one.psi_m_rad - 1e-9 * std::max(std::abs(one.psi_m_rad), scale);
+      const SpatialSolveResult classic =
+          solve_spatial_barrier(q, SpatialObjective::kMinForce, &one.x);
+      ASSERT_TRUE(classic.feasible && classic.converged) << classic.reason;
+      ASSERT_TRUE(fast.feasible && fast.converged) << fast.reason;
+      ++compared;
+      EXPECT_GE(fast.psi_m_rad, q.psi_floor);
+      EXPECT_NEAR(fast.psi_m_rad, classic.psi_m_rad, 1e-9 * std::abs(classic.psi_m_rad));
+      double total_fast = 0.0, total_classic = 0.0;
+      for (int i = 0; i < grasp.grasp.contact_count; ++i) {
+        total_fast += fast.x(grasp.grasp.normal_var(i));
+        total_classic += classic.x(grasp.grasp.normal_var(i));
+      }
+      worst_total = std::max(worst_total, std::abs(total_fast - total_classic) / l.f_max);
+      worst_force = std::max(worst_force, (fast.x - classic.x).cwiseAbs().maxCoeff() / l.f_max);
+      EXPECT_NEAR(total_fast, total_classic, 1e-9 * l.f_max);
+      EXPECT_LE((fast.x - classic.x).cwiseAbs().maxCoeff(), 1e-4 * l.f_max);
+    }
+  }
+  EXPECT_GT(compared, 20);
+  std::printf("tie-break: %d plans compared, worst total difference %.3g of f_max, force %.3g\n",
+              compared, worst_total, worst_force);
+}
+
 // The min-force stage (primal-dual since issue #18) against a closed form: three contacts 120
 // degrees apart around a vertical cylinder of radius 30 mm, normals towards the axis, the centre
 // of mass on the axis at the contacts' height, gravity along -z. By symmetry each finger carries

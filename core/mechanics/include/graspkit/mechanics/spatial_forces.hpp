@@ -77,6 +77,11 @@ struct SpatialForceProblemResult {
 struct SpatialSolveOptions {
   double gap_rel = 1e-9;  // duality gap bound, relative to the objective's scale
   int max_newton_steps = 400;
+  // The Newton decrement at which a centring before the last one stops (where the primal-dual
+  // method does not run). The last centring, at t_final (the first of 1, 50, 50^2, ... with
+  // degree / t < gap_rel), always runs to 1e-9: this changes the path, not the central point
+  // it ends at. The tie-break of solve_spatial_true_lever uses 1e-2.
+  double intermediate_decrement = 1e-9;
 };
 
 struct SpatialSolveResult {
