@@ -87,10 +87,12 @@ void fill_spatial_force_plan(const GraspProblem& problem, const mechanics::Spati
   if (spatial) plan.diagnostics["weight_n"] = g.w_ext.head<3>().norm();
 }
 
-ForcePlan distribute_spatial(const GraspProblem& problem, const ContactSet& contacts,
-                             double n_min_N, mechanics::SpatialObjective objective,
-                             bool least_force_tie_break, const std::string& who,
-                             const mechanics::SpatialInnerSolver& inner) {
+namespace {
+
+// setup, one solve (`solve` maps the force problem to its answer), the plan filled and timed.
+template <class Solve>
+ForcePlan distribute_with(const GraspProblem& problem, const ContactSet& contacts, double n_min_N,
+                          const std::string& who, const Solve& solve) {
   const auto start = std::chrono::steady_clock::now();
   ForcePlan plan;
   plan.method_used = who;
@@ -100,12 +102,32 @@ ForcePlan distribute_spatial(const GraspProblem& problem, const ContactSet& cont
     plan.reason = who + ": " + setup.reason;
     return plan;
   }
-  const mechanics::SpatialSolveResult result =
-      mechanics::solve_spatial_forces(setup.problem, objective, least_force_tie_break, inner);
+  const mechanics::SpatialSolveResult result = solve(setup.problem);
   fill_spatial_force_plan(problem, setup.problem, result, who, plan);
   plan.diagnostics["solve_time_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return plan;
+}
+
+}  // namespace
+
+ForcePlan distribute_spatial(const GraspProblem& problem, const ContactSet& contacts,
+                             double n_min_N, mechanics::SpatialObjective objective,
+                             bool least_force_tie_break, const std::string& who,
+                             const mechanics::SpatialInnerSolver& inner) {
+  return distribute_with(
+      problem, contacts, n_min_N, who, [&](const mechanics::SpatialForceProblem& p) {
+        return mechanics::solve_spatial_forces(p, objective, least_force_tie_break, inner);
+      });
+}
+
+ForcePlan distribute_spatial_true_lever(const GraspProblem& problem, const ContactSet& contacts,
+                                        double n_min_N, mechanics::SpatialObjective objective,
+                                        bool least_force_tie_break, const std::string& who) {
+  return distribute_with(
+      problem, contacts, n_min_N, who, [&](const mechanics::SpatialForceProblem& p) {
+        return mechanics::solve_spatial_true_lever(p, objective, least_force_tie_break);
+      });
 }
 
 }  // namespace graspkit

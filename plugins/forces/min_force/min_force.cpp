@@ -2,8 +2,6 @@
 // the soft-finger cones (torsion, gravity) with n_i >= n_min: the classic grasp-force
 // optimisation (Buss, Hashtrudi-Zaad and Moore; Boyd and Wegbreit), the baseline every
 // Psi-planner is compared with. Same interior-point solver and cones as spatial_max_psi.
-#include <chrono>
-
 #include "graspkit/planning/max_psi_plan.hpp"
 #include "graspkit/planning/spatial_plan.hpp"
 #include "graspkit/plugin.hpp"
@@ -18,23 +16,9 @@ class MinForce final : public ForceDistributor {
   explicit MinForce(const Params& params) : n_min_(params.get_double("n_min")) {}
 
   ForcePlan distribute(const GraspProblem& problem, const ContactSet& contacts) override {
-    // With soft torsion: one solve of the true problem (solve_spatial_true_lever), not the
-    // torsion rounds distribute_spatial runs.
-    const auto start = std::chrono::steady_clock::now();
-    ForcePlan plan;
-    plan.method_used = "min_force";
-    const SpatialSetup setup = spatial_force_setup(problem, contacts, n_min_);
-    if (!setup.ok) {
-      plan.status = StageStatus::kInfeasible;
-      plan.reason = "min_force: " + setup.reason;
-      return plan;
-    }
-    const mechanics::SpatialSolveResult result = mechanics::solve_spatial_true_lever(
-        setup.problem, mechanics::SpatialObjective::kMinForce, false);
-    fill_spatial_force_plan(problem, setup.problem, result, "min_force", plan);
-    plan.diagnostics["solve_time_s"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return plan;
+    // With soft torsion: one solve of the true problem, not the torsion rounds.
+    return distribute_spatial_true_lever(
+        problem, contacts, n_min_, mechanics::SpatialObjective::kMinForce, false, "min_force");
   }
 
  private:

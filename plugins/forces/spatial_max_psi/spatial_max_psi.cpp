@@ -3,8 +3,6 @@
 // null-space coordinates of the grasp map, exact second-order cones (no linearisation); the
 // torsion lever follows the planned force (mechanics/spatial_forces.hpp). On a planar problem it
 // solves the paper's problem (no gravity, rotations about z) and matches exact_max_psi's Psi.
-#include <chrono>
-
 #include "graspkit/planning/max_psi_plan.hpp"
 #include "graspkit/planning/spatial_plan.hpp"
 #include "graspkit/plugin.hpp"
@@ -20,23 +18,10 @@ class SpatialMaxPsi final : public ForceDistributor {
       : n_min_(params.get_double("n_min")), tie_break_(params.get_bool("least_force_tie_break")) {}
 
   ForcePlan distribute(const GraspProblem& problem, const ContactSet& contacts) override {
-    // With soft torsion: one solve of the true problem (solve_spatial_true_lever), not the
-    // torsion rounds distribute_spatial runs.
-    const auto start = std::chrono::steady_clock::now();
-    ForcePlan plan;
-    plan.method_used = "spatial_max_psi";
-    const SpatialSetup setup = spatial_force_setup(problem, contacts, n_min_);
-    if (!setup.ok) {
-      plan.status = StageStatus::kInfeasible;
-      plan.reason = "spatial_max_psi: " + setup.reason;
-      return plan;
-    }
-    const mechanics::SpatialSolveResult result = mechanics::solve_spatial_true_lever(
-        setup.problem, mechanics::SpatialObjective::kMaxPsi, tie_break_);
-    fill_spatial_force_plan(problem, setup.problem, result, "spatial_max_psi", plan);
-    plan.diagnostics["solve_time_s"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return plan;
+    // With soft torsion: one solve of the true problem, not the torsion rounds.
+    return distribute_spatial_true_lever(problem, contacts, n_min_,
+                                         mechanics::SpatialObjective::kMaxPsi, tie_break_,
+                                         "spatial_max_psi");
   }
 
  private:

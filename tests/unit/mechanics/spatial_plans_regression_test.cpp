@@ -201,6 +201,27 @@ TEST(SpatialPlansRegression, PlansEqualTheReferenceTableToSolverTolerance) {
       worst_psi, worst_force[0], worst_force[1], worst_force[2]);
 }
 
+// Every draw of both regression sets with soft torsion that makes a grasp and a force problem:
+// visit(set, draw, limits, grasp, problem).
+template <class Visit>
+void for_each_regression_problem(const Visit& visit) {
+  static const std::vector<Eigen::Vector3d> xyz = {
+      Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  for (int set = 0; set < 2; ++set) {
+    const SpatialForceLimits l = regression_limits(set);
+    const std::vector<RandomSpatialGrasp> draws = regression_draws(set);
+    for (int k = 0; k < static_cast<int>(draws.size()); ++k) {
+      const RandomSpatialGrasp& g = draws[k];
+      const SpatialGraspResult grasp =
+          make_spatial_grasp(g.p_OC, g.n_hat, true, g.mass_kg, g.p_OBcm_m, {0, 0, -9.81});
+      if (!grasp.ok) continue;
+      const SpatialForceProblemResult p = make_spatial_force_problem(grasp.grasp, l, 0.25, xyz);
+      if (!p.ok) continue;
+      visit(set, k, l, grasp, p);
+    }
+  }
+}
+
 // solve_spatial_true_lever (spatial_max_psi's and min_force's solve since the true-lever work of
 // issue #18) on the same cases with soft torsion, against the torsion rounds above (the table's
 // solver). Its forces are not pinned: with torsion the maximisers are not unique and the rounds'
@@ -214,52 +235,41 @@ TEST(SpatialPlansRegression, PlansEqualTheReferenceTableToSolverTolerance) {
 //   (the rounds are conservative: counted, and more than none);
 // - min-force: total normal force no larger than the rounds' + 1e-7 f_max (theirs is feasible).
 TEST(SpatialPlansRegression, TrueLeverIsNoWorseThanTheRoundsAndFeasible) {
-  static const std::vector<Eigen::Vector3d> xyz = {
-      Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
   const SpatialInnerSolver inner = [](const SpatialForceProblem& q, SpatialObjective o,
                                       const SpatialForces* s) {
     return solve_spatial_barrier(q, o, s);
   };
   int higher = 0, solved = 0;
-  for (int set = 0; set < 2; ++set) {
-    const SpatialForceLimits l = regression_limits(set);
-    const std::vector<RandomSpatialGrasp> draws = regression_draws(set);
-    for (int k = 0; k < static_cast<int>(draws.size()); ++k) {
-      const RandomSpatialGrasp& g = draws[k];
-      const SpatialGraspResult grasp =
-          make_spatial_grasp(g.p_OC, g.n_hat, true, g.mass_kg, g.p_OBcm_m, {0, 0, -9.81});
-      if (!grasp.ok) continue;
-      const SpatialForceProblemResult p = make_spatial_force_problem(grasp.grasp, l, 0.25, xyz);
-      if (!p.ok) continue;
-      for (const SpatialObjective o : {SpatialObjective::kMaxPsi, SpatialObjective::kMinForce}) {
-        SCOPED_TRACE(testing::Message() << "set " << set << ", draw " << k << ", "
-                                        << (o == SpatialObjective::kMaxPsi ? "max-Psi" : "min"));
-        const SpatialSolveResult rounds = solve_spatial_forces(p.problem, o, false, inner);
-        const SpatialSolveResult exact = solve_spatial_true_lever(p.problem, o, false);
-        ASSERT_EQ(exact.feasible, rounds.feasible) << exact.reason << " / " << rounds.reason;
-        if (!exact.feasible) continue;
-        ++solved;
-        double total_exact = 0.0, total_rounds = 0.0;
-        for (int i = 0; i < grasp.grasp.contact_count; ++i) {
-          const int v = grasp.grasp.normal_var(i);
-          EXPECT_LE(
-              cone_violation_n(grasp.grasp, exact.x, i, l.mu, l.stiffness_N_per_m2, l.radius_m),
-              0.0);
-          EXPECT_GE(exact.x(v), l.n_min);
-          EXPECT_LE(exact.x(v), l.f_max);
-          total_exact += exact.x(v);
-          total_rounds += rounds.x(v);
-        }
-        EXPECT_LE(spatial_equilibrium_residual(grasp.grasp, exact.x), 1e-12);
-        if (o == SpatialObjective::kMaxPsi) {
-          EXPECT_GE(exact.psi_m_rad, rounds.psi_m_rad - 1e-8 * std::abs(rounds.psi_m_rad));
-          if (exact.psi_m_rad > rounds.psi_m_rad + 1e-6 * std::abs(rounds.psi_m_rad)) ++higher;
-        } else {
-          EXPECT_LE(total_exact, total_rounds + 1e-7 * l.f_max);
-        }
+  for_each_regression_problem([&](int set, int k, const SpatialForceLimits& l,
+                                  const SpatialGraspResult& grasp,
+                                  const SpatialForceProblemResult& p) {
+    for (const SpatialObjective o : {SpatialObjective::kMaxPsi, SpatialObjective::kMinForce}) {
+      SCOPED_TRACE(testing::Message() << "set " << set << ", draw " << k << ", "
+                                      << (o == SpatialObjective::kMaxPsi ? "max-Psi" : "min"));
+      const SpatialSolveResult rounds = solve_spatial_forces(p.problem, o, false, inner);
+      const SpatialSolveResult exact = solve_spatial_true_lever(p.problem, o, false);
+      ASSERT_EQ(exact.feasible, rounds.feasible) << exact.reason << " / " << rounds.reason;
+      if (!exact.feasible) continue;
+      ++solved;
+      double total_exact = 0.0, total_rounds = 0.0;
+      for (int i = 0; i < grasp.grasp.contact_count; ++i) {
+        const int v = grasp.grasp.normal_var(i);
+        EXPECT_LE(cone_violation_n(grasp.grasp, exact.x, i, l.mu, l.stiffness_N_per_m2, l.radius_m),
+                  0.0);
+        EXPECT_GE(exact.x(v), l.n_min);
+        EXPECT_LE(exact.x(v), l.f_max);
+        total_exact += exact.x(v);
+        total_rounds += rounds.x(v);
+      }
+      EXPECT_LE(spatial_equilibrium_residual(grasp.grasp, exact.x), 1e-12);
+      if (o == SpatialObjective::kMaxPsi) {
+        EXPECT_GE(exact.psi_m_rad, rounds.psi_m_rad - 1e-8 * std::abs(rounds.psi_m_rad));
+        if (exact.psi_m_rad > rounds.psi_m_rad + 1e-6 * std::abs(rounds.psi_m_rad)) ++higher;
+      } else {
+        EXPECT_LE(total_exact, total_rounds + 1e-7 * l.f_max);
       }
     }
-  }
+  });
   EXPECT_GT(higher, 0);
   std::printf("true lever: %d feasible plans, max-Psi above the rounds by > 1e-6 on %d\n", solved,
               higher);
@@ -273,59 +283,49 @@ TEST(SpatialPlansRegression, TrueLeverIsNoWorseThanTheRoundsAndFeasible) {
 // 3.7e-5: the thin set leaves the forces less determined than the total, the table's comment
 // above). The floor is tie_break's: Psi* - 1e-9 max(|Psi*|, the Psi scale).
 TEST(SpatialPlansRegression, TrueLeverTieBreakEndsWhereTheClassicPathEnds) {
-  static const std::vector<Eigen::Vector3d> xyz = {
-      Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
   int compared = 0;
   double worst_total = 0.0, worst_force = 0.0;
-  for (int set = 0; set < 2; ++set) {
-    const SpatialForceLimits l = regression_limits(set);
-    const std::vector<RandomSpatialGrasp> draws = regression_draws(set);
-    for (int k = 0; k < static_cast<int>(draws.size()); ++k) {
-      const RandomSpatialGrasp& g = draws[k];
-      const SpatialGraspResult grasp =
-          make_spatial_grasp(g.p_OC, g.n_hat, true, g.mass_kg, g.p_OBcm_m, {0, 0, -9.81});
-      if (!grasp.ok) continue;
-      const SpatialForceProblemResult p = make_spatial_force_problem(grasp.grasp, l, 0.25, xyz);
-      if (!p.ok) continue;
-      SCOPED_TRACE(testing::Message() << "set " << set << ", draw " << k);
-      SpatialForceProblem exact = p.problem;
-      exact.exact_lever = true;
-      // Only where the one solve is the answer (else both run the torsion rounds' tie-break).
-      const SpatialSolveResult one = solve_spatial_barrier(exact, SpatialObjective::kMaxPsi);
-      if (!one.feasible || !one.converged) continue;
-      bool inside = true;
-      for (int i = 0; i < grasp.grasp.contact_count; ++i) {
-        inside = inside &&
-                 cone_violation_n(grasp.grasp, one.x, i, l.mu, l.stiffness_N_per_m2, l.radius_m) <=
-                     1e-12 * std::max(1.0, one.x(grasp.grasp.normal_var(i)));
-      }
-      if (!inside) continue;
-      const SpatialSolveResult fast =
-          solve_spatial_true_lever(p.problem, SpatialObjective::kMaxPsi, true);
-      double scale = 1e-12;
-      for (int i = 0; i < grasp.grasp.contact_count; ++i) {
-        scale = std::max(scale, exact.margin[i].gain * std::sqrt(l.f_max / l.stiffness_N_per_m2));
-      }
-      SpatialForceProblem q = exact;
-      q.psi_floor = one.psi_m_rad - 1e-9 * std::max(std::abs(one.psi_m_rad), scale);
-      const SpatialSolveResult classic =
-          solve_spatial_barrier(q, SpatialObjective::kMinForce, &one.x);
-      ASSERT_TRUE(classic.feasible && classic.converged) << classic.reason;
-      ASSERT_TRUE(fast.feasible && fast.converged) << fast.reason;
-      ++compared;
-      EXPECT_GE(fast.psi_m_rad, q.psi_floor);
-      EXPECT_NEAR(fast.psi_m_rad, classic.psi_m_rad, 1e-9 * std::abs(classic.psi_m_rad));
-      double total_fast = 0.0, total_classic = 0.0;
-      for (int i = 0; i < grasp.grasp.contact_count; ++i) {
-        total_fast += fast.x(grasp.grasp.normal_var(i));
-        total_classic += classic.x(grasp.grasp.normal_var(i));
-      }
-      worst_total = std::max(worst_total, std::abs(total_fast - total_classic) / l.f_max);
-      worst_force = std::max(worst_force, (fast.x - classic.x).cwiseAbs().maxCoeff() / l.f_max);
-      EXPECT_NEAR(total_fast, total_classic, 1e-9 * l.f_max);
-      EXPECT_LE((fast.x - classic.x).cwiseAbs().maxCoeff(), 1e-4 * l.f_max);
+  for_each_regression_problem([&](int set, int k, const SpatialForceLimits& l,
+                                  const SpatialGraspResult& grasp,
+                                  const SpatialForceProblemResult& p) {
+    SCOPED_TRACE(testing::Message() << "set " << set << ", draw " << k);
+    SpatialForceProblem exact = p.problem;
+    exact.exact_lever = true;
+    // Only where the one solve is the answer (else both run the torsion rounds' tie-break).
+    const SpatialSolveResult one = solve_spatial_barrier(exact, SpatialObjective::kMaxPsi);
+    if (!one.feasible || !one.converged) return;
+    bool inside = true;
+    for (int i = 0; i < grasp.grasp.contact_count; ++i) {
+      inside = inside &&
+               cone_violation_n(grasp.grasp, one.x, i, l.mu, l.stiffness_N_per_m2, l.radius_m) <=
+                   1e-12 * std::max(1.0, one.x(grasp.grasp.normal_var(i)));
     }
-  }
+    if (!inside) return;
+    const SpatialSolveResult fast =
+        solve_spatial_true_lever(p.problem, SpatialObjective::kMaxPsi, true);
+    double scale = 1e-12;
+    for (int i = 0; i < grasp.grasp.contact_count; ++i) {
+      scale = std::max(scale, exact.margin[i].gain * std::sqrt(l.f_max / l.stiffness_N_per_m2));
+    }
+    SpatialForceProblem q = exact;
+    q.psi_floor = one.psi_m_rad - 1e-9 * std::max(std::abs(one.psi_m_rad), scale);
+    const SpatialSolveResult classic =
+        solve_spatial_barrier(q, SpatialObjective::kMinForce, &one.x);
+    ASSERT_TRUE(classic.feasible && classic.converged) << classic.reason;
+    ASSERT_TRUE(fast.feasible && fast.converged) << fast.reason;
+    ++compared;
+    EXPECT_GE(fast.psi_m_rad, q.psi_floor);
+    EXPECT_NEAR(fast.psi_m_rad, classic.psi_m_rad, 1e-9 * std::abs(classic.psi_m_rad));
+    double total_fast = 0.0, total_classic = 0.0;
+    for (int i = 0; i < grasp.grasp.contact_count; ++i) {
+      total_fast += fast.x(grasp.grasp.normal_var(i));
+      total_classic += classic.x(grasp.grasp.normal_var(i));
+    }
+    worst_total = std::max(worst_total, std::abs(total_fast - total_classic) / l.f_max);
+    worst_force = std::max(worst_force, (fast.x - classic.x).cwiseAbs().maxCoeff() / l.f_max);
+    EXPECT_NEAR(total_fast, total_classic, 1e-9 * l.f_max);
+    EXPECT_LE((fast.x - classic.x).cwiseAbs().maxCoeff(), 1e-4 * l.f_max);
+  });
   EXPECT_GT(compared, 20);
   std::printf("tie-break: %d plans compared, worst total difference %.3g of f_max, force %.3g\n",
               compared, worst_total, worst_force);

@@ -49,4 +49,10 @@ ForcePlan distribute_spatial(const GraspProblem& problem, const ContactSet& cont
                              bool least_force_tie_break, const std::string& who,
                              const mechanics::SpatialInnerSolver& inner = barrier_inner_solver());
 
+// The same with one solve of the true soft-torsion problem (mechanics::solve_spatial_true_lever,
+// the torsion rounds as its fallback): what spatial_max_psi and min_force run.
+ForcePlan distribute_spatial_true_lever(const GraspProblem& problem, const ContactSet& contacts,
+                                        double n_min_N, mechanics::SpatialObjective objective,
+                                        bool least_force_tie_break, const std::string& who);
+
 }  // namespace graspkit
