@@ -50,6 +50,14 @@ Eigen::Vector3d fingertip_position(const FingerModel& finger, std::span<const do
   return walk(finger, q, [](std::size_t, const Eigen::Matrix3d&, const Eigen::Vector3d&) {});
 }
 
+Eigen::Vector3d fingertip_position(const FingerModel& finger, std::span<const double> q,
+                                   Eigen::Matrix3d& R_HL) {
+  check_size(finger, q);
+  R_HL.setIdentity();
+  return walk(finger, q,
+              [&](std::size_t, const Eigen::Matrix3d& R, const Eigen::Vector3d&) { R_HL = R; });
+}
+
 void fingertip_and_jacobian(const FingerModel& finger, std::span<const double> q,
                             Eigen::Vector3d& p_HF, Eigen::Ref<Eigen::Matrix3Xd> J) {
   check_size(finger, q);

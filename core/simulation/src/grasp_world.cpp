@@ -135,18 +135,10 @@ void GraspWorld::update_fingertips(double dt) {
     k += f.joints.size();
     Eigen::Vector3d p;
     if (params_.contact.torsion) {
-      // The fingertip centre and its last link's orientation in one walk down the chain: the
-      // same operations in the same order as kinematics::fingertip_position (forward.cpp), so the
-      // centre is the same, at one walk's cost instead of two. The angular velocity from the
-      // rotation since the last step (the palm only translates).
-      Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-      Eigen::Vector3d t = Eigen::Vector3d::Zero();
-      for (std::size_t j = 0; j < f.joints.size(); ++j) {
-        const JointModel& jm = f.joints[j];
-        t += R * jm.X_PJ.translation();
-        R = R * jm.X_PJ.linear() * Eigen::AngleAxisd(qf[j], jm.axis_J).toRotationMatrix();
-      }
-      p = X_WH * Eigen::Vector3d(t + R * f.p_LF);
+      // The fingertip centre and its last link's orientation in one walk down the chain; the
+      // angular velocity from the rotation since the last step (the palm only translates).
+      Eigen::Matrix3d R;
+      p = X_WH * kinematics::fingertip_position(f, qf, R);
       R = X_WH.linear() * R;
       if (tips_valid_ && dt > 0) {
         // The step's rotation D = R R_prev^T is small (~1e-4 rad): its skew part

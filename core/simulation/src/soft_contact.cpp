@@ -9,21 +9,30 @@
 namespace graspkit::simulation {
 namespace {
 
+// The normal law both contact models share: f_n = k_e dr^2 + xi d(dr)/dt, clamped at 0, and where
+// it acts (the contact point, the outward normal, in W).
+ContactForce normal_force(const SoftContactParams& p, const SurfaceContact& g,
+                          const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& v_rel_W) {
+  ContactForce out;
+  const double dr = g.depth_m;
+  out.depth_m = dr;
+  out.n_out_W = X_WO.linear() * g.n_out_O;
+  out.p_WC = X_WO * g.p_OC;
+  const double dr_dot = -v_rel_W.dot(out.n_out_W);  // the fingertip moving in deepens dr
+  const double xi = p.c_xi * std::numbers::pi * dr * (2 * p.radius_m - dr);
+  out.normal_n = std::max(0.0, p.k_e * dr * dr + xi * dr_dot);
+  return out;
+}
+
 // The contact with torsional friction (soft_contact.hpp): the point contact's normal force and
 // tangential spring, a twist spring beside it, both limited by one elliptic limit surface.
 ContactForce soft_contact_force_twist(const SoftContactParams& p, const SurfaceContact& g,
                                       const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& v_rel_W,
                                       const Eigen::Vector3d& w_rel_W, double dt,
                                       ContactMemory& memory) {
-  ContactForce out;
+  ContactForce out = normal_force(p, g, X_WO, v_rel_W);
   const double dr = g.depth_m;
-  out.depth_m = dr;
-  out.n_out_W = X_WO.linear() * g.n_out_O;
-  out.p_WC = X_WO * g.p_OC;
   const Eigen::Vector3d& n = out.n_out_W;
-  const double dr_dot = -v_rel_W.dot(n);
-  const double xi = p.c_xi * std::numbers::pi * dr * (2 * p.radius_m - dr);
-  out.normal_n = std::max(0.0, p.k_e * dr * dr + xi * dr_dot);
   // The tangential anchor is the fingertip centre's place in O when it stuck, not the surface
   // point: on a faceted concave scan (the mug's inner wall) the nearest surface point jumps
   // between two facets (0.19 mm, 1.4 deg) as the centre crosses their bisector, and a spring on
@@ -93,20 +102,13 @@ double twist_stiffness(const SoftContactParams& p, double dr) {
 ContactForce soft_contact_force(const SoftContactParams& p, const SurfaceContact& g,
                                 const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& v_rel_W,
                                 ContactMemory& memory, const Eigen::Vector3d& w_rel_W, double dt) {
-  ContactForce out;
   if (!g.touching) {
     memory.active = false;
-    return out;
+    return {};
   }
   if (p.torsion) return soft_contact_force_twist(p, g, X_WO, v_rel_W, w_rel_W, dt, memory);
-  const double dr = g.depth_m;
-  out.depth_m = dr;
-  out.n_out_W = X_WO.linear() * g.n_out_O;
-  out.p_WC = X_WO * g.p_OC;
+  ContactForce out = normal_force(p, g, X_WO, v_rel_W);
   const Eigen::Vector3d& n = out.n_out_W;
-  const double dr_dot = -v_rel_W.dot(n);  // the fingertip moving into the object deepens dr
-  const double xi = p.c_xi * std::numbers::pi * dr * (2 * p.radius_m - dr);
-  out.normal_n = std::max(0.0, p.k_e * dr * dr + xi * dr_dot);
   if (!memory.active) {
     memory.active = true;
     memory.anchor_O = g.p_OC;

@@ -34,6 +34,11 @@ struct FingerPose {
 [[nodiscard]] Eigen::Vector3d fingertip_position(const FingerModel& finger,
                                                  std::span<const double> q);
 
+// The same centre and the last link's orientation in H (one walk of the chain; R_HL is the
+// identity for a finger without joints).
+[[nodiscard]] Eigen::Vector3d fingertip_position(const FingerModel& finger,
+                                                 std::span<const double> q, Eigen::Matrix3d& R_HL);
+
 // 3 x N, column k = d p_HF / d q_k.
 [[nodiscard]] Eigen::Matrix3Xd position_jacobian(const FingerModel& finger,
                                                  std::span<const double> q);
