@@ -261,8 +261,9 @@ class SpatialPalmSearch {
     FingerIk& m = finger_ik_[finger * targets_.size() + target];
     if (!m.u_known) {
       const FingerModel& model = hand_->fingers[finger];
-      const kinematics::FingerPose pose = kinematics::forward_kinematics(model, m.q_rad);
-      const Eigen::Vector3d tip = pose.X_HJ.back().linear() * model.p_LF;
+      Eigen::Matrix3d R_HL;
+      (void)kinematics::fingertip_position(model, m.q_rad, R_HL);
+      const Eigen::Vector3d tip = R_HL * model.p_LF;
       m.u_H = tip.norm() > 0.0 ? Eigen::Vector3d(-tip / tip.norm()) : Eigen::Vector3d::Zero();
       m.u_known = true;
     }
