@@ -27,8 +27,10 @@ struct BarrierTypes {
   static constexpr int kCap = Dim == Eigen::Dynamic ? kMaxDim : Dim;
   using Vec = Eigen::Matrix<double, Dim, 1, 0, kCap, 1>;
   using Mat = Eigen::Matrix<double, Dim, Dim, 0, kCap, kCap>;
-  // One contact's (n, t1, t2, m, extra) as a function of z: local = offset + J z.
-  using LocalJacobian = Eigen::Matrix<double, 5, Dim, 0, 5, kCap>;
+  // One contact's (n, t1, t2, m) as a function of z: local = offset + J z. The fifth local
+  // coordinate, the extra variable (phase I's u, max-Psi's s), is z(d) itself: the maps below
+  // add its terms directly instead of multiplying by a unit row.
+  using LocalJacobian = Eigen::Matrix<double, 4, Dim, 0, 4, kCap>;
 };
 
 // F(n) = mu n e(n)^2 with its first two derivatives in n: the true lever's cone row is
@@ -153,19 +155,33 @@ struct Barrier {
     force_gradient.setZero(dim);
     for (int i = 0; i < p.grasp.contact_count; ++i) {
       const int v = p.grasp.normal_var(i);
-      J[i].setZero(5, dim);
+      J[i].setZero(4, dim);
       x_local[i].setZero();
       for (int j = 0; j < p.grasp.vars_per_contact; ++j) {
         J[i].row(j).head(d) = p.Z.row(v + j);
         x_local[i](j) = p.x_p(v + j);
       }
-      if (extra()) J[i](4, d) = 1.0;
       force_gradient.head(d) += p.Z.row(v).transpose();
       force_at_zero += p.x_p(v);
     }
   }
 
   [[nodiscard]] bool extra() const noexcept { return dim > d; }
+
+  // Adds contact i's gradient g and Hessian H over (n, t1, t2, m, extra) to grad and hess in z.
+  void map_local(int i, const Eigen::Matrix<double, 5, 1>& g, const Eigen::Matrix<double, 5, 5>& H,
+                 Vec& grad, Mat& hess) const {
+    grad.noalias() += J[i].transpose() * g.template head<4>();
+    const LocalJacobian HJ = H.template topLeftCorner<4, 4>() * J[i];
+    hess.noalias() += J[i].transpose() * HJ;
+    if (!extra()) return;
+    // J's column d is zero (the extra variable is no force), so the cross terms are one column.
+    const Vec cross = J[i].transpose() * H.template topRightCorner<4, 1>();
+    grad(d) += g(4);
+    hess.col(d) += cross;
+    hess.row(d) += cross.transpose();
+    hess(d, d) += H(4, 4);
+  }
 
   SpatialForces forces(const Vec& z) const { return p.x_p + p.Z * z.head(d); }
 
@@ -204,9 +220,7 @@ struct Barrier {
       return false;
     }
     if (!grad) return true;
-    grad->noalias() += J[i].transpose() * g_sum;
-    const LocalJacobian HJ = H_sum * J[i];
-    hess->noalias() += J[i].transpose() * HJ;
+    map_local(i, g_sum, H_sum, *grad, *hess);
     if (concave && concave_nn > 0.0) {
       concave->noalias() += concave_nn * J[i].row(0).transpose() * J[i].row(0);
     }
@@ -238,7 +252,7 @@ struct Barrier {
     }
     double phi = 0.0;
     for (int i = 0; i < p.grasp.contact_count; ++i) {
-      const Eigen::Matrix<double, 4, 1> x = x_local[i] + J[i].template topRows<4>() * z;
+      const Eigen::Matrix<double, 4, 1> x = x_local[i] + J[i] * z;
       const double n = x(0), t1 = x(1), t2 = x(2), m = x(3);
       if (exact_lever) {
         if (!exact_terms(i, x, z, grad, hess, concave, phi)) return HUGE_VAL;
@@ -298,9 +312,7 @@ struct Barrier {
         H_sum(4, 0) += dpsi * es * ip2;
         H_sum(4, 4) += es * es * ip2;
       }
-      grad->noalias() += J[i].transpose() * g_sum;
-      const LocalJacobian HJ = H_sum * J[i];
-      hess->noalias() += J[i].transpose() * HJ;
+      map_local(i, g_sum, H_sum, *grad, *hess);
     }
     return phi;
   }
@@ -316,7 +328,7 @@ struct CentreResult {
 // Damped Newton on t f0 + phi from a strictly feasible z. `stop` ends early (phase I: feasible).
 template <int Dim, class Stop>
 CentreResult<Dim> centre(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec z, double t,
-                         int max_steps, Stop stop, double decrement_tol = 1e-9) {
+                         int max_steps, Stop stop) {
   using Vec = typename BarrierTypes<Dim>::Vec;
   using Mat = typename BarrierTypes<Dim>::Mat;
   CentreResult<Dim> out;
@@ -335,9 +347,9 @@ CentreResult<Dim> centre(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec 
     if (exact) {
       // The true Hessian where it is positive definite (Newton's local convergence on the
       // non-convex barrier), else its convex part below (a descent direction all the same).
-      const Eigen::LDLT<Mat> ldlt_true(H - Hc);
-      if (ldlt_true.info() == Eigen::Success && ldlt_true.vectorD().minCoeff() > 0.0) {
-        step = -ldlt_true.solve(grad);
+      const Eigen::LLT<Mat> llt_true(H - Hc);
+      if (llt_true.info() == Eigen::Success) {
+        step = -llt_true.solve(grad);
         stepped = step.allFinite() && grad.dot(step) < 0.0;
       }
     }
@@ -345,7 +357,7 @@ CentreResult<Dim> centre(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec 
     if (!step.allFinite()) step = -grad;  // a singular Hessian: fall back to steepest descent
     const double decrement = -grad.dot(step);
     ++out.steps;
-    if (decrement < decrement_tol || stop(z)) break;
+    if (decrement < 1e-9 || stop(z)) break;
     double alpha = 1.0;
     Vec trial = z + step;
     double ft = t * b.objective(trial, nullptr) + b.value(trial, nullptr, nullptr);
@@ -369,12 +381,12 @@ CentreResult<Dim> centre(const Barrier<Dim>& b, typename BarrierTypes<Dim>::Vec 
 // steps move t by a factor ~10 a step instead of 50 a centring, with the multipliers lambda_j
 // carrying what the centring would otherwise rebuild. It stops near the central point of the
 // barrier's last t, where `centre` finishes: the answer is the central point the barrier's
-// centrings end at. Used for min-force without a Psi floor (a unique optimum) and for max-Psi
-// with the true lever (solve_spatial_true_lever, whose answer no regression table pins): on the
-// convex max-Psi problems the answers moved within the non-unique maximisers beyond the
-// regression table's tolerances, and the tie-break's thin set stalled it (docs/spatial.md,
-// "Tried and not kept"). With the true lever its M uses the convex part of the cone row's
-// Hessian (Barrier::exact_terms); `centre` finishes with the true one.
+// centrings end at. Used for every min-force solve (with a Psi floor too: the least-force
+// tie-break) and for max-Psi with the true lever (solve_spatial_true_lever, whose answer no
+// regression table pins); not for the convex max-Psi problems, whose answers moved within the
+// non-unique maximisers beyond the regression table's tolerances (docs/spatial.md, "Tried and
+// not kept"). With the true lever its M uses the convex part of the cone row's Hessian
+// (Barrier::exact_terms); `centre` finishes with the true one.
 constexpr int kRowsPerContact = 5;  // cone, a > 0, upper, lower, Psi
 constexpr int kPrimalDualSteps = 100;
 constexpr int kPhaseOneSteps = 40;
@@ -403,15 +415,19 @@ struct PrimalDual {
 
   Vec5 local(int i, const Vec& z) const {
     Vec5 x;
-    x.template head<4>() = b.x_local[i] + b.J[i].template topRows<4>() * z;
+    x.template head<4>() = b.x_local[i] + b.J[i] * z;
     x(4) = b.extra() ? z(b.d) : 0.0;
     return x;
   }
 
-  // Contact i's rows at local x: values c (scaled to O(1): forces by f_max, Psi by its scale),
-  // gradients (columns of G) and, when hess is non-null, sum_j lambda_j (-Hessian of c_j).
+  // Contact i's rows at local x: values c (scaled to O(1): forces by f_max, Psi by its scale)
+  // and gradients (columns of G), with what curvature() needs of the same point in `at`.
   // False outside the strict interior.
-  bool rows_at(int i, const Vec5& x, Vec5& c, Mat5& G, const double* lambda, Mat5* hess) const {
+  struct Point {
+    Vec5 x;
+    LeverTerm lever;
+  };
+  bool rows_at(int i, const Vec5& x, Vec5& c, Mat5& G, Point& at) const {
     const SpatialForceProblem& p = b.p;
     const double mu = p.limits.mu, k = p.limits.stiffness_N_per_m2;
     const double inv_e2 = p.grasp.torsion() ? 1.0 / (p.lever_m[i] * p.lever_m[i]) : 0.0;
@@ -425,6 +441,8 @@ struct PrimalDual {
     // With the true lever (main stages only, so no shift) q / a = |t|^2 / a + m^2 / F(n).
     const bool exact = b.exact();
     const LeverTerm L = exact ? lever_term(p.limits, n) : LeverTerm{1.0, 0.0, 0.0};
+    at.x = x;
+    at.lever = L;
     const double tt = t1 * t1 + t2 * t2;
     const double q_a = exact ? tt / a + m * m / L.F : q / a;
     c(0) = (a - q_a) * f_scale;
@@ -455,51 +473,67 @@ struct PrimalDual {
       G(4, 0) = (1.0 + q * ia * ia) * f_scale;
       G(4, 1) = G(4, 2) = G(4, 3) = f_scale;
     }
-    const double dpsi = p.margin[i].gain / (2.0 * std::sqrt(k) * root_n);
     if (rows == 5) {
-      G(0, 4) = dpsi * psi_scale;
+      G(0, 4) = p.margin[i].gain / (2.0 * std::sqrt(k) * root_n) * psi_scale;
       G(4, 4) = b.stage == Stage::kMaxPsi ? -psi_scale : 0.0;
     }
-    if (hess && exact) {
+    return true;
+  }
+
+  // sum_j lambda_j (-Hessian of c_j) of contact i at the point rows_at() evaluated.
+  void curvature(int i, const Point& at, const double* lambda, Mat5& hess) const {
+    const SpatialForceProblem& p = b.p;
+    const double mu = p.limits.mu, k = p.limits.stiffness_N_per_m2;
+    const double inv_e2 = p.grasp.torsion() ? 1.0 / (p.lever_m[i] * p.lever_m[i]) : 0.0;
+    const Vec5& x = at.x;
+    const double n = x(0), t1 = x(1), t2 = x(2), m = x(3);
+    const bool shifted = b.stage == Stage::kPhaseOne;
+    const double a = mu * n + (shifted ? x(4) : 0.0);
+    const double ia = 1.0 / a;
+    const double l0 = lambda[0] * f_scale;
+    hess.setZero();
+    if (b.exact()) {
       // The convex part of the Hessian of q / a (as Barrier::exact_terms): the lever's
       // curvature -m^2 F'' / F^2 only where it is positive.
-      const double l0 = lambda[0] * f_scale, iF = 1.0 / L.F;
-      hess->setZero();
-      (*hess)(0, 0) = l0 * (2.0 * tt * ia / (n * n) + 2.0 * m * m * L.dF * L.dF * iF * iF * iF +
-                            std::max(0.0, -m * m * L.d2F * iF * iF));
-      (*hess)(0, 1) = (*hess)(1, 0) = -l0 * 2.0 * t1 * ia / n;
-      (*hess)(0, 2) = (*hess)(2, 0) = -l0 * 2.0 * t2 * ia / n;
-      (*hess)(1, 1) = (*hess)(2, 2) = l0 * 2.0 * ia;
-      (*hess)(0, 3) = (*hess)(3, 0) = -l0 * 2.0 * m * L.dF * iF * iF;
-      (*hess)(3, 3) = l0 * 2.0 * iF;
-      if (rows == 5) {
-        (*hess)(0, 0) +=
-            lambda[4] * psi_scale * p.margin[i].gain / (4.0 * std::sqrt(k) * n * root_n);
-      }
-    } else if (hess) {
+      const LeverTerm& L = at.lever;
+      const double tt = t1 * t1 + t2 * t2, iF = 1.0 / L.F;
+      hess(0, 0) = l0 * (2.0 * tt * ia / (n * n) + 2.0 * m * m * L.dF * L.dF * iF * iF * iF +
+                         std::max(0.0, -m * m * L.d2F * iF * iF));
+      hess(0, 1) = hess(1, 0) = -l0 * 2.0 * t1 * ia / n;
+      hess(0, 2) = hess(2, 0) = -l0 * 2.0 * t2 * ia / n;
+      hess(1, 1) = hess(2, 2) = l0 * 2.0 * ia;
+      hess(0, 3) = hess(3, 0) = -l0 * 2.0 * m * L.dF * iF * iF;
+      hess(3, 3) = l0 * 2.0 * iF;
+    } else {
       // -Hessian of the cone row: the Hessian of q / a over (n, t1, t2, m, u), a = mu n + u
       // (da = w . dx with w = (mu, 0, 0, 0, 1 in phase I else 0)).
-      const double l0 = lambda[0] * f_scale;
+      const double q = t1 * t1 + t2 * t2 + m * m * inv_e2;
       const double w[2] = {mu, shifted ? 1.0 : 0.0};
       const int wi[2] = {0, 4};
-      hess->setZero();
       const double dr[3] = {t1, t2, m * inv_e2};
       const double diag[3] = {1.0, 1.0, inv_e2};
       for (int r = 0; r < 2; ++r) {
         for (int col = 0; col < 2; ++col) {
-          (*hess)(wi[r], wi[col]) = l0 * 2.0 * w[r] * w[col] * q * ia * ia * ia;
+          hess(wi[r], wi[col]) = l0 * 2.0 * w[r] * w[col] * q * ia * ia * ia;
         }
-        for (int k = 0; k < 3; ++k) {
-          (*hess)(wi[r], k + 1) = (*hess)(k + 1, wi[r]) = -l0 * 2.0 * w[r] * dr[k] * ia * ia;
+        for (int j = 0; j < 3; ++j) {
+          hess(wi[r], j + 1) = hess(j + 1, wi[r]) = -l0 * 2.0 * w[r] * dr[j] * ia * ia;
         }
       }
-      for (int k = 0; k < 3; ++k) (*hess)(k + 1, k + 1) = l0 * 2.0 * diag[k] * ia;
-      if (rows == 5) {
-        (*hess)(0, 0) +=
-            lambda[4] * psi_scale * p.margin[i].gain / (4.0 * std::sqrt(k) * n * root_n);
-      }
+      for (int j = 0; j < 3; ++j) hess(j + 1, j + 1) = l0 * 2.0 * diag[j] * ia;
     }
-    return true;
+    if (rows == 5) {
+      hess(0, 0) +=
+          lambda[4] * psi_scale * p.margin[i].gain / (4.0 * std::sqrt(k) * n * std::sqrt(n));
+    }
+  }
+
+  // The barrier's value from rows_at's c (each row scaled by a constant, so this differs from
+  // Barrier::value by a constant, which the line search's comparisons cancel).
+  double barrier_value(const Vec5& c) const {
+    double prod = c(0) * c(1) * c(2) * c(3);
+    if (rows == 5) prod *= c(4);
+    return -std::log(prod);
   }
 };
 
@@ -517,28 +551,37 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
   using Mat = typename BarrierTypes<Dim>::Mat;
   using Vec5 = Eigen::Matrix<double, 5, 1>;
   using Mat5 = Eigen::Matrix<double, 5, 5>;
+  using Point = typename PrimalDual<Dim>::Point;
   const PrimalDual<Dim> pd(b);
   const int nc = b.p.grasp.contact_count;
   const int rows = pd.rows;
   const int m = pd.count();
   std::array<double, kRowsPerContact * kMaxSpatialContacts> lambda{}, dlambda{}, lt{};
-  std::array<Vec5, kMaxSpatialContacts> c, dlocal;
-  std::array<Mat5, kMaxSpatialContacts> G;
+  // The rows at z (c, G, at), kept from the accepted trial of the last line search; the trial's
+  // own during the search.
+  std::array<Vec5, kMaxSpatialContacts> c, dlocal, c_trial;
+  std::array<Mat5, kMaxSpatialContacts> G, G_trial;
+  std::array<Point, kMaxSpatialContacts> at, at_trial;
   PrimalDualResult out;
+  double value_z = 0.0;  // the barrier at z (PrimalDual::barrier_value's constant aside)
   // Multipliers of the central point at t = 1 (the barrier's first t): lambda_j c_j = 1 / t.
   for (int i = 0; i < nc; ++i) {
-    if (!pd.rows_at(i, pd.local(i, z), c[i], G[i], nullptr, nullptr)) return out;
+    if (!pd.rows_at(i, pd.local(i, z), c[i], G[i], at[i])) return out;
+    value_z += pd.barrier_value(c[i]);
     for (int j = 0; j < rows; ++j) lambda[rows * i + j] = 1.0 / c[i](j);
   }
   // t's growth a step. Max-Psi (true lever only) fails over to the centrings on some of the
   // benchmark's plans above ~5 (steps a plan with torsion: 4: 31, 5: 30, 6: 40, 10: 38, 20: 56),
   // min-force is best near 10 (25-28).
   const double kGrowth = b.stage == Stage::kMaxPsi ? 4.0 : 10.0;
-  constexpr double kSafe = 10.0;
+  // How far a multiplier may drift from its central value 1 / (t c_j) (see below). 10 stalled
+  // two of the benchmark's 64 min-force plans (line-search steps of 1/8 for 90 steps: the
+  // multiplier of a row the start put near its bound pinned at the clamp); 1000: none, and
+  // 24.4 steps a min-force plan instead of 28.3, 28.8 a max-Psi one instead of 31.1.
+  constexpr double kSafe = 1000.0;
   constexpr double kCentred = 1.5;  // mu of B&V: t = kGrowth m / (surrogate gap)
   Vec g0(b.dim), rhs(b.dim);
   Mat M(b.dim, b.dim);
-  double value_z = HUGE_VAL;
   while (out.steps < max_steps) {
     double gap = 0.0, lc_min = HUGE_VAL, lc_max = 0.0;
     for (int i = 0; i < nc; ++i) {
@@ -561,7 +604,7 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
     M.setZero();
     for (int i = 0; i < nc; ++i) {
       Mat5 H;
-      pd.rows_at(i, pd.local(i, z), c[i], G[i], &lambda[rows * i], &H);
+      pd.curvature(i, at[i], &lambda[rows * i], H);
       Vec5 r = Vec5::Zero();
       for (int j = 0; j < rows; ++j) {
         const double l = lambda[rows * i + j], cj = c[i](j);
@@ -573,17 +616,19 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
         }
         r += G[i].col(j) / (t * cj);
       }
-      rhs.noalias() += b.J[i].transpose() * r;
-      const typename BarrierTypes<Dim>::LocalJacobian HJ = H * b.J[i];
-      M.noalias() += b.J[i].transpose() * HJ;
+      b.map_local(i, r, H, rhs, M);
     }
-    const Eigen::LDLT<Mat> ldlt(M);
-    const Vec dz = ldlt.solve(rhs);
+    // M is positive definite (the convex part of each row's Hessian, weighted by lambda > 0). A
+    // start next to a bound can make its range so large that the factorisation fails in
+    // rounding: the caller's centrings then take over (a pivoted LDL^T solve of that M went on
+    // to steps the centring at t_final could not finish).
+    const Eigen::LLT<Mat> llt(M);
+    const Vec dz = llt.solve(rhs);
     ++out.steps;
-    if (!dz.allFinite()) return out;
+    if (llt.info() != Eigen::Success || !dz.allFinite()) return out;
     double s_max = 1.0;
     for (int i = 0; i < nc; ++i) {
-      dlocal[i].template head<4>() = b.J[i].template topRows<4>() * dz;
+      dlocal[i].template head<4>() = b.J[i] * dz;
       dlocal[i](4) = b.extra() ? dz(b.d) : 0.0;
       for (int j = 0; j < rows; ++j) {
         const int k = rows * i + j;
@@ -593,18 +638,21 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
       }
     }
     // Armijo on the barrier function at this t: dz is its descent direction (M is positive
-    // definite and the right-hand side is -grad / t), and it needs values only.
-    // The barrier's value at z is the last accepted trial's (computed once at the start).
-    if (!std::isfinite(value_z)) value_z = b.value(z, nullptr, nullptr);
+    // definite and the right-hand side is -grad / t), and it needs values only; each trial's
+    // rows are those of the next step when it is accepted.
     const double f0 = t * b.objective(z, nullptr) + value_z;
     const double slope = -t * rhs.dot(dz);
     double s = 0.99 * s_max;
     Vec trial;
     for (;;) {
       trial = z + s * dz;
-      const double value_trial = b.value(trial, nullptr, nullptr);
-      const double ft = t * b.objective(trial, nullptr) + value_trial;
-      if (ft <= f0 + 0.01 * s * slope) {
+      double value_trial = 0.0;
+      bool inside = true;
+      for (int i = 0; i < nc && inside; ++i) {
+        inside = pd.rows_at(i, pd.local(i, trial), c_trial[i], G_trial[i], at_trial[i]);
+        if (inside) value_trial += pd.barrier_value(c_trial[i]);
+      }
+      if (inside && t * b.objective(trial, nullptr) + value_trial <= f0 + 0.01 * s * slope) {
         value_z = value_trial;
         break;
       }
@@ -614,6 +662,9 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
     for (int k = 0; k < m; ++k) lt[k] = lambda[k] + s * dlambda[k];
     z = trial;
     lambda = lt;
+    c = c_trial;
+    G = G_trial;
+    at = at_trial;
     if (stop(z)) {
       out.ok = out.stopped = true;
       return out;
@@ -622,7 +673,6 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
     // far below it (a constraint the start put close to its bound) would leave that bound's
     // curvature out of M, and the steps would run into it.
     for (int i = 0; i < nc; ++i) {
-      pd.rows_at(i, pd.local(i, z), c[i], G[i], nullptr, nullptr);
       for (int j = 0; j < rows; ++j) {
         const double central = 1.0 / (t * c[i](j));
         double& l = lambda[rows * i + j];
@@ -702,6 +752,18 @@ double spatial_phi(const SpatialForceProblem& p, int i, double n) noexcept {
          p.margin[i].offset;
 }
 
+double spatial_psi_scale(const SpatialForceProblem& p) noexcept {
+  double s = 1e-12;
+  for (int i = 0; i < p.grasp.contact_count; ++i) {
+    s = std::max(s, p.margin[i].gain * std::sqrt(p.limits.f_max / p.limits.stiffness_N_per_m2));
+  }
+  return s;
+}
+
+double spatial_tie_break_floor(const SpatialForceProblem& p, double psi_star) noexcept {
+  return psi_star - kTieBreakPsiSlack * std::max(std::abs(psi_star), spatial_psi_scale(p));
+}
+
 double spatial_psi(const SpatialForceProblem& p, const SpatialForces& x) noexcept {
   double psi = HUGE_VAL;
   for (int i = 0; i < p.grasp.contact_count; ++i) {
@@ -731,8 +793,7 @@ SpatialSolveResult finish_barrier(const SpatialForceProblem& p, Stage stage, con
   // The barrier's last t: the first of 1, 50, 50^2, ... whose gap degree / t is below gap_rel.
   double t_final = 1.0;
   while (!(b.degree() / t_final < options.gap_rel)) t_final *= kBarrierGrowth;
-  if ((stage == Stage::kMinForce && !std::isfinite(p.psi_floor)) ||
-      (stage == Stage::kMaxPsi && b.exact())) {
+  if (options.primal_dual && (stage == Stage::kMinForce || b.exact())) {
     typename BarrierTypes<Dim>::Vec zp = z;
     // A primal-dual run that needs more than kPrimalDualSteps (seen: a start on a bound's edge
     // whose steps stall) gives way to the centrings from the same start.
@@ -753,9 +814,7 @@ SpatialSolveResult finish_barrier(const SpatialForceProblem& p, Stage stage, con
   }
   for (double t = 1.0;; t *= kBarrierGrowth) {
     const bool last = b.degree() / t < options.gap_rel;  // t is t_final
-    const auto c = centre(
-        b, z, t, budget, [](const auto&) { return false; },
-        last ? 1e-9 : options.intermediate_decrement);
+    const auto c = centre(b, z, t, budget, [](const auto&) { return false; });
     budget -= c.steps;
     out.newton_steps += c.steps;
     z = c.z;
@@ -783,11 +842,7 @@ SpatialSolveResult solve_barrier_sized(const SpatialForceProblem& p, SpatialObje
   SpatialSolveResult out;
   const int d = static_cast<int>(p.Z.cols());
   const double f_max = p.limits.f_max;
-  double psi_ref = 0.0;
-  for (int i = 0; i < p.grasp.contact_count; ++i) {
-    psi_ref = std::max(psi_ref, p.margin[i].gain * std::sqrt(f_max / p.limits.stiffness_N_per_m2));
-  }
-  psi_ref = std::max(psi_ref, 1e-12);
+  const double psi_ref = spatial_psi_scale(p);
   int budget = options.max_newton_steps;
 
   // A strictly feasible y: the caller's start, or phase I.
@@ -806,8 +861,8 @@ SpatialSolveResult solve_barrier_sized(const SpatialForceProblem& p, SpatialObje
     // raised lower bounds; from there the main stage costs fewer Newton steps than phase I from
     // scratch plus the main stage (over the benchmark's prisms, 280 against 360 a max-Psi plan),
     // and the answer is the same central point (the regression table in mechanics_cone_test).
-    // A min-force start must be kept: the tie-break's set Psi >= Psi* (1 - 1e-9) is too thin for
-    // phase I, which ignores Psi.
+    // A min-force start must be kept: the tie-break's set (Psi above spatial_tie_break_floor)
+    // is too thin for phase I, which ignores Psi.
     have_start = std::isfinite(check.value(z, nullptr, nullptr));
   }
   if (!have_start) {
@@ -824,8 +879,9 @@ SpatialSolveResult solve_barrier_sized(const SpatialForceProblem& p, SpatialObje
     }
     z(d) = u + f_max;
     bool feasible = false;
-    if ((objective == SpatialObjective::kMinForce && !std::isfinite(p.psi_floor)) ||
-        p.exact_lever) {
+    if (options.primal_dual &&
+        ((objective == SpatialObjective::kMinForce && !std::isfinite(p.psi_floor)) ||
+         p.exact_lever)) {
       // Phase I by primal-dual steps too (min-force, and max-Psi with the true lever: the convex
       // max-Psi answer may depend on the start within its non-unique maximisers, which the
       // regression table pins; the true-lever one is held to its Psi only). A point it

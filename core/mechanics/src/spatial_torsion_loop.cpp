@@ -29,14 +29,6 @@ bool uses_torsion(const SpatialForceProblem& p, const SpatialForces& x) {
   return false;
 }
 
-double psi_scale(const SpatialForceProblem& p) {
-  double s = 1e-12;
-  for (int i = 0; i < p.grasp.contact_count; ++i) {
-    s = std::max(s, p.margin[i].gain * std::sqrt(p.limits.f_max / p.limits.stiffness_N_per_m2));
-  }
-  return s;
-}
-
 // The max-Psi rounds stop once a round raises Psi by less than this, relative. A contact whose
 // lower bound binds (it would press less, but less force means a shorter lever) lets each round
 // move that bound by the 1e-6 relaxation only, so Psi creeps up by ~5e-7 relative a round for as
@@ -45,13 +37,13 @@ double psi_scale(const SpatialForceProblem& p) {
 constexpr double kLoopRiseRel = 1e-6;
 
 double psi_floor_scale(const SpatialForceProblem& p, const SpatialSolveResult& best) {
-  return std::max(std::abs(best.psi_m_rad), 1e-3 * psi_scale(p));
+  return std::max(std::abs(best.psi_m_rad), 1e-3 * spatial_psi_scale(p));
 }
 
 SpatialSolveResult tie_break(const SpatialForceProblem& p, const SpatialSolveResult& best,
                              const SpatialInnerSolver& inner) {
   SpatialForceProblem q = p;
-  q.psi_floor = best.psi_m_rad - 1e-9 * std::max(std::abs(best.psi_m_rad), psi_scale(p));
+  q.psi_floor = spatial_tie_break_floor(p, best.psi_m_rad);
   SpatialSolveResult least = inner(q, SpatialObjective::kMinForce, &best.x);
   if (!least.feasible || !least.converged) return best;
   least.newton_steps += best.newton_steps;
@@ -147,19 +139,12 @@ SpatialSolveResult solve_spatial_true_lever(SpatialForceProblem p, SpatialObject
     return rounds;
   }
   if (objective == SpatialObjective::kMaxPsi && least_force_tie_break) {
-    // The centrings before the last need not be tight: they only lead to the central point at
-    // t_final, where the last one runs to 1e-9 as before. To a Newton decrement of 1e-2 the
-    // tie-break takes ~28 steps a plan instead of 39 (the benchmark's prisms), with the same
-    // total force to 3e-11 f_max (SpatialPlansRegression.TrueLeverTieBreak...). Starting at a
-    // larger t (the start is already the max-Psi answer) saved more but stalled on a start
-    // 1e-9 inside the Psi floor (set 1, draw 24 there): the first centrings move it inward.
-    const SpatialInnerSolver loose = [](const SpatialForceProblem& q, SpatialObjective o,
-                                        const SpatialForces* start) {
-      SpatialSolveOptions options;
-      options.intermediate_decrement = 1e-2;
-      return solve_spatial_barrier(q, o, start, options);
-    };
-    best = tie_break(exact, best, loose);
+    // The tie-break's primal-dual steps from the max-Psi answer (solve_spatial_barrier takes
+    // them with the true lever): ~18 Newton steps a plan on the benchmark's prisms where the
+    // barrier's centrings took ~28 (with intermediate centrings stopped at a decrement of
+    // 1e-2) or 39; the same total force to 1e-10 f_max
+    // (SpatialPlansRegression.TrueLeverTieBreak...).
+    best = tie_break(exact, best, barrier);
   }
   return best;
 }

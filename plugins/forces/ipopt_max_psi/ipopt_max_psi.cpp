@@ -324,7 +324,7 @@ class IpoptMaxPsi final : public ForceDistributor {
     }
     if (least_force_) {
       mechanics::SpatialForceProblem q = p;
-      q.psi_floor = best.psi_m_rad - 1e-9 * std::max(std::abs(best.psi_m_rad), psi_scale(p));
+      q.psi_floor = mechanics::spatial_tie_break_floor(p, best.psi_m_rad);
       mechanics::SpatialSolveResult least =
           solve_exact(q, mechanics::SpatialObjective::kMinForce, &best.x, Start::kCold);
       if (usable(q, least)) {
@@ -338,14 +338,6 @@ class IpoptMaxPsi final : public ForceDistributor {
     plan.diagnostics["solve_time_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return plan;
-  }
-
-  static double psi_scale(const mechanics::SpatialForceProblem& p) {
-    double s = 1e-12;
-    for (int i = 0; i < p.grasp.contact_count; ++i) {
-      s = std::max(s, p.margin[i].gain * std::sqrt(p.limits.f_max / p.limits.stiffness_N_per_m2));
-    }
-    return s;
   }
 
   // An exact-lever answer the plan may carry: converged, and strictly inside every true cone

@@ -275,13 +275,13 @@ TEST(SpatialPlansRegression, TrueLeverIsNoWorseThanTheRoundsAndFeasible) {
               higher);
 }
 
-// The true-lever tie-break's looser path (solve_spatial_true_lever: centrings before the last to
-// a Newton decrement of 1e-2) against the classic one computed here (every centring to 1e-9, the
-// default options) from the same max-Psi answer and floor, on the cases above with soft torsion:
-// both end at the central point of the same t_final, so Psi agrees to 1e-9 relative and the
-// total normal force to 1e-9 f_max (measured: 2.9e-11), every force to 1e-4 f_max (measured
-// 3.7e-5: the thin set leaves the forces less determined than the total, the table's comment
-// above). The floor is tie_break's: Psi* - 1e-9 max(|Psi*|, the Psi scale).
+// The true-lever tie-break's primal-dual path (solve_spatial_true_lever) against the barrier's
+// centrings alone (SpatialSolveOptions::primal_dual = false), from the same max-Psi answer and
+// floor (spatial_tie_break_floor), on the cases above with soft torsion: both end at the central
+// point of the same t_final, so Psi agrees to 1e-9 relative and the total normal force, the
+// objective, to 1e-9 f_max (measured: 3.9e-11). The forces themselves only to 1e-3 f_max
+// (measured 3.9e-4): the least totals form a face, along which the objective is flat and the
+// barrier's pull at t_final ~1e10 too weak to fix the point to the last digits of either path.
 TEST(SpatialPlansRegression, TrueLeverTieBreakEndsWhereTheClassicPathEnds) {
   int compared = 0;
   double worst_total = 0.0, worst_force = 0.0;
@@ -303,14 +303,12 @@ TEST(SpatialPlansRegression, TrueLeverTieBreakEndsWhereTheClassicPathEnds) {
     if (!inside) return;
     const SpatialSolveResult fast =
         solve_spatial_true_lever(p.problem, SpatialObjective::kMaxPsi, true);
-    double scale = 1e-12;
-    for (int i = 0; i < grasp.grasp.contact_count; ++i) {
-      scale = std::max(scale, exact.margin[i].gain * std::sqrt(l.f_max / l.stiffness_N_per_m2));
-    }
     SpatialForceProblem q = exact;
-    q.psi_floor = one.psi_m_rad - 1e-9 * std::max(std::abs(one.psi_m_rad), scale);
+    q.psi_floor = spatial_tie_break_floor(exact, one.psi_m_rad);
+    SpatialSolveOptions centrings;
+    centrings.primal_dual = false;
     const SpatialSolveResult classic =
-        solve_spatial_barrier(q, SpatialObjective::kMinForce, &one.x);
+        solve_spatial_barrier(q, SpatialObjective::kMinForce, &one.x, centrings);
     ASSERT_TRUE(classic.feasible && classic.converged) << classic.reason;
     ASSERT_TRUE(fast.feasible && fast.converged) << fast.reason;
     ++compared;
@@ -324,7 +322,7 @@ TEST(SpatialPlansRegression, TrueLeverTieBreakEndsWhereTheClassicPathEnds) {
     worst_total = std::max(worst_total, std::abs(total_fast - total_classic) / l.f_max);
     worst_force = std::max(worst_force, (fast.x - classic.x).cwiseAbs().maxCoeff() / l.f_max);
     EXPECT_NEAR(total_fast, total_classic, 1e-9 * l.f_max);
-    EXPECT_LE((fast.x - classic.x).cwiseAbs().maxCoeff(), 1e-4 * l.f_max);
+    EXPECT_LE((fast.x - classic.x).cwiseAbs().maxCoeff(), 1e-3 * l.f_max);
   });
   EXPECT_GT(compared, 20);
   std::printf("tie-break: %d plans compared, worst total difference %.3g of f_max, force %.3g\n",

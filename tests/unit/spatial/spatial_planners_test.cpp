@@ -171,7 +171,11 @@ void planners_agree(TorsionModel torsion, double psi_rel, int count,
       EXPECT_EQ(a.diagnostics.at("exact_lever"), 1.0) << "grasp " << k;
       if (a.diagnostics.at("exact_lever_retried") != 0.0) ++retried;
       const double rounds = rounds_psi(problem, contacts);
-      EXPECT_GE(psi_b, rounds - 1e-8 * std::abs(rounds))
+      // spatial_max_psi's default least-force tie-break may give up to its slack below its own
+      // largest Psi (mechanics::spatial_tie_break_floor).
+      const SpatialSetup setup = spatial_force_setup(problem, contacts, 0.01);
+      const double floor = mechanics::spatial_tie_break_floor(setup.problem, rounds);
+      EXPECT_GE(psi_b, floor - 1e-8 * std::abs(rounds))
           << "grasp " << k << ": barrier " << psi_b << ", its rounds " << rounds;
       if (psi_b - rounds > psi_rel * std::abs(rounds)) ++above;
       for (const ForcePlan* plan : {&a, &b}) {

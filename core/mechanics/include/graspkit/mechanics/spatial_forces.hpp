@@ -74,14 +74,25 @@ struct SpatialForceProblemResult {
 [[nodiscard]] double spatial_phi(const SpatialForceProblem& p, int contact, double n_N) noexcept;
 [[nodiscard]] double spatial_psi(const SpatialForceProblem& p, const SpatialForces& x) noexcept;
 
+// The Psi scale of p: max_i gain_i sqrt(f_max / k_e), the largest Phi_i term any force reaches.
+[[nodiscard]] double spatial_psi_scale(const SpatialForceProblem& p) noexcept;
+
+// The least-force tie-break's floor below the largest Psi psi_star:
+// psi_star - kTieBreakPsiSlack max(|psi_star|, the Psi scale). Every tie-break (the barrier
+// planners', ipopt_max_psi's) keeps Psi >= this. 1e-8, not tighter: the set it leaves is that
+// thin, and at 1e-9 the Psi row's value (a difference of O(Psi) terms) kept too few digits for
+// any barrier solve to reach the least total (docs/spatial.md, "The tie-break's floor").
+inline constexpr double kTieBreakPsiSlack = 1e-8;
+[[nodiscard]] double spatial_tie_break_floor(const SpatialForceProblem& p,
+                                             double psi_star) noexcept;
+
 struct SpatialSolveOptions {
   double gap_rel = 1e-9;  // duality gap bound, relative to the objective's scale
   int max_newton_steps = 400;
-  // The Newton decrement at which a centring before the last one stops (where the primal-dual
-  // method does not run). The last centring, at t_final (the first of 1, 50, 50^2, ... with
-  // degree / t < gap_rel), always runs to 1e-9: this changes the path, not the central point
-  // it ends at. The tie-break of solve_spatial_true_lever uses 1e-2.
-  double intermediate_decrement = 1e-9;
+  // false: the main stage (and phase I) by the barrier's centrings only, never the primal-dual
+  // steps: the reference path the tests hold the primal-dual one to (both end at the central
+  // point of the same t_final).
+  bool primal_dual = true;
 };
 
 struct SpatialSolveResult {
@@ -107,10 +118,10 @@ struct SpatialSolveResult {
 // the answer is a local optimum of the true problem (a KKT point within the barrier's gap).
 // Phase I keeps the levers at n_lo (a strictly feasible start for the true problem). With
 // least_force_tie_break, a max-Psi answer is followed by the least total force with
-// Psi >= Psi* (1 - 1e-9) on the same exact cones. Without torsion it is solve_spatial_barrier.
-// When the one solve does not converge, or (min-force) finds no feasible point (phase I's
-// levers at n_lo are conservative; the min-force rounds start from the relaxation with the
-// levers at f_max), the torsion rounds (solve_spatial_forces with the barrier) decide.
+// Psi >= spatial_tie_break_floor(Psi*) on the same exact cones. Without torsion it is
+// solve_spatial_barrier. When the one solve does not converge, or (min-force) finds no feasible
+// point (phase I's levers at n_lo are conservative; the min-force rounds start from the relaxation
+// with the levers at f_max), the torsion rounds (solve_spatial_forces with the barrier) decide.
 [[nodiscard]] SpatialSolveResult solve_spatial_true_lever(SpatialForceProblem p,
                                                           SpatialObjective objective,
                                                           bool least_force_tie_break);
@@ -135,7 +146,8 @@ using SpatialInnerSolver = std::function<SpatialSolveResult(
 //   true limit it is optimal. Otherwise fixed-point steps e_i <- e(n_i); a last conservative solve
 //   (n_i >= 0.9 of the last n_i, e_i at that bound) guarantees the limit.
 // Without torsion it is one solve. With least_force_tie_break, a max-Psi answer is followed by the
-// least total normal force with Psi >= Psi* (1 - 1e-9): no finger presses harder than Psi needs.
+// least total normal force with Psi >= spatial_tie_break_floor(Psi*): no finger presses harder
+// than Psi needs.
 [[nodiscard]] SpatialSolveResult solve_spatial_forces(SpatialForceProblem p,
                                                       SpatialObjective objective,
                                                       bool least_force_tie_break,
