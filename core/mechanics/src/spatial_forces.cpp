@@ -541,6 +541,7 @@ struct PrimalDualResult {
   bool ok = false;
   bool stopped = false;  // `stop` ended it (phase I: a strictly feasible point found)
   int steps = 0;
+  double dual_residual_rel = HUGE_VAL;  // at the hand-over (ok and not stopped)
 };
 
 // From the strictly feasible z, to near the central point at t_final; z is updated in place.
@@ -597,6 +598,18 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
     // its Newton steps at t_final converge at once (far off-centre they would be damped).
     if (t >= t_final && lc_max * t_final < kCentred && lc_min * t_final > 1.0 / kCentred) {
       out.ok = true;
+      // The dual residual g0 - sum_j lambda_j grad c_j, relative to g0: with the gap below
+      // gap_rel, what says how near a KKT point z is (the caller may then skip the centring).
+      Vec residual(b.dim);
+      b.objective(z, &residual);
+      const double scale = residual.norm();
+      Mat unused = Mat::Zero(b.dim, b.dim);
+      for (int i = 0; i < nc; ++i) {
+        Vec5 w = Vec5::Zero();
+        for (int j = 0; j < rows; ++j) w -= lambda[rows * i + j] * G[i].col(j);
+        b.map_local(i, w, Mat5::Zero(), residual, unused);
+      }
+      out.dual_residual_rel = residual.norm() / scale;
       break;
     }
     b.objective(z, &g0);
@@ -801,6 +814,19 @@ SpatialSolveResult finish_barrier(const SpatialForceProblem& p, Stage stage, con
                                             [](const auto&) { return false; });
     budget -= pd.steps;
     out.newton_steps += pd.steps;
+    // Min-force without a floor has a single optimum: where the primal-dual steps hand over
+    // with a dual residual below gap_rel (on the benchmark's plans: 4e-11 median, 1.4e-7 worst)
+    // the point is within the gap of it, and the centring (~2 steps, 8 % of a plan) would move
+    // it by less (regression table: forces 5e-11 f_max from the centred ones). The tie-break's
+    // residuals go to 6e-3: it always finishes.
+    if (pd.ok && stage == Stage::kMinForce && !std::isfinite(p.psi_floor) &&
+        pd.dual_residual_rel <= options.gap_rel) {
+      out.feasible = true;
+      out.converged = true;
+      out.x = b.forces(zp);
+      out.psi_m_rad = spatial_psi(p, out.x);
+      return out;
+    }
     if (pd.ok) {
       const auto c = centre(b, zp, t_final, budget, [](const auto&) { return false; });
       out.newton_steps += c.steps;
