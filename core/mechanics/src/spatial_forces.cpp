@@ -675,9 +675,11 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
     for (int k = 0; k < m; ++k) lt[k] = lambda[k] + s * dlambda[k];
     z = trial;
     lambda = lt;
-    c = c_trial;
-    G = G_trial;
-    at = at_trial;
+    for (int i = 0; i < nc; ++i) {
+      c[i] = c_trial[i];
+      G[i] = G_trial[i];
+      at[i] = at_trial[i];
+    }
     if (stop(z)) {
       out.ok = out.stopped = true;
       return out;
