@@ -385,5 +385,84 @@ TEST(SpatialPlansRegression, MinForceOnASymmetricGraspIsWeightOverMu) {
   }
 }
 
+// The tie-break on the thinnest of the table's sets (seed set 0, draw 19, no torsion): with the
+// floor at 1e-9 of Psi's scale the barrier stopped where the Psi row's cancellation left no
+// digits, at 7.56 N in total (the table's reference) or 7.77 N (the same centrings after the
+// session-11 rewrite), while the set's least total is 2.14 N. Independent check: the least total
+// with a floor 100x lower (Psi* less 1e-6 of the scale: a wider set, so a least total no larger),
+// by the centrings alone; the tie-break's must lie within 1e-4 N above it (a floor 1e-8 lower than
+// Psi* costs the least total by estimate 1e-5 N here; measured 2.1407166 vs 2.1406532 N).
+TEST(SpatialPlansRegression, TieBreakReachesTheLeastTotalOnAThinSet) {
+  const std::vector<RandomSpatialGrasp> draws = regression_draws(0);
+  const RandomSpatialGrasp& g = draws[19];
+  const SpatialForceLimits l = regression_limits(0);
+  const std::vector<Eigen::Vector3d> xyz = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                            Eigen::Vector3d::UnitZ()};
+  const SpatialGraspResult grasp =
+      make_spatial_grasp(g.p_OC, g.n_hat, false, g.mass_kg, g.p_OBcm_m, {0, 0, -9.81});
+  ASSERT_TRUE(grasp.ok) << grasp.reason;
+  const SpatialForceProblemResult p = make_spatial_force_problem(grasp.grasp, l, 0.25, xyz);
+  ASSERT_TRUE(p.ok) << p.reason;
+  const SpatialSolveResult tied =
+      solve_spatial_true_lever(p.problem, SpatialObjective::kMaxPsi, true);
+  ASSERT_TRUE(tied.feasible && tied.converged) << tied.reason;
+  const SpatialSolveResult best = solve_spatial_barrier(p.problem, SpatialObjective::kMaxPsi);
+  ASSERT_TRUE(best.feasible && best.converged) << best.reason;
+  SpatialForceProblem wide = p.problem;
+  wide.psi_floor =
+      best.psi_m_rad - 1e-6 * std::max(std::abs(best.psi_m_rad), spatial_psi_scale(p.problem));
+  SpatialSolveOptions centrings;
+  centrings.primal_dual = false;
+  const SpatialSolveResult least =
+      solve_spatial_barrier(wide, SpatialObjective::kMinForce, &best.x, centrings);
+  ASSERT_TRUE(least.feasible && least.converged) << least.reason;
+  const auto total = [&](const SpatialForces& x) {
+    double sum = 0.0;
+    for (int i = 0; i < grasp.grasp.contact_count; ++i) sum += x(grasp.grasp.normal_var(i));
+    return sum;
+  };
+  EXPECT_GE(tied.psi_m_rad, spatial_tie_break_floor(p.problem, best.psi_m_rad));
+  EXPECT_GE(total(tied.x), total(least.x) - 1e-9 * l.f_max);
+  EXPECT_LE(total(tied.x), total(least.x) + 1e-4);
+  EXPECT_LT(total(tied.x), 0.5 * total(best.x));  // the max-Psi answer presses 7.82 N
+  ::testing::Test::RecordProperty("tie_break_total_n", std::to_string(total(tied.x)));
+  ::testing::Test::RecordProperty("wide_floor_least_total_n", std::to_string(total(least.x)));
+}
+
+// The primal-dual stage does not stall on the benchmark's 64 prisms with soft torsion (seed
+// 20261217, the default limits): with the multiplier clamp at 10x two min-force plans ran its
+// 100 steps and fell back to the centrings (157 and 159 Newton steps a plan, the tie-broken
+// max-Psi plans up to 185); now every min-force plan takes at most 60 and every tie-broken one
+// at most 100 (measured: 37 and 83, the latter a plan whose tie-break's Cholesky failed and
+// which the centrings finished), and the means are 22.3 and 49.8.
+TEST(SpatialPlansRegression, PrimalDualStagesDoNotStallOnTheBenchmarksPrisms) {
+  const std::vector<Eigen::Vector3d> xyz = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                            Eigen::Vector3d::UnitZ()};
+  int worst_min = 0, worst_tied = 0, plans = 0;
+  for (const RandomSpatialGrasp& g :
+       random_holdable_spatial_grasps(64, 20261217, {}, {0, 0, -9.81}, true)) {
+    const SpatialGraspResult grasp =
+        make_spatial_grasp(g.p_OC, g.n_hat, true, g.mass_kg, g.p_OBcm_m, {0, 0, -9.81});
+    ASSERT_TRUE(grasp.ok) << grasp.reason;
+    const SpatialForceProblemResult p = make_spatial_force_problem(grasp.grasp, {}, 0.25, xyz);
+    ASSERT_TRUE(p.ok) << p.reason;
+    const SpatialSolveResult least =
+        solve_spatial_true_lever(p.problem, SpatialObjective::kMinForce, false);
+    const SpatialSolveResult tied =
+        solve_spatial_true_lever(p.problem, SpatialObjective::kMaxPsi, true);
+    ASSERT_TRUE(least.feasible && least.converged && tied.feasible && tied.converged);
+    worst_min = std::max(worst_min, least.newton_steps);
+    worst_tied = std::max(worst_tied, tied.newton_steps);
+    ++plans;
+  }
+  EXPECT_EQ(plans, 64);
+  EXPECT_LE(worst_min, 60);
+  EXPECT_LE(worst_tied, 100);
+  ::testing::Test::RecordProperty("worst_min_force_steps", worst_min);
+  ::testing::Test::RecordProperty("worst_tie_break_steps", worst_tied);
+  std::printf("worst Newton steps a plan: min-force %d, tie-broken max-Psi %d\n", worst_min,
+              worst_tied);
+}
+
 }  // namespace
 }  // namespace graspkit::mechanics
