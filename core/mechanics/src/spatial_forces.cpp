@@ -622,10 +622,21 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
       for (int j = 0; j < rows; ++j) {
         const double l = lambda[rows * i + j], cj = c[i](j);
         // H += (l / cj) g g^T by hand: Eigen's rank-1 product was not inlined here (10 % of a
-        // min-force plan's time); the same products in the same order.
+        // min-force plan's time). Only the cone row's gradient (j = 0) is dense; the others
+        // (a > 0, the bounds, the Psi row) have entries in local rows 0 and 4 alone
+        // (rows_at), so theirs touch four entries (17 % of a plan's instructions were the
+        // full 5 x 5 updates); the same products in the same order.
         const double w = l / cj;
-        for (int col = 0; col < 5; ++col) {
-          for (int row = 0; row < 5; ++row) H(row, col) += (w * G[i](row, j)) * G[i](col, j);
+        if (j == 0) {
+          for (int col = 0; col < 5; ++col) {
+            for (int row = 0; row < 5; ++row) H(row, col) += (w * G[i](row, j)) * G[i](col, j);
+          }
+        } else {
+          const double g0 = G[i](0, j), g4 = G[i](4, j);
+          H(0, 0) += (w * g0) * g0;
+          H(4, 0) += (w * g4) * g0;
+          H(0, 4) += (w * g0) * g4;
+          H(4, 4) += (w * g4) * g4;
         }
         r += G[i].col(j) / (t * cj);
       }

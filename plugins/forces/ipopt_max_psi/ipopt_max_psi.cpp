@@ -280,7 +280,8 @@ class IpoptMaxPsi final : public ForceDistributor {
 
   // Soft torsion, no barrier start. One solve of the true problem (SpatialTnlp::Lever::kExact)
   // replaces the torsion loop's rounds; tie_break least_force adds the loop's least-force solve
-  // (Psi kept to 1e-9 of its scale) on the same exact-lever constraints, from the max-Psi answer.
+  // (Psi kept above mechanics::spatial_tie_break_floor) on the same exact-lever constraints,
+  // from the max-Psi answer.
   ForcePlan distribute_exact_lever(const GraspProblem& problem, const ContactSet& contacts) {
     const auto t0 = std::chrono::steady_clock::now();
     ForcePlan plan;
