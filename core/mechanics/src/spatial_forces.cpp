@@ -168,16 +168,21 @@ struct Barrier {
 
   [[nodiscard]] bool extra() const noexcept { return dim > d; }
 
-  // Adds contact i's gradient g and Hessian H over (n, t1, t2, m, extra) to grad and hess in z.
+  // Adds contact i's gradient g over (n, t1, t2, m, extra) to grad in z.
+  void map_gradient(int i, const Eigen::Matrix<double, 5, 1>& g, Vec& grad) const {
+    grad.noalias() += J[i].transpose() * g.template head<4>();
+    if (extra()) grad(d) += g(4);
+  }
+
+  // The same with the Hessian H over those coordinates added to hess.
   void map_local(int i, const Eigen::Matrix<double, 5, 1>& g, const Eigen::Matrix<double, 5, 5>& H,
                  Vec& grad, Mat& hess) const {
-    grad.noalias() += J[i].transpose() * g.template head<4>();
+    map_gradient(i, g, grad);
     const LocalJacobian HJ = H.template topLeftCorner<4, 4>() * J[i];
     hess.noalias() += J[i].transpose() * HJ;
     if (!extra()) return;
     // J's column d is zero (the extra variable is no force), so the cross terms are one column.
     const Vec cross = J[i].transpose() * H.template topRightCorner<4, 1>();
-    grad(d) += g(4);
     hess.col(d) += cross;
     hess.row(d) += cross.transpose();
     hess(d, d) += H(4, 4);
@@ -603,11 +608,10 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
       Vec residual(b.dim);
       b.objective(z, &residual);
       const double scale = residual.norm();
-      Mat unused = Mat::Zero(b.dim, b.dim);
       for (int i = 0; i < nc; ++i) {
         Vec5 w = Vec5::Zero();
         for (int j = 0; j < rows; ++j) w -= lambda[rows * i + j] * G[i].col(j);
-        b.map_local(i, w, Mat5::Zero(), residual, unused);
+        b.map_gradient(i, w, residual);
       }
       out.dual_residual_rel = residual.norm() / scale;
       break;
@@ -644,8 +648,9 @@ PrimalDualResult primal_dual(const Barrier<Dim>& b, typename BarrierTypes<Dim>::
     }
     // M is positive definite (the convex part of each row's Hessian, weighted by lambda > 0). A
     // start next to a bound can make its range so large that the factorisation fails in
-    // rounding: the caller's centrings then take over (a pivoted LDL^T solve of that M went on
-    // to steps the centring at t_final could not finish).
+    // rounding: the caller's centrings then take over (a pivoted LDL^T solve of that M went on,
+    // but to points of the tie-break's least-total face far from where the centrings end:
+    // docs/spatial.md).
     const Eigen::LLT<Mat> llt(M);
     const Vec dz = llt.solve(rhs);
     ++out.steps;
@@ -832,16 +837,12 @@ SpatialSolveResult finish_barrier(const SpatialForceProblem& p, Stage stage, con
     // the point is within the gap of it, and the centring (~2 steps, 8 % of a plan) would move
     // it by less (regression table: forces 5e-11 f_max from the centred ones). The tie-break's
     // residuals go to 6e-3: it always finishes.
-    if (pd.ok && stage == Stage::kMinForce && !std::isfinite(p.psi_floor) &&
-        pd.dual_residual_rel <= options.gap_rel) {
-      out.feasible = true;
-      out.converged = true;
-      out.x = b.forces(zp);
-      out.psi_m_rad = spatial_psi(p, out.x);
-      return out;
-    }
     if (pd.ok) {
-      const auto c = centre(b, zp, t_final, budget, [](const auto&) { return false; });
+      const bool at_kkt = stage == Stage::kMinForce && !std::isfinite(p.psi_floor) &&
+                          pd.dual_residual_rel <= options.gap_rel;
+      CentreResult<Dim> c;
+      c.z = zp;
+      if (!at_kkt) c = centre(b, zp, t_final, budget, [](const auto&) { return false; });
       out.newton_steps += c.steps;
       out.feasible = true;
       out.converged = c.ok;
