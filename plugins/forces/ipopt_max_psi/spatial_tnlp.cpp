@@ -60,11 +60,7 @@ SpatialTnlp::SpatialTnlp(const mechanics::SpatialForceProblem& problem,
       warm_(warm) {
   const mechanics::SpatialGrasp& g = problem_.grasp;
   const double f_max = problem_.limits.f_max;
-  const double k = problem_.limits.stiffness_N_per_m2;
-  psi_ref_ = 1e-12;
-  for (int i = 0; i < g.contact_count; ++i) {
-    psi_ref_ = std::max(psi_ref_, problem_.margin[i].gain * std::sqrt(f_max / k));
-  }
+  psi_ref_ = mechanics::spatial_psi_scale(problem_);
   const double mu_f = problem_.limits.mu * f_max;
   cone_scale_ = 1.0 / (problem_.limits.mu * mu_f);
   // The complement of Z: the last columns of the full Q of Z's QR.

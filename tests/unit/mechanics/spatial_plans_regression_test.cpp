@@ -128,12 +128,7 @@ double regression_psi_scale(const RandomSpatialGrasp& g, int seed_set) {
                                             Eigen::Vector3d::UnitZ()};
   const SpatialGraspResult grasp =
       make_spatial_grasp(g.p_OC, g.n_hat, false, g.mass_kg, g.p_OBcm_m, {0, 0, -9.81});
-  const SpatialForceProblemResult p = make_spatial_force_problem(grasp.grasp, l, 0.25, xyz);
-  double s = 1e-12;
-  for (int i = 0; i < grasp.grasp.contact_count; ++i) {
-    s = std::max(s, p.problem.margin[i].gain * std::sqrt(l.f_max / l.stiffness_N_per_m2));
-  }
-  return s;
+  return spatial_psi_scale(make_spatial_force_problem(grasp.grasp, l, 0.25, xyz).problem);
 }
 
 TEST(SpatialPlansRegression, PlansEqualTheReferenceTableToSolverTolerance) {
